@@ -1,0 +1,301 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * The globalcube command: procedural scenes, the global cube solve, the Monte Carlo reference and
+ * the benchmarks. Every error prints one line and exits with status 1; no output file is left
+ * behind by a failed run.
+ */
+#include "CommandLine.h"
+
+#include "vtkGlobalCubeMonteCarlo.h"
+#include "vtkGlobalCubeRadiosity.h"
+#include "vtkGlobalCubeScene.h"
+
+#include "SceneLibrary.h"
+
+#include <vtkImageData.h>
+#include <vtkNew.h>
+#include <vtkLogger.h>
+#include <vtkOutputWindow.h>
+#include <vtkTable.h>
+
+#include <iostream>
+
+namespace globalcube
+{
+namespace cli
+{
+int Bench(const std::vector<std::string>& args);
+
+namespace
+{
+const char* const Usage = R"(usage:
+  globalcube scene NAME -o OUT.vti [--size N] [--PARAMETER VALUE ...]
+  globalcube solve IN.vti -o OUT.vti [--backend auto|opengl|cpu] [--framebuffer R]
+                   [--tolerance T] [--max-iterations N] [--albedo A]
+                   [--opacity-unit-distance D] [--threads N] [--memory-limit MIB]
+                   [--json SUMMARY.json]
+  globalcube montecarlo IN.vti -o OUT.vti --histories N [--seed S] [--batches B]
+                   [--albedo A] [--opacity-unit-distance D] [--threads N] [--json SUMMARY.json]
+  globalcube bench flat [--sizes 32,64] [--framebuffer R] [--steps N] [--threads N]
+  globalcube scenes        list the scenes and their parameters
+)";
+
+std::string RequireOutput(const Options& options)
+{
+  if (!options.Has("-o"))
+  {
+    throw UsageError("missing -o OUT.vti");
+  }
+  return options.String("-o");
+}
+
+std::string RequireOneInput(const Options& options, const char* what)
+{
+  if (options.Positional().size() != 1)
+  {
+    throw UsageError(std::string("expected one ") + what);
+  }
+  return options.Positional()[0];
+}
+
+int ListScenes()
+{
+  for (const auto& entry : SceneLibrary::GetDescriptions())
+  {
+    std::cout << entry.first << " (default size " << SceneLibrary::GetDefaultSize(entry.first)
+              << "): " << entry.second << "\n";
+    for (const auto& parameter : SceneLibrary::GetDefaultParameters(entry.first))
+    {
+      std::cout << "    --" << parameter.first << " (default " << parameter.second << ")\n";
+    }
+  }
+  return 0;
+}
+
+int Scene(const std::vector<std::string>& args)
+{
+  if (args.empty())
+  {
+    throw UsageError("expected a scene name (one of: " + vtkGlobalCubeScene::GetSceneNames() + ")");
+  }
+  const std::string name = args[0];
+  std::map<std::string, double> defaults;
+  try
+  {
+    defaults = SceneLibrary::GetDefaultParameters(name);
+  }
+  catch (const std::invalid_argument& error)
+  {
+    throw UsageError(error.what());
+  }
+  std::map<std::string, bool> known = { { "-o", true }, { "--size", true } };
+  for (const auto& parameter : defaults)
+  {
+    known["--" + parameter.first] = true;
+  }
+  const Options options(std::vector<std::string>(args.begin() + 1, args.end()), known);
+  const std::string output = RequireOutput(options);
+  vtkNew<vtkGlobalCubeScene> scene;
+  scene->SetSceneName(name.c_str());
+  const long long size = options.Integer("--size", 0);
+  if (size < 1 && options.Has("--size"))
+  {
+    throw UsageError("--size must be at least 1");
+  }
+  scene->SetSize(static_cast<int>(size));
+  for (const auto& parameter : defaults)
+  {
+    if (options.Has("--" + parameter.first))
+    {
+      scene->SetParameter(parameter.first.c_str(), options.Number("--" + parameter.first, 0.0));
+    }
+  }
+  ErrorCollector errors;
+  errors.Watch(scene);
+  scene->Update();
+  errors.ThrowIfError("scene '" + name + "': ");
+  WriteImage(scene->GetOutput(), output);
+  return 0;
+}
+
+int Solve(const std::vector<std::string>& args)
+{
+  const Options options(args,
+    { { "-o", true }, { "--backend", true }, { "--framebuffer", true }, { "--tolerance", true },
+      { "--max-iterations", true }, { "--albedo", true }, { "--opacity-unit-distance", true },
+      { "--threads", true }, { "--memory-limit", true }, { "--json", true } });
+  const std::string input = RequireOneInput(options, "input .vti file");
+  const std::string output = RequireOutput(options);
+  vtkNew<vtkGlobalCubeRadiosity> filter;
+  const std::string backend = options.String("--backend", "auto");
+  if (backend == "auto")
+  {
+    filter->SetBackendToAuto();
+  }
+  else if (backend == "opengl")
+  {
+    filter->SetBackendToOpenGL();
+  }
+  else if (backend == "cpu")
+  {
+    filter->SetBackendToCPU();
+  }
+  else
+  {
+    throw UsageError("--backend must be auto, opengl or cpu, not '" + backend + "'");
+  }
+  const long long framebuffer = options.Integer("--framebuffer", filter->GetFrameBufferSize());
+  if (framebuffer < 1 || framebuffer > 1024)
+  {
+    throw UsageError("--framebuffer must be between 1 and 1024");
+  }
+  filter->SetFrameBufferSize(static_cast<int>(framebuffer));
+  const double tolerance = options.Number("--tolerance", filter->GetConvergenceTolerance());
+  if (!(tolerance > 0.0 && tolerance < 1.0))
+  {
+    throw UsageError("--tolerance must be in (0, 1)");
+  }
+  filter->SetConvergenceTolerance(tolerance);
+  const long long iterations = options.Integer("--max-iterations", filter->GetMaximumIterations());
+  if (iterations < 1 || iterations > 1000000000)
+  {
+    throw UsageError("--max-iterations must be at least 1");
+  }
+  filter->SetMaximumIterations(static_cast<int>(iterations));
+  const double albedo = options.Number("--albedo", filter->GetAlbedo());
+  if (!(albedo >= 0.0 && albedo <= 1.0))
+  {
+    throw UsageError("--albedo must be in [0, 1]");
+  }
+  filter->SetAlbedo(albedo);
+  const double unit = options.Number("--opacity-unit-distance", 0.0);
+  if (unit < 0.0)
+  {
+    throw UsageError("--opacity-unit-distance must be >= 0");
+  }
+  filter->SetOpacityUnitDistance(unit);
+  const long long threads = options.Integer("--threads", 0);
+  if (threads < 0 || threads > 4096)
+  {
+    throw UsageError("--threads must be between 0 and 4096");
+  }
+  filter->SetNumberOfThreads(static_cast<int>(threads));
+  const double memory = options.Number("--memory-limit", 0.0);
+  if (memory < 0.0)
+  {
+    throw UsageError("--memory-limit must be >= 0");
+  }
+  filter->SetMemoryLimit(memory);
+
+  vtkSmartPointer<vtkImageData> image = ReadImage(input);
+  filter->SetInputData(image);
+  ErrorCollector errors;
+  errors.Watch(filter);
+  AttachProgressBar(filter, "solve");
+  filter->Update();
+  errors.ThrowIfError("solve '" + input + "': ");
+  WriteImage(filter->GetOutput(), output);
+  if (options.Has("--json"))
+  {
+    WriteText(options.String("--json"), SummaryJson(filter->GetOutput(), filter->GetConvergenceOutput()));
+  }
+  return 0;
+}
+
+int MonteCarloCommand(const std::vector<std::string>& args)
+{
+  const Options options(args,
+    { { "-o", true }, { "--histories", true }, { "--seed", true }, { "--batches", true },
+      { "--albedo", true }, { "--opacity-unit-distance", true }, { "--threads", true },
+      { "--json", true } });
+  const std::string input = RequireOneInput(options, "input .vti file");
+  const std::string output = RequireOutput(options);
+  if (!options.Has("--histories"))
+  {
+    throw UsageError("missing --histories N");
+  }
+  vtkNew<vtkGlobalCubeMonteCarlo> filter;
+  const long long histories = options.Integer("--histories", 0);
+  const long long seed = options.Integer("--seed", 1);
+  const long long batches = options.Integer("--batches", 16);
+  const double albedo = options.Number("--albedo", filter->GetAlbedo());
+  const double unit = options.Number("--opacity-unit-distance", 0.0);
+  const long long threads = options.Integer("--threads", 0);
+  if (histories < 1 || seed < 0 || batches < 2 || batches > 100000 || !(albedo >= 0.0 && albedo <= 1.0) ||
+    unit < 0.0 || threads < 0 || threads > 4096)
+  {
+    throw UsageError("need --histories >= 1, --seed >= 0, 2 <= --batches <= 100000, --albedo in "
+                     "[0, 1], --opacity-unit-distance >= 0, 0 <= --threads <= 4096");
+  }
+  filter->SetHistories(histories);
+  filter->SetSeed(static_cast<vtkTypeUInt64>(seed));
+  filter->SetBatches(static_cast<int>(batches));
+  filter->SetAlbedo(albedo);
+  filter->SetOpacityUnitDistance(unit);
+  filter->SetNumberOfThreads(static_cast<int>(threads));
+  vtkSmartPointer<vtkImageData> image = ReadImage(input);
+  filter->SetInputData(image);
+  ErrorCollector errors;
+  errors.Watch(filter);
+  AttachProgressBar(filter, "montecarlo");
+  filter->Update();
+  errors.ThrowIfError("montecarlo '" + input + "': ");
+  WriteImage(filter->GetOutput(), output);
+  if (options.Has("--json"))
+  {
+    WriteText(options.String("--json"), SummaryJson(filter->GetOutput(), nullptr));
+  }
+  return 0;
+}
+} // namespace
+} // namespace cli
+} // namespace globalcube
+
+int main(int argc, char* argv[])
+{
+  using namespace globalcube::cli;
+  // Errors are collected from the algorithms (ErrorCollector) and printed as one line each.
+  vtkOutputWindow::GetInstance()->SetDisplayModeToNever();
+  vtkLogger::SetStderrVerbosity(vtkLogger::VERBOSITY_OFF);
+  const std::vector<std::string> args(argv + 1, argv + argc);
+  if (args.empty() || args[0] == "-h" || args[0] == "--help" || args[0] == "help")
+  {
+    std::cout << Usage;
+    return args.empty() ? 1 : 0;
+  }
+  const std::vector<std::string> rest(args.begin() + 1, args.end());
+  try
+  {
+    if (args[0] == "scene")
+    {
+      return Scene(rest);
+    }
+    if (args[0] == "scenes")
+    {
+      return ListScenes();
+    }
+    if (args[0] == "solve")
+    {
+      return Solve(rest);
+    }
+    if (args[0] == "montecarlo")
+    {
+      return MonteCarloCommand(rest);
+    }
+    if (args[0] == "bench")
+    {
+      return Bench(rest);
+    }
+    throw UsageError("unknown command '" + args[0] + "' (see globalcube --help)");
+  }
+  catch (const UsageError& error)
+  {
+    std::cerr << "globalcube: error: " << error.what() << "\n";
+    return 1;
+  }
+  catch (const std::exception& error)
+  {
+    std::cerr << "globalcube: error: " << error.what() << "\n";
+    return 1;
+  }
+}

@@ -1,0 +1,50 @@
+cmake_minimum_required(VERSION 3.16)
+project(GlobalCube VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+if (NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  # VTK's debug test drivers enable floating-point exceptions that Mesa trips: default to an optimised build.
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif ()
+find_program(GLOBALCUBE_CCACHE ccache)
+if (GLOBALCUBE_CCACHE)
+  set(CMAKE_CXX_COMPILER_LAUNCHER "${GLOBALCUBE_CCACHE}")
+endif ()
+
+include(GNUInstallDirs)
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_BINDIR}")
+set(CMAKE_LIBRARY_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}")
+set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}")
+set(BUILD_SHARED_LIBS ON)
+
+# ParaView 5.11's VTK (DESIGN.md §8): VTK::mpi needs MPI::MPI_C to exist.
+find_package(MPI COMPONENTS C)
+find_package(VTK REQUIRED COMPONENTS
+  CommonCore CommonDataModel CommonExecutionModel CommonSystem IOXML)
+
+# The module is defined by the top-level vtk.module. vtk_module_build() adds the directory that holds a
+# module's vtk.module as a subdirectory, and a project cannot add its own top level to itself. A small
+# forwarding directory in the build tree therefore carries a copy of vtk.module and includes
+# cmake/GlobalCubeModule.cmake, which declares the sources from Filters/ and Rendering/.
+set(_globalcube_module_dir "${CMAKE_BINARY_DIR}/module")
+configure_file(vtk.module "${_globalcube_module_dir}/vtk.module" COPYONLY)
+file(WRITE "${_globalcube_module_dir}/CMakeLists.txt"
+  "include(\"${CMAKE_SOURCE_DIR}/cmake/GlobalCubeModule.cmake\")\n")
+
+vtk_module_scan(
+  MODULE_FILES      "${_globalcube_module_dir}/vtk.module"
+  REQUEST_MODULES   GlobalCube::GlobalCube
+  PROVIDES_MODULES  globalcube_modules
+  ENABLE_TESTS      OFF)
+vtk_module_build(
+  MODULES           ${globalcube_modules}
+  INSTALL_EXPORT    GlobalCube
+  HEADERS_DESTINATION "${CMAKE_INSTALL_INCLUDEDIR}/globalcube")
+
+add_subdirectory(Apps)
+
+include(CTest)
+if (BUILD_TESTING)
+  add_subdirectory(Testing)
+endif ()

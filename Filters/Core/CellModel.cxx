@@ -1,0 +1,147 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "CellModel.h"
+
+#include <cmath>
+
+namespace globalcube
+{
+namespace
+{
+/**
+ * Collision probability of a beam along @p pixel divided by sigma_t times the mean chord:
+ * (1 - <exp(-sigma s)>) / (sigma <s>) over the voxel's chord distribution. 1 at sigma = 0,
+ * 0 at sigma = infinity.
+ */
+double ChordAbsorptionRatio(double sigma, const CubePixel& pixel)
+{
+  if (std::isinf(sigma))
+  {
+    return 0.0;
+  }
+  double ratio = 0.0;
+  for (int j = 0; j < 2; ++j)
+  {
+    const double x = sigma * pixel.ChordNode[j];
+    ratio += pixel.ChordWeight[j] * (x < 1e-8 ? pixel.ChordNode[j] * (1.0 - 0.5 * x)
+                                              : -std::expm1(-x) / sigma);
+  }
+  return ratio / pixel.MeanChord;
+}
+} // namespace
+
+CellModel::CellModel(const CubeTables& tables)
+  : Tables(tables)
+{
+}
+
+double CellModel::SurfaceEscapeProbability(double albedo)
+{
+  const double s = std::sqrt(std::fmax(0.0, 1.0 - albedo));
+  return s / (2.0 * (1.0 + s));
+}
+
+double CellModel::UniformEscapeProbability(double extinction) const
+{
+  double sum = 0.0;
+  for (const CubePixel& pixel : this->Tables.GetPixels())
+  {
+    sum += pixel.SolidAngle * ChordAbsorptionRatio(extinction, pixel);
+  }
+  return sum / (4.0 * M_PI);
+}
+
+void CellModel::Update(const CellMaterial& material, const float* incident,
+  const float* boundaryTransmittance, int stride, const float* previousFaces, int faceStride,
+  CellUpdate& result) const
+{
+  const double sigma = material.Extinction;
+  const bool opaque = std::isinf(sigma);
+  const double volume = this->Tables.GetVoxelVolume();
+
+  // Per pixel, the power weight A_perp (1 - <exp(-sigma s)>) is the collision cross-section of the
+  // voxel for light along the pixel. Means of the incident radiance use it divided by sigma
+  // (finite at sigma = 0); opaque voxels use A_perp itself.
+  double escapeSum = 0.0;
+  double meanNumerator = 0.0;
+  double meanDenominator = 0.0;
+  double collided = 0.0;
+  double escaped = 0.0;
+  std::array<double, FaceCount> faceNumerator{};
+  std::array<double, FaceCount> faceDenominator{};
+  std::array<double, FaceCount> facePower{};
+  const int pixels = this->Tables.GetNumberOfPixels();
+  for (int k = 0; k < pixels; ++k)
+  {
+    const CubePixel& pixel = this->Tables.GetPixel(k);
+    const double ratio = ChordAbsorptionRatio(sigma, pixel);
+    const double meanWeight = pixel.SolidAngle * (opaque ? pixel.ProjectedArea : volume * ratio);
+    const double powerWeight =
+      pixel.SolidAngle * (opaque ? pixel.ProjectedArea : sigma * volume * ratio);
+    escapeSum += pixel.SolidAngle * ratio;
+    const double radiance = incident ? incident[k * stride] : 0.0;
+    meanNumerator += meanWeight * radiance;
+    meanDenominator += meanWeight;
+    collided += powerWeight * radiance;
+    double leavingRadiance = 0.0;
+    for (int a = 0; a < 3; ++a)
+    {
+      const int f = pixel.ReceivingFace[a];
+      const double share = pixel.FaceShare[a];
+      faceNumerator[f] += meanWeight * share * radiance;
+      faceDenominator[f] += meanWeight * share;
+      facePower[f] += powerWeight * share;
+      if (previousFaces)
+      {
+        leavingRadiance += share * previousFaces[f * faceStride];
+      }
+    }
+    if (boundaryTransmittance)
+    {
+      escaped += powerWeight * leavingRadiance * boundaryTransmittance[k * stride];
+    }
+  }
+
+  const double a = material.Albedo;
+  const double uniformEscape = escapeSum / (4.0 * M_PI);
+  const double collisionEscape =
+    uniformEscape + (1.0 - uniformEscape) * SurfaceEscapeProbability(a);
+  const double denominator = 1.0 - a + a * collisionEscape;
+  // denominator == 0 only for an opaque conservative voxel: it reflects all it collides and must
+  // not emit (Medium::Validate rejects that), so Q e is 0 and R is 1 there.
+  const double gain = denominator > 0.0 ? 1.0 / denominator : 0.0;
+  const double reflectance = denominator > 0.0 ? a * collisionEscape / denominator : 1.0;
+  const double meanIncident = meanNumerator / meanDenominator;
+  const double emitted = gain * material.Emission;
+
+  double leaving = 0.0;
+  double meanRadiance = 0.0;
+  double emittingArea = 0.0;
+  for (int f = 0; f < FaceCount; ++f)
+  {
+    const double faceIncident = faceNumerator[f] / faceDenominator[f];
+    const double value =
+      emitted + reflectance * (uniformEscape * meanIncident + (1.0 - uniformEscape) * faceIncident);
+    result.Faces[f] = value;
+    leaving += value * facePower[f];
+    meanRadiance += value * faceDenominator[f];
+    emittingArea += faceDenominator[f];
+  }
+  meanRadiance /= emittingArea;
+
+  double emittingPower = 0.0;
+  for (double p : facePower)
+  {
+    emittingPower += p;
+  }
+  result.MeanRadiance = meanRadiance;
+  result.IncidentRadiation =
+    4.0 * M_PI * (uniformEscape * meanIncident + (1.0 - uniformEscape) * meanRadiance);
+  result.EmittedPower = opaque ? emitted * emittingPower
+                               : 4.0 * M_PI * sigma * material.Emission * volume;
+  result.CollidedPower = collided;
+  result.LeavingPower = leaving;
+  result.AbsorbedPower = result.EmittedPower + collided - leaving;
+  result.EscapedPower = escaped;
+}
+
+} // namespace globalcube

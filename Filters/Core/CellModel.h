@@ -1,0 +1,81 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @file CellModel.h
+ * What one voxel does with the light the global cube gathered for it: the per-face model
+ * (the paper's Chi[p][side] with its scattering and energy-exchange terms, eqs. 31-32, replaced by
+ * the consistent model derived in docs/method.md).
+ *
+ * A voxel keeps six outgoing radiances S_f, one per face. Given the radiance L_k arriving along each
+ * pixel k of its global cube, the model returns
+ *
+ *     S_f = Q e + R ( P_u cbar + (1 - P_u) c_f )
+ *
+ * where cbar is the collision-weighted mean of the incident radiance, c_f the same mean over the
+ * light that enters through face f, P_u the escape probability of light born uniformly in the voxel,
+ * and Q, R the emission gain and reflectance of a voxel of that thickness and albedo. The limits:
+ * an optically thin voxel gives S_f = e + a G / 4 pi on every face; an opaque voxel's face f depends
+ * only on e and on the light entering through f; power is conserved exactly (what enters or is born
+ * either leaves or is absorbed, never created), and a uniform field S = e / (1 - a) is reproduced.
+ */
+#ifndef globalcube_CellModel_h
+#define globalcube_CellModel_h
+
+#include "CubeTables.h"
+
+#include <array>
+
+namespace globalcube
+{
+
+/// The optical properties of one voxel in one channel.
+struct CellMaterial
+{
+  double Extinction; ///< sigma_t, may be +infinity
+  double Albedo;
+  double Emission;   ///< e, a radiance
+};
+
+/// The result of one update of one voxel in one channel; powers in radiance x area x solid angle.
+struct CellUpdate
+{
+  std::array<double, FaceCount> Faces; ///< new outgoing radiance per face
+  double MeanRadiance;       ///< the faces averaged over the voxel's emitting area ("Radiosity")
+  double IncidentRadiation;  ///< G averaged over the voxel
+  double EmittedPower;       ///< born in the voxel (opaque voxels: net surface emission Q e E)
+  double CollidedPower;      ///< incident power that collides in the voxel
+  double LeavingPower;       ///< power that leaves the voxel through its faces
+  double AbsorbedPower;      ///< EmittedPower + CollidedPower - LeavingPower
+  double EscapedPower;       ///< of the power leaving with the *previous* faces, what leaves the grid
+};
+
+class CellModel
+{
+public:
+  explicit CellModel(const CubeTables& tables);
+
+  /**
+   * Update one voxel. @p incident[k * stride] is the radiance arriving along pixel k,
+   * @p boundaryTransmittance[k * stride] the transmittance from the voxel's surface to the grid's
+   * boundary along pixel k, @p previousFaces the faces whose light was gathered (for the escape
+   * tally). Pass nullptr for both arrays to get the voxel's value with no incident light.
+   */
+  void Update(const CellMaterial& material, const float* incident,
+    const float* boundaryTransmittance, int stride, const float* previousFaces, int faceStride,
+    CellUpdate& result) const;
+
+  /// P_u: probability that light born uniformly in the voxel leaves it without a collision.
+  double UniformEscapeProbability(double extinction) const;
+
+  /**
+   * Escape probability per collision of a half-space with albedo a in the two-stream limit,
+   * sqrt(1 - a) / (2 (1 + sqrt(1 - a))): the opaque limit of the voxel's collision escape.
+   */
+  static double SurfaceEscapeProbability(double albedo);
+
+private:
+  const CubeTables& Tables;
+};
+
+} // namespace globalcube
+
+#endif

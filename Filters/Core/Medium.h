@@ -1,0 +1,65 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @file Medium.h
+ * The participating medium on a voxel grid: the input of the solvers.
+ *
+ * Every voxel is a box of constant properties (the Haar scaling functions of the paper, eq. 25):
+ * extinction sigma_t (may be +infinity: an exactly opaque voxel), single-scattering albedo a, and
+ * emitted radiance e (the Source: an opaque, non-scattering voxel with Source e shows radiance e).
+ * All three are per channel; a medium has one (gray) or three (RGB) channels.
+ */
+#ifndef globalcube_Medium_h
+#define globalcube_Medium_h
+
+#include <array>
+#include <cstddef>
+#include <string>
+#include <vector>
+
+namespace globalcube
+{
+
+class Medium
+{
+public:
+  Medium() = default;
+  /// A medium of @p extent voxels of size @p spacing with @p channels channels, all zero.
+  Medium(const std::array<int, 3>& extent, const std::array<double, 3>& spacing, int channels);
+
+  const std::array<int, 3>& GetExtent() const { return this->Extent; }
+  const std::array<double, 3>& GetSpacing() const { return this->Spacing; }
+  int GetNumberOfChannels() const { return this->Channels; }
+  std::size_t GetNumberOfVoxels() const
+  {
+    return static_cast<std::size_t>(this->Extent[0]) * this->Extent[1] * this->Extent[2];
+  }
+  double GetVoxelVolume() const { return this->Spacing[0] * this->Spacing[1] * this->Spacing[2]; }
+  std::size_t Index(int i, int j, int k) const
+  {
+    return (static_cast<std::size_t>(k) * this->Extent[1] + j) * this->Extent[0] + i;
+  }
+
+  /// Per voxel and channel, voxel-major: value[voxel * channels + channel].
+  std::vector<float> Extinction;
+  std::vector<float> Albedo;
+  std::vector<float> Emission;
+
+  /// Extinction from an opacity alpha over @p unitDistance: sigma_t = -ln(1 - alpha) / d.
+  static float ExtinctionFromOpacity(double alpha, double unitDistance);
+
+  /**
+   * Check the physical ranges (finite e >= 0, sigma_t >= 0, a in [0, 1]) and the one configuration
+   * without an equilibrium (an opaque, conservative, emitting voxel). Returns an empty string when
+   * the medium is valid, else one sentence naming the quantity, the value and the first bad voxel.
+   */
+  std::string Validate() const;
+
+private:
+  std::array<int, 3> Extent = { 0, 0, 0 };
+  std::array<double, 3> Spacing = { 1.0, 1.0, 1.0 };
+  int Channels = 1;
+};
+
+} // namespace globalcube
+
+#endif

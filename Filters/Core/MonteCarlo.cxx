@@ -1,0 +1,253 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "MonteCarlo.h"
+
+#include <vtkSMPTools.h>
+
+#include <algorithm>
+#include <array>
+#include <chrono>
+#include <cmath>
+#include <random>
+
+namespace globalcube
+{
+namespace
+{
+/// Uniform in (0, 1]: never 0, so -log is finite.
+double Uniform(std::mt19937_64& rng)
+{
+  return (static_cast<double>(rng() >> 11) + 1.0) * (1.0 / 9007199254740992.0);
+}
+
+std::array<double, 3> IsotropicDirection(std::mt19937_64& rng)
+{
+  const double mu = 2.0 * Uniform(rng) - 1.0;
+  const double phi = 2.0 * M_PI * Uniform(rng);
+  const double s = std::sqrt(std::max(0.0, 1.0 - mu * mu));
+  return { s * std::cos(phi), s * std::sin(phi), mu };
+}
+
+/// The tallies of one batch and one channel.
+struct BatchTally
+{
+  std::vector<double> TrackLength; ///< per voxel, weighted path length
+  double Absorbed = 0.0;
+  double Escaped = 0.0;
+};
+
+/// Random walks of one channel.
+class Walker
+{
+public:
+  Walker(const Medium& medium, int channel, double opaqueExtinction)
+    : TheMedium(medium)
+    , Channel(channel)
+    , OpaqueExtinction(opaqueExtinction)
+  {
+    const std::size_t voxels = medium.GetNumberOfVoxels();
+    const int channels = medium.GetNumberOfChannels();
+    this->Cumulative.resize(voxels);
+    double total = 0.0;
+    for (std::size_t v = 0; v < voxels; ++v)
+    {
+      const std::size_t n = v * channels + channel;
+      total += 4.0 * M_PI * this->Extinction(v) * medium.Emission[n] * medium.GetVoxelVolume();
+      this->Cumulative[v] = total;
+    }
+    this->TotalPower = total;
+  }
+
+  double GetTotalPower() const { return this->TotalPower; }
+
+  void Run(long long histories, std::uint64_t seed, BatchTally& tally) const
+  {
+    std::mt19937_64 rng(seed);
+    tally.TrackLength.assign(this->TheMedium.GetNumberOfVoxels(), 0.0);
+    if (this->TotalPower <= 0.0)
+    {
+      return;
+    }
+    const double weight = this->TotalPower / static_cast<double>(histories);
+    const std::array<int, 3>& extent = this->TheMedium.GetExtent();
+    const std::array<double, 3>& h = this->TheMedium.GetSpacing();
+    for (long long history = 0; history < histories; ++history)
+    {
+      // Birth: a voxel chosen by emitted power, a uniform point in it, an isotropic direction.
+      const double pick = Uniform(rng) * this->TotalPower;
+      std::size_t v = static_cast<std::size_t>(
+        std::lower_bound(this->Cumulative.begin(), this->Cumulative.end(), pick) -
+        this->Cumulative.begin());
+      v = std::min(v, this->Cumulative.size() - 1);
+      std::array<int, 3> cell = { static_cast<int>(v % extent[0]),
+        static_cast<int>((v / extent[0]) % extent[1]),
+        static_cast<int>(v / (static_cast<std::size_t>(extent[0]) * extent[1])) };
+      std::array<double, 3> x;
+      for (int a = 0; a < 3; ++a)
+      {
+        x[a] = (cell[a] + Uniform(rng)) * h[a];
+      }
+      std::array<double, 3> d = IsotropicDirection(rng);
+      for (;;)
+      {
+        double tau = -std::log(Uniform(rng));
+        bool collided = false;
+        // Fly voxel by voxel until the sampled optical depth is spent or the grid is left.
+        for (;;)
+        {
+          double exit = INFINITY;
+          int exitAxis = 0;
+          for (int a = 0; a < 3; ++a)
+          {
+            if (d[a] != 0.0)
+            {
+              const double wall = (d[a] > 0.0 ? cell[a] + 1 : cell[a]) * h[a];
+              const double t = std::max(0.0, (wall - x[a]) / d[a]);
+              if (t < exit)
+              {
+                exit = t;
+                exitAxis = a;
+              }
+            }
+          }
+          const std::size_t q = this->TheMedium.Index(cell[0], cell[1], cell[2]);
+          const double sigma = this->Extinction(q);
+          if (sigma * exit >= tau)
+          {
+            const double s = tau / sigma;
+            tally.TrackLength[q] += weight * s;
+            for (int a = 0; a < 3; ++a)
+            {
+              x[a] += s * d[a];
+            }
+            collided = true;
+            break;
+          }
+          tally.TrackLength[q] += weight * exit;
+          tau -= sigma * exit;
+          for (int a = 0; a < 3; ++a)
+          {
+            x[a] += exit * d[a];
+          }
+          cell[exitAxis] += d[exitAxis] > 0.0 ? 1 : -1;
+          x[exitAxis] = (d[exitAxis] > 0.0 ? cell[exitAxis] : cell[exitAxis] + 1) * h[exitAxis];
+          if (cell[exitAxis] < 0 || cell[exitAxis] >= extent[exitAxis])
+          {
+            break;
+          }
+        }
+        if (!collided)
+        {
+          tally.Escaped += weight;
+          break;
+        }
+        const std::size_t q = this->TheMedium.Index(cell[0], cell[1], cell[2]);
+        const double albedo =
+          this->TheMedium.Albedo[q * this->TheMedium.GetNumberOfChannels() + this->Channel];
+        if (Uniform(rng) >= albedo)
+        {
+          tally.Absorbed += weight;
+          break;
+        }
+        d = IsotropicDirection(rng);
+      }
+    }
+  }
+
+private:
+  double Extinction(std::size_t voxel) const
+  {
+    const float sigma =
+      this->TheMedium.Extinction[voxel * this->TheMedium.GetNumberOfChannels() + this->Channel];
+    return std::isinf(sigma) ? this->OpaqueExtinction : sigma;
+  }
+
+  const Medium& TheMedium;
+  int Channel;
+  double OpaqueExtinction;
+  std::vector<double> Cumulative;
+  double TotalPower = 0.0;
+};
+} // namespace
+
+MonteCarlo::MonteCarlo(const Medium& medium, const MonteCarloSettings& settings)
+  : TheMedium(medium)
+  , Settings(settings)
+{
+}
+
+bool MonteCarlo::Solve(MonteCarloResult& result, const ProgressCallback& progress) const
+{
+  const auto start = std::chrono::steady_clock::now();
+  const int channels = this->TheMedium.GetNumberOfChannels();
+  const std::size_t voxels = this->TheMedium.GetNumberOfVoxels();
+  const int batches = std::max(2, this->Settings.Batches);
+  const long long perBatch = std::max(1LL, this->Settings.Histories / batches);
+  const std::array<double, 3>& h = this->TheMedium.GetSpacing();
+  const double opaqueExtinction =
+    this->Settings.OpaqueOpticalThickness / std::min(h[0], std::min(h[1], h[2]));
+  const double volume = this->TheMedium.GetVoxelVolume();
+
+  MonteCarloResult computed;
+  computed.Channels = channels;
+  computed.IncidentRadiation.assign(voxels * channels, 0.0);
+  computed.StandardError.assign(voxels * channels, 0.0);
+  computed.EmittedPower.assign(channels, 0.0);
+  computed.AbsorbedPower.assign(channels, 0.0);
+  computed.EscapedPower.assign(channels, 0.0);
+  int batchesDone = 0;
+  for (int c = 0; c < channels; ++c)
+  {
+    const Walker walker(this->TheMedium, c, opaqueExtinction);
+    std::vector<BatchTally> tallies(batches);
+    // Every batch has its own seed and tally: the result does not depend on the thread count.
+    // Batches run a few at a time, so that progress is reported and an abort is honoured.
+    constexpr int batchesPerRound = 4;
+    const vtkSMPTools::Config threads(this->Settings.NumberOfThreads, "STDThread", false);
+    for (int first = 0; first < batches; first += batchesPerRound)
+    {
+      const int last = std::min(batches, first + batchesPerRound);
+      vtkSMPTools::LocalScope(threads, [&]() {
+        vtkSMPTools::For(first, last, 1, [&](vtkIdType begin, vtkIdType end) {
+          for (vtkIdType b = begin; b < end; ++b)
+          {
+            const std::uint64_t seed = this->Settings.Seed * 0x9E3779B97F4A7C15ULL +
+              static_cast<std::uint64_t>(c * batches + b);
+            walker.Run(perBatch, seed, tallies[b]);
+          }
+        });
+      });
+      batchesDone += last - first;
+      if (progress && !progress(static_cast<double>(batchesDone) / (batches * channels)))
+      {
+        return false;
+      }
+    }
+    computed.EmittedPower[c] = walker.GetTotalPower();
+    for (std::size_t v = 0; v < voxels; ++v)
+    {
+      double sum = 0.0;
+      double sumSquares = 0.0;
+      for (const BatchTally& tally : tallies)
+      {
+        const double g = tally.TrackLength[v] / volume;
+        sum += g;
+        sumSquares += g * g;
+      }
+      const double mean = sum / batches;
+      const double variance = std::max(0.0, sumSquares / batches - mean * mean);
+      computed.IncidentRadiation[v * channels + c] = mean;
+      computed.StandardError[v * channels + c] = std::sqrt(variance / (batches - 1));
+    }
+    for (const BatchTally& tally : tallies)
+    {
+      computed.AbsorbedPower[c] += tally.Absorbed / batches;
+      computed.EscapedPower[c] += tally.Escaped / batches;
+    }
+  }
+  computed.Seconds =
+    std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  result = std::move(computed);
+  return true;
+}
+
+} // namespace globalcube

@@ -1,0 +1,60 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @file MonteCarlo.h
+ * An independent reference solver of the same radiative transfer equation: analog random walks
+ * (emission sampled by power, exponential free paths, analog absorption, isotropic scattering,
+ * vacuum boundary) with a track-length estimator of the incident radiation G per voxel. It shares
+ * no code with the global cube: it is the check the global cube is measured against.
+ */
+#ifndef globalcube_MonteCarlo_h
+#define globalcube_MonteCarlo_h
+
+#include "Medium.h"
+
+#include <cstdint>
+#include <functional>
+#include <vector>
+
+namespace globalcube
+{
+
+struct MonteCarloSettings
+{
+  long long Histories = 1000000; ///< photon bundles per channel, over all batches
+  std::uint64_t Seed = 1;
+  int Batches = 16; ///< independent batches: their spread gives the standard error
+  /// Exactly opaque voxels (sigma_t = infinity) are walked with this optical thickness per voxel.
+  double OpaqueOpticalThickness = 1e4;
+  int NumberOfThreads = 0;
+};
+
+struct MonteCarloResult
+{
+  int Channels = 1;
+  /// Per voxel and channel: the batch mean of G and its standard error.
+  std::vector<double> IncidentRadiation;
+  std::vector<double> StandardError;
+  std::vector<double> EmittedPower;
+  std::vector<double> AbsorbedPower;
+  std::vector<double> EscapedPower;
+  double Seconds = 0.0;
+};
+
+class MonteCarlo
+{
+public:
+  /// Called after each batch with the fraction done; return false to abort.
+  using ProgressCallback = std::function<bool(double)>;
+
+  MonteCarlo(const Medium& medium, const MonteCarloSettings& settings);
+  /// Returns false (result untouched) when aborted.
+  bool Solve(MonteCarloResult& result, const ProgressCallback& progress = ProgressCallback()) const;
+
+private:
+  const Medium& TheMedium;
+  MonteCarloSettings Settings;
+};
+
+} // namespace globalcube
+
+#endif

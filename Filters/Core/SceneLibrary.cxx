@@ -1,0 +1,220 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "SceneLibrary.h"
+
+#include <cmath>
+#include <functional>
+#include <stdexcept>
+
+namespace globalcube
+{
+namespace
+{
+/// Optical properties of one voxel of a gray scene, from its centre.
+struct Voxel
+{
+  double Extinction = 0.0; ///< per unit length; +infinity: opaque
+  double Albedo = 0.0;
+  double Source = 0.0;
+};
+
+using VoxelFunction = std::function<Voxel(double x, double y, double z)>;
+
+bool Inside(double x, double y, double z, const std::array<double, 6>& box)
+{
+  return x >= box[0] && x <= box[1] && y >= box[2] && y <= box[3] && z >= box[4] && z <= box[5];
+}
+
+/// A gray scene on the cube [0, width]^3 sampled at voxel centres.
+SceneArrays Sample(int size, double width, const VoxelFunction& voxel)
+{
+  SceneArrays scene;
+  scene.Extent = { size, size, size };
+  const double h = width / size;
+  scene.Spacing = { h, h, h };
+  scene.Origin = { 0.5 * h, 0.5 * h, 0.5 * h };
+  const std::size_t voxels = static_cast<std::size_t>(size) * size * size;
+  scene.Source.resize(voxels);
+  scene.Opacity.resize(voxels);
+  scene.Albedo.resize(voxels);
+  std::size_t n = 0;
+  for (int k = 0; k < size; ++k)
+  {
+    for (int j = 0; j < size; ++j)
+    {
+      for (int i = 0; i < size; ++i, ++n)
+      {
+        const Voxel v = voxel((i + 0.5) * h, (j + 0.5) * h, (k + 0.5) * h);
+        scene.Source[n] = static_cast<float>(v.Source);
+        // Opacity per voxel (OpacityUnitDistance = spacing): alpha = 1 - exp(-sigma h).
+        scene.Opacity[n] =
+          std::isinf(v.Extinction) ? 1.0f : static_cast<float>(-std::expm1(-v.Extinction * h));
+        scene.Albedo[n] = static_cast<float>(v.Albedo);
+      }
+    }
+  }
+  return scene;
+}
+
+struct SceneDefinition
+{
+  std::string Description;
+  int DefaultSize;
+  std::map<std::string, double> Parameters;
+  std::function<SceneArrays(int, const std::map<std::string, double>&)> Build;
+};
+
+const std::map<std::string, SceneDefinition>& Definitions()
+{
+  static const std::map<std::string, SceneDefinition> definitions = {
+    { "isothermal-cube",
+      { "unit cube, uniform absorption kappa, no scattering, Source 1/pi (sigma T^4 = 1)", 32,
+        { { "kappa", 1.0 } },
+        [](int size, const std::map<std::string, double>& p) {
+          const double kappa = p.at("kappa");
+          return Sample(size, 1.0, [kappa](double, double, double) {
+            return Voxel{ kappa, 0.0, 1.0 / M_PI };
+          });
+        } } },
+    { "burns-christon",
+      { "unit cube, kappa = 0.9 (1-2|x-.5|)(1-2|y-.5|)(1-2|z-.5|) + 0.1, Source 1/pi", 41, {},
+        [](int size, const std::map<std::string, double>&) {
+          return Sample(size, 1.0, [](double x, double y, double z) {
+            const double kappa = 0.9 * (1.0 - 2.0 * std::fabs(x - 0.5)) *
+                (1.0 - 2.0 * std::fabs(y - 0.5)) * (1.0 - 2.0 * std::fabs(z - 0.5)) +
+              0.1;
+            return Voxel{ kappa, 0.0, 1.0 / M_PI };
+          });
+        } } },
+    { "scattering-cube",
+      { "unit cube, extinction beta, isotropic albedo, Source (1 - albedo)/pi", 32,
+        { { "beta", 1.0 }, { "albedo", 0.5 } },
+        [](int size, const std::map<std::string, double>& p) {
+          const double beta = p.at("beta");
+          const double albedo = p.at("albedo");
+          return Sample(size, 1.0, [beta, albedo](double, double, double) {
+            return Voxel{ beta, albedo, (1.0 - albedo) / M_PI };
+          });
+        } } },
+    { "point-source",
+      { "a unit-power isotropic source in the centre voxel of a cube of width mean free paths, "
+        "sigma_t = 1, scattering ratio c",
+        49, { { "c", 0.5 }, { "width", 12.0 } },
+        [](int size, const std::map<std::string, double>& p) {
+          const double c = p.at("c");
+          const double width = p.at("width");
+          const double h = width / size;
+          const double centre = (size / 2 + 0.5) * h;
+          // Unit power: 4 pi sigma_t e h^3 = 1.
+          const double source = 1.0 / (4.0 * M_PI * h * h * h);
+          return Sample(size, width, [=](double x, double y, double z) {
+            const bool centreVoxel = std::fabs(x - centre) < 0.5 * h &&
+              std::fabs(y - centre) < 0.5 * h && std::fabs(z - centre) < 0.5 * h;
+            return Voxel{ 1.0, c, centreVoxel ? source : 0.0 };
+          });
+        } } },
+    { "wall",
+      { "unit cube of scattering haze: a light in the left half, a one-voxel opaque wall at "
+        "x = 0.5, a dark right half",
+        32, { { "haze", 2.0 }, { "albedo", 0.5 } },
+        [](int size, const std::map<std::string, double>& p) {
+          const double haze = p.at("haze");
+          const double albedo = p.at("albedo");
+          const int wall = size / 2;
+          const double h = 1.0 / size;
+          return Sample(size, 1.0, [=](double x, double y, double z) {
+            if (static_cast<int>(std::floor(x / h)) == wall)
+            {
+              return Voxel{ INFINITY, albedo, 0.0 };
+            }
+            const bool light = Inside(x, y, z, { 0.15, 0.35, 0.35, 0.65, 0.35, 0.65 });
+            return Voxel{ haze, albedo, light ? 1.0 : 0.0 };
+          });
+        } } },
+    { "haze-block",
+      { "unit cube of scattering haze with an opaque block and a dense emitting light", 32,
+        { { "haze", 1.0 }, { "albedo", 0.6 }, { "block-albedo", 0.4 } },
+        [](int size, const std::map<std::string, double>& p) {
+          const double haze = p.at("haze");
+          const double albedo = p.at("albedo");
+          const double blockAlbedo = p.at("block-albedo");
+          return Sample(size, 1.0, [=](double x, double y, double z) {
+            if (Inside(x, y, z, { 0.55, 0.85, 0.2, 0.6, 0.3, 0.7 }))
+            {
+              return Voxel{ INFINITY, blockAlbedo, 0.0 };
+            }
+            if (Inside(x, y, z, { 0.15, 0.3, 0.6, 0.8, 0.4, 0.6 }))
+            {
+              return Voxel{ 5.0, 0.0, 1.0 };
+            }
+            return Voxel{ haze, albedo, 0.0 };
+          });
+        } } },
+  };
+  return definitions;
+}
+
+const SceneDefinition& Find(const std::string& name)
+{
+  const auto it = Definitions().find(name);
+  if (it == Definitions().end())
+  {
+    std::string known;
+    for (const auto& entry : Definitions())
+    {
+      known += (known.empty() ? "" : ", ") + entry.first;
+    }
+    throw std::invalid_argument("unknown scene '" + name + "' (known: " + known + ")");
+  }
+  return it->second;
+}
+} // namespace
+
+const std::map<std::string, std::string>& SceneLibrary::GetDescriptions()
+{
+  static const std::map<std::string, std::string> descriptions = [] {
+    std::map<std::string, std::string> result;
+    for (const auto& entry : Definitions())
+    {
+      result[entry.first] = entry.second.Description;
+    }
+    return result;
+  }();
+  return descriptions;
+}
+
+std::map<std::string, double> SceneLibrary::GetDefaultParameters(const std::string& name)
+{
+  return Find(name).Parameters;
+}
+
+int SceneLibrary::GetDefaultSize(const std::string& name)
+{
+  return Find(name).DefaultSize;
+}
+
+SceneArrays SceneLibrary::Make(
+  const std::string& name, int size, const std::map<std::string, double>& parameters)
+{
+  const SceneDefinition& definition = Find(name);
+  std::map<std::string, double> values = definition.Parameters;
+  for (const auto& entry : parameters)
+  {
+    if (values.find(entry.first) == values.end())
+    {
+      throw std::invalid_argument(
+        "scene '" + name + "' has no parameter '" + entry.first + "'");
+    }
+    values[entry.first] = entry.second;
+  }
+  if (size == 0)
+  {
+    size = definition.DefaultSize;
+  }
+  if (size < 1 || size > 1024)
+  {
+    throw std::invalid_argument("scene size must be between 1 and 1024");
+  }
+  return definition.Build(size, values);
+}
+
+} // namespace globalcube

@@ -1,0 +1,134 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @file VoxelTraversal.h
+ * The gather along one pixel of a global cube: front-to-back compositing of the voxels a ray from
+ * the receiver's centre crosses, walking the pixel's precomputed traversal template (exact voxel
+ * traversal: every chord is the ray's true path length through that voxel).
+ */
+#ifndef globalcube_VoxelTraversal_h
+#define globalcube_VoxelTraversal_h
+
+#include "CubeTables.h"
+
+#include <array>
+#include <climits>
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+
+namespace globalcube
+{
+
+/// What a pixel's ray needs beyond its template: grid strides per axis mask and the step budget.
+struct PixelWalk
+{
+  std::array<std::ptrdiff_t, 8> MaskStride; ///< linear index change for each axis mask
+  std::array<int, 3> Sign;                  ///< -1, 0, +1: direction of travel per axis
+};
+
+/// Result of one ray, per channel: gathered radiance and transmittance to the grid boundary.
+template <int Channels>
+struct RayResult
+{
+  float Radiance[Channels];
+  float Transmittance[Channels];
+  long Steps;
+};
+
+/**
+ * Composite the ray of pixel @p k from receiver @p ijk. @p extinction[q * Channels + c] is sigma_t,
+ * @p faces[(q * FaceCount + f) * Channels + c] the outgoing face radiances being gathered.
+ * Each voxel q crossed with chord s shows the projected-area blend of its faces that look back at
+ * the receiver (eq. 30) and adds it with weight (1 - exp(-sigma s)) times the transmittance so far.
+ * The first voxel's chord is lengthened by the pixel's NearFieldExtension, so that the result is
+ * the radiance entering the receiver averaged over its shadow, not at the far end of the centre
+ * chord (see docs/method.md, "near field").
+ */
+template <int Channels>
+inline void CompositeRay(const CubeTables& tables, int k, const PixelWalk& walk,
+  const std::array<int, 3>& ijk, const std::array<int, 3>& extent, std::size_t receiver,
+  const float* extinction, const float* faces, RayResult<Channels>& ray)
+{
+  const CubePixel& pixel = tables.GetPixel(k);
+  int remaining[3];
+  for (int a = 0; a < 3; ++a)
+  {
+    remaining[a] =
+      walk.Sign[a] > 0 ? extent[a] - 1 - ijk[a] : (walk.Sign[a] < 0 ? ijk[a] : INT_MAX);
+  }
+  const float share[3] = { static_cast<float>(pixel.FaceShare[0]),
+    static_cast<float>(pixel.FaceShare[1]), static_cast<float>(pixel.FaceShare[2]) };
+  const int faceOffset[3] = { pixel.SourceFace[0] * Channels, pixel.SourceFace[1] * Channels,
+    pixel.SourceFace[2] * Channels };
+  for (int c = 0; c < Channels; ++c)
+  {
+    ray.Radiance[c] = 0.0f;
+    ray.Transmittance[c] = 1.0f;
+  }
+  const TraversalStep* step = tables.GetTemplate(k);
+  const TraversalStep* const last = step + tables.GetTemplateLength(k);
+  std::ptrdiff_t q = static_cast<std::ptrdiff_t>(receiver);
+  long steps = 0;
+  // The first voxel beyond the receiver also fills the near field the centre ray skips.
+  float extension = static_cast<float>(pixel.NearFieldExtension);
+  for (; step != last; ++step)
+  {
+    const std::uint32_t mask = step->AxisMask;
+    remaining[0] -= static_cast<int>(mask & 1u);
+    remaining[1] -= static_cast<int>((mask >> 1) & 1u);
+    remaining[2] -= static_cast<int>((mask >> 2) & 1u);
+    if ((remaining[0] | remaining[1] | remaining[2]) < 0)
+    {
+      break;
+    }
+    q += walk.MaskStride[mask];
+    ++steps;
+    const float* sigma = extinction + q * Channels;
+    const float* face = faces + q * FaceCount * Channels;
+    bool blocked = true;
+    for (int c = 0; c < Channels; ++c)
+    {
+      const float transmittance = std::exp(-sigma[c] * (step->Chord + extension));
+      const float shown = share[0] * face[faceOffset[0] + c] + share[1] * face[faceOffset[1] + c] +
+        share[2] * face[faceOffset[2] + c];
+      ray.Radiance[c] += ray.Transmittance[c] * (1.0f - transmittance) * shown;
+      ray.Transmittance[c] *= transmittance;
+      blocked = blocked && ray.Transmittance[c] == 0.0f;
+    }
+    if (blocked)
+    {
+      break;
+    }
+    extension = 0.0f;
+  }
+  ray.Steps = steps;
+}
+
+/// The walk of pixel @p pixel on a grid of @p extent voxels.
+inline PixelWalk MakePixelWalk(const CubePixel& pixel, const std::array<int, 3>& extent)
+{
+  PixelWalk walk{};
+  const std::array<std::ptrdiff_t, 3> stride = { 1, extent[0],
+    static_cast<std::ptrdiff_t>(extent[0]) * extent[1] };
+  for (int a = 0; a < 3; ++a)
+  {
+    walk.Sign[a] = pixel.Direction[a] > 0.0 ? 1 : (pixel.Direction[a] < 0.0 ? -1 : 0);
+  }
+  for (std::uint32_t mask = 0; mask < 8; ++mask)
+  {
+    std::ptrdiff_t offset = 0;
+    for (int a = 0; a < 3; ++a)
+    {
+      if (mask & (1u << a))
+      {
+        offset += walk.Sign[a] * stride[a];
+      }
+    }
+    walk.MaskStride[mask] = offset;
+  }
+  return walk;
+}
+
+} // namespace globalcube
+
+#endif

@@ -1,0 +1,66 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @class   vtkGlobalCubeMonteCarlo
+ * @brief   Monte Carlo reference solution of the radiative transfer in a voxel volume
+ *
+ * Solves the same problem as vtkGlobalCubeRadiosity (same input arrays, same model: black cold
+ * boundary, constant properties per voxel, isotropic scattering) by analog random walks with a
+ * track-length estimator, independently of the global cube. Output: the input with
+ * `IncidentRadiation` (G) and `IncidentRadiationError` (one standard error, from the spread of
+ * independent batches), and the emitted, absorbed and escaped powers in the field data.
+ * Results depend only on Seed, Histories and Batches, not on the number of threads.
+ */
+#ifndef vtkGlobalCubeMonteCarlo_h
+#define vtkGlobalCubeMonteCarlo_h
+
+#include "vtkGlobalCubeModule.h" // For export macro
+#include "vtkGlobalCubeVolumeAlgorithm.h"
+
+class VTKGLOBALCUBE_EXPORT vtkGlobalCubeMonteCarlo : public vtkGlobalCubeVolumeAlgorithm
+{
+public:
+  static vtkGlobalCubeMonteCarlo* New();
+  vtkTypeMacro(vtkGlobalCubeMonteCarlo, vtkGlobalCubeVolumeAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  ///@{
+  /**
+   * Photon bundles per channel. Default 1e6.
+   */
+  vtkSetClampMacro(Histories, vtkTypeInt64, 1, VTK_TYPE_INT64_MAX);
+  vtkGetMacro(Histories, vtkTypeInt64);
+  ///@}
+
+  ///@{
+  /**
+   * Seed of the random number generator. Default 1.
+   */
+  vtkSetMacro(Seed, vtkTypeUInt64);
+  vtkGetMacro(Seed, vtkTypeUInt64);
+  ///@}
+
+  ///@{
+  /**
+   * Independent batches the histories are split into; their spread gives the standard error.
+   * Default 16.
+   */
+  vtkSetClampMacro(Batches, int, 2, 100000);
+  vtkGetMacro(Batches, int);
+  ///@}
+
+protected:
+  vtkGlobalCubeMonteCarlo();
+  ~vtkGlobalCubeMonteCarlo() override;
+
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+  vtkTypeInt64 Histories = 1000000;
+  vtkTypeUInt64 Seed = 1;
+  int Batches = 16;
+
+private:
+  vtkGlobalCubeMonteCarlo(const vtkGlobalCubeMonteCarlo&) = delete;
+  void operator=(const vtkGlobalCubeMonteCarlo&) = delete;
+};
+
+#endif

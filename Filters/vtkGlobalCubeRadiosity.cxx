@@ -1,0 +1,218 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "vtkGlobalCubeRadiosity.h"
+
+#include "vtkGlobalCubeInputConversion.h"
+#include "vtkGlobalCubeSummary.h"
+
+#include "CubeTables.h"
+#include "FlatSolver.h"
+
+#include <vtkCellData.h>
+#include <vtkDataSetAttributes.h>
+#include <vtkDoubleArray.h>
+#include <vtkFieldData.h>
+#include <vtkFloatArray.h>
+#include <vtkImageData.h>
+#include <vtkInformation.h>
+#include <vtkInformationVector.h>
+#include <vtkIntArray.h>
+#include <vtkMultiBlockDataSet.h>
+#include <vtkObjectFactory.h>
+#include <vtkPointData.h>
+#include <vtkSmartPointer.h>
+#include <vtkStreamingDemandDrivenPipeline.h>
+#include <vtkTable.h>
+#include <vtkUnsignedCharArray.h>
+#include <vtksys/SystemInformation.hxx>
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+vtkStandardNewMacro(vtkGlobalCubeRadiosity);
+
+/// Shallow copies of the last complete outputs, restored when a run is aborted.
+struct vtkGlobalCubeRadiosity::PreviousOutputs
+{
+  vtkNew<vtkImageData> Image;
+  vtkNew<vtkMultiBlockDataSet> Hierarchy;
+  vtkNew<vtkTable> Convergence;
+};
+
+namespace
+{
+const char* const FaceNames[globalcube::FaceCount] = { "-X", "+X", "-Y", "+Y", "-Z", "+Z" };
+const char* const ChannelNames[3] = { "R", "G", "B" };
+
+/// The hierarchy of the flat solve: one level, every voxel a leaf, nothing refined.
+void FillHierarchy(vtkMultiBlockDataSet* hierarchy, vtkImageData* input,
+  const vtkGlobalCubeInputLayout& layout, const globalcube::SolverResult& result)
+{
+  double bounds[6];
+  input->GetBounds(bounds);
+  double spacing[3];
+  input->GetSpacing(spacing);
+  vtkNew<vtkImageData> level;
+  level->SetDimensions(layout.Voxels[0] + 1, layout.Voxels[1] + 1, layout.Voxels[2] + 1);
+  level->SetSpacing(spacing);
+  const bool pointVoxels = layout.Association == vtkDataObject::FIELD_ASSOCIATION_POINTS;
+  level->SetOrigin(bounds[0] - (pointVoxels ? 0.5 * spacing[0] : 0.0),
+    bounds[2] - (pointVoxels ? 0.5 * spacing[1] : 0.0),
+    bounds[4] - (pointVoxels ? 0.5 * spacing[2] : 0.0));
+  const vtkIdType voxels =
+    static_cast<vtkIdType>(layout.Voxels[0]) * layout.Voxels[1] * layout.Voxels[2];
+  vtkNew<vtkUnsignedCharArray> isLeaf;
+  isLeaf->SetName("IsLeaf");
+  isLeaf->SetNumberOfTuples(voxels);
+  isLeaf->Fill(1);
+  vtkNew<vtkUnsignedCharArray> refinedBy;
+  refinedBy->SetName("RefinedBy");
+  refinedBy->SetNumberOfTuples(voxels);
+  refinedBy->Fill(0);
+  level->GetCellData()->AddArray(isLeaf);
+  level->GetCellData()->AddArray(refinedBy);
+  vtkGlobalCubeAddVoxelArray(level->GetCellData(), "Radiosity", result.Radiosity, result.Channels);
+  hierarchy->SetNumberOfBlocks(1);
+  hierarchy->SetBlock(0, level);
+  hierarchy->GetMetaData(0u)->Set(vtkCompositeDataSet::NAME(), "Level 0");
+}
+} // namespace
+
+vtkGlobalCubeRadiosity::vtkGlobalCubeRadiosity()
+  : Previous(new PreviousOutputs)
+{
+  this->SetNumberOfOutputPorts(3);
+}
+
+vtkGlobalCubeRadiosity::~vtkGlobalCubeRadiosity() = default;
+
+vtkMultiBlockDataSet* vtkGlobalCubeRadiosity::GetHierarchyOutput()
+{
+  return vtkMultiBlockDataSet::SafeDownCast(this->GetOutputDataObject(1));
+}
+
+vtkTable* vtkGlobalCubeRadiosity::GetConvergenceOutput()
+{
+  return vtkTable::SafeDownCast(this->GetOutputDataObject(2));
+}
+
+int vtkGlobalCubeRadiosity::FillOutputPortInformation(int port, vtkInformation* info)
+{
+  switch (port)
+  {
+    case 0:
+      info->Set(vtkDataObject::DATA_TYPE_NAME(), "vtkImageData");
+      return 1;
+    case 1:
+      info->Set(vtkDataObject::DATA_TYPE_NAME(), "vtkMultiBlockDataSet");
+      return 1;
+    case 2:
+      info->Set(vtkDataObject::DATA_TYPE_NAME(), "vtkTable");
+      return 1;
+    default:
+      return 0;
+  }
+}
+
+int vtkGlobalCubeRadiosity::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkImageData* input = vtkImageData::GetData(inputVector[0]);
+  vtkImageData* output = vtkImageData::GetData(outputVector, 0);
+  vtkMultiBlockDataSet* hierarchy = vtkMultiBlockDataSet::GetData(outputVector, 1);
+  vtkTable* convergence = vtkTable::GetData(outputVector, 2);
+
+  globalcube::Medium medium;
+  vtkGlobalCubeInputLayout layout;
+  if (!this->ReadMedium(inputVector, medium, layout))
+  {
+    return 0;
+  }
+  if (this->Backend == OPENGL)
+  {
+    vtkErrorMacro(<< "the OpenGL backend is not available in this build; use Backend CPU or Auto");
+    return 0;
+  }
+
+  globalcube::SolverSettings settings;
+  settings.FrameBufferSize = this->FrameBufferSize;
+  settings.ConvergenceTolerance = this->ConvergenceTolerance;
+  settings.MaximumIterations = this->MaximumIterations;
+  settings.NumberOfThreads = this->NumberOfThreads;
+  const double estimateMiB =
+    static_cast<double>(globalcube::FlatSolver::EstimateMemory(medium, settings)) / 1048576.0;
+  double limitMiB = this->MemoryLimit;
+  if (limitMiB <= 0.0)
+  {
+    vtksys::SystemInformation system;
+    system.RunMemoryCheck(); // the memory figures are only filled in by this query
+    limitMiB = static_cast<double>(system.GetAvailablePhysicalMemory());
+  }
+  if (estimateMiB > limitMiB)
+  {
+    vtkErrorMacro(<< "the run needs an estimated " << estimateMiB << " MiB for "
+                  << medium.GetNumberOfVoxels() << " voxels at FrameBufferSize "
+                  << this->FrameBufferSize << ", more than the " << limitMiB
+                  << " MiB allowed (MemoryLimit, or the available memory)");
+    return 0;
+  }
+
+  globalcube::SolverResult result;
+  const globalcube::FlatSolver solver(medium, settings);
+  const bool finished = solver.Solve(result, [this](double fraction) {
+    this->UpdateProgress(fraction);
+    return !this->CheckAbort();
+  });
+  if (!finished)
+  {
+    output->ShallowCopy(this->Previous->Image);
+    hierarchy->ShallowCopy(this->Previous->Hierarchy);
+    convergence->ShallowCopy(this->Previous->Convergence);
+    return 1;
+  }
+
+  output->ShallowCopy(input);
+  vtkDataSetAttributes* attributes = vtkGlobalCubeVoxelAttributes(output, layout);
+  const int channels = result.Channels;
+  vtkGlobalCubeAddVoxelArray(attributes, "Radiosity", result.Radiosity, channels);
+  vtkGlobalCubeAddVoxelArray(attributes, "RadiosityFaces", result.Faces, globalcube::FaceCount * channels);
+  vtkDataArray* faces = attributes->GetArray("RadiosityFaces");
+  for (int f = 0; f < globalcube::FaceCount; ++f)
+  {
+    for (int c = 0; c < channels; ++c)
+    {
+      const std::string name =
+        channels == 1 ? FaceNames[f] : std::string(FaceNames[f]) + " " + ChannelNames[c];
+      faces->SetComponentName(f * channels + c, name.c_str());
+    }
+  }
+  vtkGlobalCubeAddVoxelArray(attributes, "IncidentRadiation", result.IncidentRadiation, channels);
+  vtkGlobalCubeAddVoxelArray(attributes, "AbsorbedPower", result.AbsorbedPowerDensity, channels);
+
+  vtkGlobalCubeSummary summary;
+  summary.Backend = "CPU";
+  summary.Device = vtkGlobalCubeSummary::DescribeCPU(this->NumberOfThreads);
+  summary.Effects = vtkGlobalCubeSummary::DescribeEffects(medium);
+  summary.FrameBufferSize = this->FrameBufferSize;
+  summary.SetFromResult(result);
+  summary.AddToFieldData(output->GetFieldData());
+
+  FillHierarchy(hierarchy, input, layout, result);
+  vtkGlobalCubeSummary::FillConvergenceTable(convergence, result.Steps);
+
+  this->Previous->Image->ShallowCopy(output);
+  this->Previous->Hierarchy->ShallowCopy(hierarchy);
+  this->Previous->Convergence->ShallowCopy(convergence);
+  return 1;
+}
+
+void vtkGlobalCubeRadiosity::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "FrameBufferSize: " << this->FrameBufferSize << "\n";
+  os << indent << "ConvergenceTolerance: " << this->ConvergenceTolerance << "\n";
+  os << indent << "MaximumIterations: " << this->MaximumIterations << "\n";
+  os << indent << "Backend: "
+     << (this->Backend == AUTO ? "Auto" : (this->Backend == OPENGL ? "OpenGL" : "CPU")) << "\n";
+  os << indent << "MemoryLimit: " << this->MemoryLimit << "\n";
+}

@@ -1,0 +1,125 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @class   vtkGlobalCubeRadiosity
+ * @brief   volume radiosity of a scattering, absorbing, emitting volume by the global cube
+ *
+ * vtkGlobalCubeRadiosity computes the equilibrium of light in a volume given per voxel (point or
+ * cell data of a vtkImageData) by its emitted radiance (Source, input array 0), its opacity per
+ * OpacityUnitDistance (Opacity, array 1) and optionally its single-scattering albedo (Albedo,
+ * array 2; otherwise the Albedo property) and Henyey-Greenstein anisotropy (Anisotropy, array 3).
+ * Each array has 1 (gray) or 3 (RGB) components. The boundary of the image is black and cold.
+ *
+ * Around every voxel the filter projects the whole volume onto the six faces of a cube of
+ * FrameBufferSize x FrameBufferSize pixels (the global cube), applies the precomputed correction
+ * tables and relaxes (Jacobi) the six per-face radiances of every voxel until the largest relative
+ * update is below ConvergenceTolerance. See docs/method.md for the model and its derivation.
+ *
+ * Output port 0 is the input with the arrays `Radiosity` (mean outgoing radiance S),
+ * `RadiosityFaces` (S per face -X, +X, -Y, +Y, -Z, +Z), `IncidentRadiation` (G) and
+ * `AbsorbedPower` (per unit volume), and the run's summary in its field data. Output port 1 is the
+ * element hierarchy (a vtkMultiBlockDataSet, one block per level), port 2 the convergence log
+ * (a vtkTable, one row per relaxation step).
+ *
+ * Bad input (missing arrays, values out of range, a run that does not fit in MemoryLimit) is
+ * reported with vtkErrorMacro and produces empty outputs. An aborted run keeps the previous output.
+ */
+#ifndef vtkGlobalCubeRadiosity_h
+#define vtkGlobalCubeRadiosity_h
+
+#include "vtkGlobalCubeModule.h" // For export macro
+#include "vtkGlobalCubeVolumeAlgorithm.h"
+
+#include <memory> // For std::unique_ptr
+
+class vtkMultiBlockDataSet;
+class vtkTable;
+
+class VTKGLOBALCUBE_EXPORT vtkGlobalCubeRadiosity : public vtkGlobalCubeVolumeAlgorithm
+{
+public:
+  static vtkGlobalCubeRadiosity* New();
+  vtkTypeMacro(vtkGlobalCubeRadiosity, vtkGlobalCubeVolumeAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  /// Where the global cube runs.
+  enum BackendType
+  {
+    AUTO = 0,   ///< the OpenGL path where a context offers what it needs, else the CPU
+    OPENGL = 1, ///< VTK's OpenGL 3D-texture path on a headless context
+    CPU = 2     ///< exact voxel traversal with vtkSMPTools threads
+  };
+
+  ///@{
+  /**
+   * Pixels along each edge of a global cube face, R (the paper's frame-buffer size).
+   * Every receiver gathers 6 R^2 rays. Default 16.
+   */
+  vtkSetClampMacro(FrameBufferSize, int, 1, 1024);
+  vtkGetMacro(FrameBufferSize, int);
+  ///@}
+
+  ///@{
+  /**
+   * Relaxation stops when the largest relative change of a face radiance in one step is below this
+   * value. Default 1e-4.
+   */
+  vtkSetClampMacro(ConvergenceTolerance, double, 0.0, 1.0);
+  vtkGetMacro(ConvergenceTolerance, double);
+  ///@}
+
+  ///@{
+  /**
+   * Relaxation steps at most. A run that stops here reports Converged = 0. Default 1000.
+   */
+  vtkSetClampMacro(MaximumIterations, int, 1, VTK_INT_MAX);
+  vtkGetMacro(MaximumIterations, int);
+  ///@}
+
+  ///@{
+  /**
+   * The backend (AUTO, OPENGL or CPU). Default AUTO. This version has the CPU backend only: AUTO
+   * runs it, OPENGL is reported as unavailable.
+   */
+  vtkSetClampMacro(Backend, int, AUTO, CPU);
+  vtkGetMacro(Backend, int);
+  void SetBackendToAuto() { this->SetBackend(AUTO); }
+  void SetBackendToOpenGL() { this->SetBackend(OPENGL); }
+  void SetBackendToCPU() { this->SetBackend(CPU); }
+  ///@}
+
+  ///@{
+  /**
+   * Refuse runs whose memory estimate exceeds this many MiB; 0 (the default) means the physical
+   * memory available when the run starts.
+   */
+  vtkSetClampMacro(MemoryLimit, double, 0.0, VTK_DOUBLE_MAX);
+  vtkGetMacro(MemoryLimit, double);
+  ///@}
+
+  /// The element hierarchy (output port 1).
+  vtkMultiBlockDataSet* GetHierarchyOutput();
+  /// The convergence log (output port 2).
+  vtkTable* GetConvergenceOutput();
+
+protected:
+  vtkGlobalCubeRadiosity();
+  ~vtkGlobalCubeRadiosity() override;
+
+  int FillOutputPortInformation(int port, vtkInformation* info) override;
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+  int FrameBufferSize = 16;
+  double ConvergenceTolerance = 1e-4;
+  int MaximumIterations = 1000;
+  int Backend = AUTO;
+  double MemoryLimit = 0.0;
+
+private:
+  vtkGlobalCubeRadiosity(const vtkGlobalCubeRadiosity&) = delete;
+  void operator=(const vtkGlobalCubeRadiosity&) = delete;
+
+  struct PreviousOutputs;
+  std::unique_ptr<PreviousOutputs> Previous;
+};
+
+#endif

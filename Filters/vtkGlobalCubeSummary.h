@@ -1,0 +1,45 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @file vtkGlobalCubeSummary.h
+ * The run summary every solve leaves in its output's field data (and the CLI writes as JSON), and
+ * the convergence table of output port 2.
+ */
+#ifndef vtkGlobalCubeSummary_h
+#define vtkGlobalCubeSummary_h
+
+#include "FlatSolver.h"
+#include "Medium.h"
+
+#include <string>
+#include <vector>
+
+class vtkFieldData;
+class vtkTable;
+
+struct vtkGlobalCubeSummary
+{
+  std::string Backend;
+  std::string Device;
+  std::string Effects;
+  int FrameBufferSize = 0;
+  int Iterations = 0;
+  bool Converged = false;
+  double Residual = 0.0;
+  double Seconds = 0.0;
+  std::vector<double> EmittedPower;
+  std::vector<double> AbsorbedPower;
+  std::vector<double> EscapedPower;
+
+  void SetFromResult(const globalcube::SolverResult& result);
+  /// |emitted - absorbed - escaped| / emitted, the largest over the channels (0 if nothing emits).
+  double EnergyBalanceError() const;
+  void AddToFieldData(vtkFieldData* fieldData) const;
+
+  /// "CPU, N threads (STDThread)"
+  static std::string DescribeCPU(int requestedThreads);
+  /// What the run simulates for this medium, and why.
+  static std::string DescribeEffects(const globalcube::Medium& medium);
+  static void FillConvergenceTable(vtkTable* table, const std::vector<globalcube::RelaxationStep>& steps);
+};
+
+#endif

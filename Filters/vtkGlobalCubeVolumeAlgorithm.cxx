@@ -1,0 +1,78 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "vtkGlobalCubeVolumeAlgorithm.h"
+
+#include "vtkGlobalCubeInputConversion.h"
+
+#include <vtkImageData.h>
+#include <vtkInformation.h>
+#include <vtkInformationVector.h>
+#include <vtkStreamingDemandDrivenPipeline.h>
+
+vtkGlobalCubeVolumeAlgorithm::vtkGlobalCubeVolumeAlgorithm()
+{
+  const char* const names[] = { "Source", "Opacity", "Albedo", "Anisotropy" };
+  for (int idx = 0; idx < 4; ++idx)
+  {
+    this->SetInputArrayToProcess(
+      idx, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS_THEN_CELLS, names[idx]);
+  }
+}
+
+vtkGlobalCubeVolumeAlgorithm::~vtkGlobalCubeVolumeAlgorithm() = default;
+
+int vtkGlobalCubeVolumeAlgorithm::RequestInformation(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  // Only the image output (port 0) has an extent; any further outputs are not images.
+  vtkInformation* inInfo = inputVector[0]->GetInformationObject(0);
+  for (int port = 0; port < outputVector->GetNumberOfInformationObjects(); ++port)
+  {
+    vtkInformation* outInfo = outputVector->GetInformationObject(port);
+    if (port == 0)
+    {
+      outInfo->Set(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(),
+        inInfo->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT()), 6);
+    }
+    else
+    {
+      outInfo->Remove(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT());
+    }
+  }
+  return 1;
+}
+
+int vtkGlobalCubeVolumeAlgorithm::RequestUpdateExtent(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector*)
+{
+  // Every voxel sees the whole volume: always ask for all of it.
+  vtkInformation* inInfo = inputVector[0]->GetInformationObject(0);
+  inInfo->Set(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT(),
+    inInfo->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT()), 6);
+  return 1;
+}
+
+bool vtkGlobalCubeVolumeAlgorithm::ReadMedium(
+  vtkInformationVector** inputVector, globalcube::Medium& medium, vtkGlobalCubeInputLayout& layout)
+{
+  vtkGlobalCubeInputArrays arrays;
+  arrays.Source = this->GetInputArrayToProcess(0, inputVector, arrays.SourceAssociation);
+  arrays.Opacity = this->GetInputArrayToProcess(1, inputVector, arrays.OpacityAssociation);
+  arrays.Albedo = this->GetInputArrayToProcess(2, inputVector, arrays.AlbedoAssociation);
+  arrays.Anisotropy = this->GetInputArrayToProcess(3, inputVector, arrays.AnisotropyAssociation);
+  const std::string problem = vtkGlobalCubeConvertInput(vtkImageData::GetData(inputVector[0]),
+    arrays, this->Albedo, this->OpacityUnitDistance, medium, layout);
+  if (!problem.empty())
+  {
+    vtkErrorMacro(<< problem);
+    return false;
+  }
+  return true;
+}
+
+void vtkGlobalCubeVolumeAlgorithm::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "OpacityUnitDistance: " << this->OpacityUnitDistance << "\n";
+  os << indent << "Albedo: " << this->Albedo << "\n";
+  os << indent << "NumberOfThreads: " << this->NumberOfThreads << "\n";
+}

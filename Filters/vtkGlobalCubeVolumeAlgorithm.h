@@ -1,0 +1,77 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @class   vtkGlobalCubeVolumeAlgorithm
+ * @brief   superclass of the filters that solve radiative transfer in a voxel volume
+ *
+ * Reads the participating medium from a vtkImageData: the input arrays to process are 0 Source,
+ * 1 Opacity, 2 Albedo (optional) and 3 Anisotropy (optional), by default the point (else cell)
+ * arrays of those names. Holds the properties every solver of the medium shares, always requests
+ * the whole input extent (every voxel sees all others), and writes result arrays back with the
+ * association of the input.
+ */
+#ifndef vtkGlobalCubeVolumeAlgorithm_h
+#define vtkGlobalCubeVolumeAlgorithm_h
+
+#include "vtkGlobalCubeModule.h" // For export macro
+#include "vtkImageAlgorithm.h"
+
+
+namespace globalcube
+{
+class Medium;
+}
+struct vtkGlobalCubeInputLayout;
+
+class VTKGLOBALCUBE_EXPORT vtkGlobalCubeVolumeAlgorithm : public vtkImageAlgorithm
+{
+public:
+  vtkTypeMacro(vtkGlobalCubeVolumeAlgorithm, vtkImageAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  ///@{
+  /**
+   * The distance over which Opacity is the fraction of light removed: extinction
+   * sigma_t = -ln(1 - alpha) / OpacityUnitDistance (VTK's ScalarOpacityUnitDistance convention).
+   * 0 (the default) means the mean voxel spacing, i.e. opacity per voxel.
+   */
+  vtkSetClampMacro(OpacityUnitDistance, double, 0.0, VTK_DOUBLE_MAX);
+  vtkGetMacro(OpacityUnitDistance, double);
+  ///@}
+
+  ///@{
+  /**
+   * Single-scattering albedo used where the input has no Albedo array. Default 0.5.
+   */
+  vtkSetClampMacro(Albedo, double, 0.0, 1.0);
+  vtkGetMacro(Albedo, double);
+  ///@}
+
+  ///@{
+  /**
+   * Threads of the CPU computation; 0 (the default) uses every core.
+   */
+  vtkSetClampMacro(NumberOfThreads, int, 0, 4096);
+  vtkGetMacro(NumberOfThreads, int);
+  ///@}
+
+protected:
+  vtkGlobalCubeVolumeAlgorithm();
+  ~vtkGlobalCubeVolumeAlgorithm() override;
+
+  int RequestInformation(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  int RequestUpdateExtent(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+  /// Read and check the medium; on bad input report the error and return false.
+  bool ReadMedium(
+    vtkInformationVector** inputVector, globalcube::Medium& medium, vtkGlobalCubeInputLayout& layout);
+
+  double OpacityUnitDistance = 0.0;
+  double Albedo = 0.5;
+  int NumberOfThreads = 0;
+
+private:
+  vtkGlobalCubeVolumeAlgorithm(const vtkGlobalCubeVolumeAlgorithm&) = delete;
+  void operator=(const vtkGlobalCubeVolumeAlgorithm&) = delete;
+};
+
+#endif

@@ -1,0 +1,43 @@
+# Sources of the GlobalCube::GlobalCube module (included from the forwarding directory that
+# vtk_module_build() adds; see the top-level CMakeLists.txt).
+get_filename_component(_gc_root "${CMAKE_CURRENT_LIST_DIR}/.." ABSOLUTE)
+
+# The numerical core: plain C++, no pipeline code (testable with GoogleTest alone).
+set(_gc_core
+  CubeTables
+  CellModel
+  Medium
+  FlatSolver
+  MonteCarlo
+  SceneLibrary)
+# The VTK pipeline layer.
+set(_gc_filters
+  vtkGlobalCubeVolumeAlgorithm
+  vtkGlobalCubeRadiosity
+  vtkGlobalCubeMonteCarlo
+  vtkGlobalCubeScene)
+
+set(_gc_sources)
+set(_gc_headers)
+set(_gc_private_headers "${_gc_root}/Filters/Core/VoxelTraversal.h")
+foreach (_gc_name IN LISTS _gc_core)
+  list(APPEND _gc_sources "${_gc_root}/Filters/Core/${_gc_name}.cxx")
+  list(APPEND _gc_private_headers "${_gc_root}/Filters/Core/${_gc_name}.h")
+endforeach ()
+foreach (_gc_name IN LISTS _gc_filters)
+  list(APPEND _gc_sources "${_gc_root}/Filters/${_gc_name}.cxx")
+  list(APPEND _gc_headers "${_gc_root}/Filters/${_gc_name}.h")
+endforeach ()
+foreach (_gc_name IN ITEMS vtkGlobalCubeInputConversion vtkGlobalCubeSummary)
+  list(APPEND _gc_sources "${_gc_root}/Filters/${_gc_name}.cxx")
+  list(APPEND _gc_private_headers "${_gc_root}/Filters/${_gc_name}.h")
+endforeach ()
+
+vtk_module_add_module(GlobalCube::GlobalCube
+  SOURCES         ${_gc_sources}
+  HEADERS         ${_gc_headers}
+  PRIVATE_HEADERS ${_gc_private_headers})
+vtk_module_include(GlobalCube::GlobalCube
+  PUBLIC
+    "$<BUILD_INTERFACE:${_gc_root}/Filters>"
+    "$<BUILD_INTERFACE:${_gc_root}/Filters/Core>")
