@@ -45,20 +45,6 @@ std::vector<int> ParseSizes(const std::string& text)
   return sizes;
 }
 
-/// The haze-block scene as a medium (opacity per voxel, as the filter reads it by default).
-Medium HazeBlock(int size)
-{
-  const SceneArrays scene = SceneLibrary::Make("haze-block", size);
-  Medium medium(scene.Extent, scene.Spacing, 1);
-  for (std::size_t n = 0; n < scene.Source.size(); ++n)
-  {
-    medium.Emission[n] = scene.Source[n];
-    medium.Extinction[n] = Medium::ExtinctionFromOpacity(scene.Opacity[n], scene.Spacing[0]);
-    medium.Albedo[n] = scene.Albedo[n];
-  }
-  return medium;
-}
-
 int BenchFlat(const Options& options)
 {
   const std::vector<int> sizes = ParseSizes(options.String("--sizes", "32,64"));
@@ -81,7 +67,7 @@ int BenchFlat(const Options& options)
     "s/step", "rays/s", "voxel steps/s", "steps/ray", "peak MiB");
   for (int size : sizes)
   {
-    const Medium medium = HazeBlock(size);
+    const Medium medium = ToMedium(SceneLibrary::Make("haze-block", size));
     const FlatSolver solver(medium, settings);
     SolverResult result;
     solver.Solve(result);

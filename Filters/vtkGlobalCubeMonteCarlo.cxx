@@ -35,7 +35,9 @@ int vtkGlobalCubeMonteCarlo::RequestData(
   const globalcube::MonteCarlo solver(medium, settings);
   if (!solver.Solve(result, [this](double fraction) {
         this->UpdateProgress(fraction);
-        return !this->CheckAbort();
+        // GetAbortExecute, not CheckAbort: CheckAbort makes the executive clear the output, and an
+    // aborted run must keep the previous one.
+    return !this->GetAbortExecute();
       }))
   {
     return 1;

@@ -161,7 +161,9 @@ int vtkGlobalCubeRadiosity::RequestData(
   const globalcube::FlatSolver solver(medium, settings);
   const bool finished = solver.Solve(result, [this](double fraction) {
     this->UpdateProgress(fraction);
-    return !this->CheckAbort();
+    // GetAbortExecute, not CheckAbort: CheckAbort makes the executive clear the output, and an
+    // aborted run must keep the previous one.
+    return !this->GetAbortExecute();
   });
   if (!finished)
   {

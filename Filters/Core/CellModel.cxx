@@ -66,6 +66,10 @@ void CellModel::Update(const CellMaterial& material, const float* incident,
   double meanDenominator = 0.0;
   double collided = 0.0;
   double escaped = 0.0;
+  // G at the receiver's centre: what arrives through the half chord of the receiver itself, which
+  // shows its own (mean) radiance, plus the gathered light attenuated along that half chord.
+  double centreIncident = 0.0;
+  double centreOwnShare = 0.0;
   std::array<double, FaceCount> faceNumerator{};
   std::array<double, FaceCount> faceDenominator{};
   std::array<double, FaceCount> facePower{};
@@ -80,13 +84,16 @@ void CellModel::Update(const CellMaterial& material, const float* incident,
     escapeSum += pixel.SolidAngle * ratio;
     const double radiance = incident ? incident[k * stride] : 0.0;
     meanNumerator += meanWeight * radiance;
+    const double halfChordTransmittance = std::exp(-sigma * this->Tables.GetReceiverExit(k));
+    centreIncident += pixel.SolidAngle * halfChordTransmittance * radiance;
+    centreOwnShare += pixel.SolidAngle * (1.0 - halfChordTransmittance);
     meanDenominator += meanWeight;
     collided += powerWeight * radiance;
     double leavingRadiance = 0.0;
     for (int a = 0; a < 3; ++a)
     {
       const int f = pixel.ReceivingFace[a];
-      const double share = pixel.FaceShare[a];
+      const double share = pixel.ExitShare[a];
       faceNumerator[f] += meanWeight * share * radiance;
       faceDenominator[f] += meanWeight * share;
       facePower[f] += powerWeight * share;
@@ -134,8 +141,7 @@ void CellModel::Update(const CellMaterial& material, const float* incident,
     emittingPower += p;
   }
   result.MeanRadiance = meanRadiance;
-  result.IncidentRadiation =
-    4.0 * M_PI * (uniformEscape * meanIncident + (1.0 - uniformEscape) * meanRadiance);
+  result.IncidentRadiation = centreIncident + centreOwnShare * meanRadiance;
   result.EmittedPower = opaque ? emitted * emittingPower
                                : 4.0 * M_PI * sigma * material.Emission * volume;
   result.CollidedPower = collided;

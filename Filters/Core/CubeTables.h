@@ -34,15 +34,16 @@ struct CubePixel
   /// for moments 0..3): the collision probability of a beam is 1 - sum_j w_j exp(-sigma s_j).
   std::array<double, 2> ChordNode;
   std::array<double, 2> ChordWeight;
-  /// Half the centre chord minus half the mean chord. The ray from the centre leaves the voxel at
-  /// the far end of its centre chord; light entering the voxel's shadow arrives on average this
-  /// much closer (the projected-area centroid of the entry faces lies at MeanChord / 2).
-  double NearFieldExtension;
   /// Share |d_a| A_a / A_perp of the face normal to axis a in the projected area (eq. 30).
   std::array<double, 3> FaceShare;
   /// Receiving faces: the face of the receiver each share belongs to, 2a + (d_a > 0).
-  /// Light arriving along this pixel enters the receiver through these faces (Fig. 6).
   std::array<std::uint8_t, 3> ReceivingFace;
+  /// The share of each receiving face in the light gathered along this pixel: the face (or, through
+  /// an edge or corner, the faces) the pixel's ray leaves the receiver by, weighted like FaceShare.
+  /// This is the positional correction of Fig. 6 resolved per ray: over the pixels of a frustum it
+  /// distributes the light over every face whose hemisphere it lies in, and it never credits a
+  /// face with light that reached the ray through a neighbouring voxel (no leaks through walls).
+  std::array<double, 3> ExitShare;
   /// Source faces: the face of a voxel further along the ray that looks back at the receiver.
   std::array<std::uint8_t, 3> SourceFace;
 };

@@ -169,6 +169,19 @@ const SceneDefinition& Find(const std::string& name)
 }
 } // namespace
 
+Medium ToMedium(const SceneArrays& scene)
+{
+  Medium medium(scene.Extent, scene.Spacing, scene.Channels);
+  const double unit = (scene.Spacing[0] + scene.Spacing[1] + scene.Spacing[2]) / 3.0;
+  for (std::size_t n = 0; n < scene.Source.size(); ++n)
+  {
+    medium.Emission[n] = scene.Source[n];
+    medium.Extinction[n] = Medium::ExtinctionFromOpacity(scene.Opacity[n], unit);
+    medium.Albedo[n] = scene.Albedo[n];
+  }
+  return medium;
+}
+
 const std::map<std::string, std::string>& SceneLibrary::GetDescriptions()
 {
   static const std::map<std::string, std::string> descriptions = [] {

@@ -9,6 +9,8 @@
 #ifndef globalcube_SceneLibrary_h
 #define globalcube_SceneLibrary_h
 
+#include "Medium.h"
+
 #include <array>
 #include <map>
 #include <string>
@@ -28,6 +30,9 @@ struct SceneArrays
   std::vector<float> Opacity;
   std::vector<float> Albedo;
 };
+
+/// The medium a scene describes, reading Opacity per voxel (OpacityUnitDistance = mean spacing).
+Medium ToMedium(const SceneArrays& scene);
 
 class SceneLibrary
 {

@@ -24,6 +24,10 @@ struct PixelWalk
 {
   std::array<std::ptrdiff_t, 8> MaskStride; ///< linear index change for each axis mask
   std::array<int, 3> Sign;                  ///< -1, 0, +1: direction of travel per axis
+  /// For each axis mask, the weight of each axis's source face: the ray enters a voxel through the
+  /// faces it crosses, and light from that voxel reaches the receiver through those faces. Over the
+  /// many rays that hit a voxel this realises the projected-area weighting of eq. 30.
+  std::array<std::array<float, 3>, 8> EntryShare;
 };
 
 /// Result of one ray, per channel: gathered radiance and transmittance to the grid boundary.
@@ -38,11 +42,9 @@ struct RayResult
 /**
  * Composite the ray of pixel @p k from receiver @p ijk. @p extinction[q * Channels + c] is sigma_t,
  * @p faces[(q * FaceCount + f) * Channels + c] the outgoing face radiances being gathered.
- * Each voxel q crossed with chord s shows the projected-area blend of its faces that look back at
- * the receiver (eq. 30) and adds it with weight (1 - exp(-sigma s)) times the transmittance so far.
- * The first voxel's chord is lengthened by the pixel's NearFieldExtension, so that the result is
- * the radiance entering the receiver averaged over its shadow, not at the far end of the centre
- * chord (see docs/method.md, "near field").
+ * Each voxel q crossed with chord s shows the face (or, through an edge or corner, the faces) the ray
+ * enters it by -- the faces that look back at the receiver, eq. 30 -- and adds it with weight
+ * (1 - exp(-sigma s)) times the transmittance so far.
  */
 template <int Channels>
 inline void CompositeRay(const CubeTables& tables, int k, const PixelWalk& walk,
@@ -56,8 +58,6 @@ inline void CompositeRay(const CubeTables& tables, int k, const PixelWalk& walk,
     remaining[a] =
       walk.Sign[a] > 0 ? extent[a] - 1 - ijk[a] : (walk.Sign[a] < 0 ? ijk[a] : INT_MAX);
   }
-  const float share[3] = { static_cast<float>(pixel.FaceShare[0]),
-    static_cast<float>(pixel.FaceShare[1]), static_cast<float>(pixel.FaceShare[2]) };
   const int faceOffset[3] = { pixel.SourceFace[0] * Channels, pixel.SourceFace[1] * Channels,
     pixel.SourceFace[2] * Channels };
   for (int c = 0; c < Channels; ++c)
@@ -69,8 +69,6 @@ inline void CompositeRay(const CubeTables& tables, int k, const PixelWalk& walk,
   const TraversalStep* const last = step + tables.GetTemplateLength(k);
   std::ptrdiff_t q = static_cast<std::ptrdiff_t>(receiver);
   long steps = 0;
-  // The first voxel beyond the receiver also fills the near field the centre ray skips.
-  float extension = static_cast<float>(pixel.NearFieldExtension);
   for (; step != last; ++step)
   {
     const std::uint32_t mask = step->AxisMask;
@@ -85,10 +83,11 @@ inline void CompositeRay(const CubeTables& tables, int k, const PixelWalk& walk,
     ++steps;
     const float* sigma = extinction + q * Channels;
     const float* face = faces + q * FaceCount * Channels;
+    const std::array<float, 3>& share = walk.EntryShare[mask];
     bool blocked = true;
     for (int c = 0; c < Channels; ++c)
     {
-      const float transmittance = std::exp(-sigma[c] * (step->Chord + extension));
+      const float transmittance = std::exp(-sigma[c] * step->Chord);
       const float shown = share[0] * face[faceOffset[0] + c] + share[1] * face[faceOffset[1] + c] +
         share[2] * face[faceOffset[2] + c];
       ray.Radiance[c] += ray.Transmittance[c] * (1.0f - transmittance) * shown;
@@ -99,7 +98,6 @@ inline void CompositeRay(const CubeTables& tables, int k, const PixelWalk& walk,
     {
       break;
     }
-    extension = 0.0f;
   }
   ray.Steps = steps;
 }
@@ -125,6 +123,16 @@ inline PixelWalk MakePixelWalk(const CubePixel& pixel, const std::array<int, 3>&
       }
     }
     walk.MaskStride[mask] = offset;
+    double total = 0.0;
+    for (int a = 0; a < 3; ++a)
+    {
+      total += (mask & (1u << a)) ? pixel.FaceShare[a] : 0.0;
+    }
+    for (int a = 0; a < 3; ++a)
+    {
+      walk.EntryShare[mask][a] =
+        (mask & (1u << a)) && total > 0.0 ? static_cast<float>(pixel.FaceShare[a] / total) : 0.0f;
+    }
   }
   return walk;
 }

@@ -1,0 +1,175 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// The correction tables and the traversal templates.
+#include "CubeTables.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+using globalcube::CubeTables;
+
+class CubeTablesTest : public ::testing::TestWithParam<std::array<double, 3>>
+{
+};
+
+TEST_P(CubeTablesTest, SolidAnglesSumToFourPiAndApproachTheExactPixelAngles)
+{
+  for (int R : { 1, 2, 5, 16, 64 })
+  {
+    const CubeTables tables(R, GetParam(), { 8, 8, 8 });
+    ASSERT_EQ(tables.GetNumberOfPixels(), 6 * R * R);
+    double sum = 0.0;
+    for (const auto& pixel : tables.GetPixels())
+    {
+      sum += pixel.SolidAngle;
+    }
+    EXPECT_NEAR(sum, 4.0 * M_PI, 1e-12);
+  }
+}
+
+TEST_P(CubeTablesTest, FaceSharesSumToOneAndChordQuadratureKeepsTheMeanChord)
+{
+  const CubeTables tables(8, GetParam(), { 4, 4, 4 });
+  for (const auto& pixel : tables.GetPixels())
+  {
+    EXPECT_NEAR(pixel.FaceShare[0] + pixel.FaceShare[1] + pixel.FaceShare[2], 1.0, 1e-12);
+    EXPECT_NEAR(pixel.ChordWeight[0] + pixel.ChordWeight[1], 1.0, 1e-12);
+    const double mean =
+      pixel.ChordWeight[0] * pixel.ChordNode[0] + pixel.ChordWeight[1] * pixel.ChordNode[1];
+    EXPECT_NEAR(mean, pixel.MeanChord, 1e-9 * pixel.MeanChord);
+    EXPECT_GE(pixel.ChordNode[0], -1e-12);
+    for (int a = 0; a < 3; ++a)
+    {
+      // The receiving face looks along the pixel, the source face looks back at the receiver.
+      EXPECT_EQ(pixel.ReceivingFace[a] / 2, a);
+      EXPECT_EQ(pixel.SourceFace[a] / 2, a);
+      EXPECT_NE(pixel.ReceivingFace[a], pixel.SourceFace[a]);
+    }
+  }
+}
+
+TEST_P(CubeTablesTest, ChordQuadratureMatchesSampledChordDistribution)
+{
+  // The collision probability of a beam along a pixel, 1 - <exp(-sigma s)>, from the two-point
+  // quadrature against a brute-force average over 400 x 400 parallel rays through the box.
+  const std::array<double, 3> h = GetParam();
+  const CubeTables tables(3, h, { 2, 2, 2 });
+  for (int k = 0; k < tables.GetNumberOfPixels(); k += 5)
+  {
+    const auto& pixel = tables.GetPixel(k);
+    const auto& d = pixel.Direction;
+    // Rays on a grid over the box's shadow in the plane through the origin orthogonal to d.
+    std::array<double, 3> u = std::fabs(d[0]) < 0.9 ? std::array<double, 3>{ 0, -d[2], d[1] }
+                                                     : std::array<double, 3>{ -d[2], 0, d[0] };
+    const double un = std::sqrt(u[0] * u[0] + u[1] * u[1] + u[2] * u[2]);
+    for (double& c : u)
+    {
+      c /= un;
+    }
+    const std::array<double, 3> v = { d[1] * u[2] - d[2] * u[1], d[2] * u[0] - d[0] * u[2],
+      d[0] * u[1] - d[1] * u[0] };
+    const double reach = std::sqrt(h[0] * h[0] + h[1] * h[1] + h[2] * h[2]);
+    const int n = 400;
+    const double size = (h[0] + h[1] + h[2]) / 3.0;
+    for (double tau : { 0.3, 3.0 })
+    {
+      const double sigma = tau / size;
+      double sum = 0.0, area = 0.0;
+      for (int i = 0; i < n; ++i)
+      {
+        for (int j = 0; j < n; ++j)
+        {
+          const double a = reach * (-1.0 + (2.0 * i + 1.0) / n);
+          const double b = reach * (-1.0 + (2.0 * j + 1.0) / n);
+          double tMin = -INFINITY, tMax = INFINITY;
+          for (int c = 0; c < 3; ++c)
+          {
+            const double origin = 0.5 * h[c] + a * u[c] + b * v[c];
+            if (std::fabs(d[c]) < 1e-15)
+            {
+              if (origin < 0.0 || origin > h[c])
+              {
+                tMin = INFINITY;
+              }
+              continue;
+            }
+            const double t0 = (0.0 - origin) / d[c], t1 = (h[c] - origin) / d[c];
+            tMin = std::fmax(tMin, std::fmin(t0, t1));
+            tMax = std::fmin(tMax, std::fmax(t0, t1));
+          }
+          if (tMax > tMin)
+          {
+            area += 1.0;
+            sum += 1.0 - std::exp(-sigma * (tMax - tMin));
+          }
+        }
+      }
+      const double sampled = sum / area;
+      const double quadrature = 1.0 -
+        pixel.ChordWeight[0] * std::exp(-sigma * pixel.ChordNode[0]) -
+        pixel.ChordWeight[1] * std::exp(-sigma * pixel.ChordNode[1]);
+      // Two-point Gauss is exact for the first three chord moments; for optical sizes up to 3 its
+      // collision probability stays within 2% of the sampled one (1e-3 for thin voxels).
+      EXPECT_NEAR(quadrature, sampled, tau < 1.0 ? 1e-3 : 0.02 * sampled)
+        << "pixel " << k << " optical size " << tau;
+    }
+  }
+}
+
+TEST_P(CubeTablesTest, TraversalChordsSumToThePathToTheBoundary)
+{
+  // From every receiver, the chords a template walks before leaving the grid add up to the
+  // distance from the receiver's exit point to the grid's boundary.
+  const std::array<double, 3> h = GetParam();
+  const std::array<int, 3> extent = { 5, 3, 4 };
+  const CubeTables tables(4, h, extent);
+  for (int k = 0; k < tables.GetNumberOfPixels(); ++k)
+  {
+    const auto& d = tables.GetPixel(k).Direction;
+    for (int i = 0; i < extent[0]; ++i)
+    {
+      for (int j = 0; j < extent[1]; ++j)
+      {
+        for (int l = 0; l < extent[2]; ++l)
+        {
+          const int ijk[3] = { i, j, l };
+          int remaining[3];
+          double boundary = INFINITY;
+          for (int a = 0; a < 3; ++a)
+          {
+            remaining[a] = d[a] > 0 ? extent[a] - 1 - ijk[a] : ijk[a];
+            if (d[a] != 0.0)
+            {
+              const double wall = (d[a] > 0 ? extent[a] : 0) * h[a];
+              boundary = std::fmin(boundary, (wall - (ijk[a] + 0.5) * h[a]) / d[a]);
+            }
+          }
+          double walked = tables.GetReceiverExit(k);
+          const auto* step = tables.GetTemplate(k);
+          for (int s = 0; s < tables.GetTemplateLength(k); ++s, ++step)
+          {
+            bool outside = false;
+            for (int a = 0; a < 3; ++a)
+            {
+              if (step->AxisMask & (1u << a))
+              {
+                outside = outside || --remaining[a] < 0;
+              }
+            }
+            if (outside)
+            {
+              break;
+            }
+            EXPECT_GT(step->Chord, 0.0f);
+            walked += step->Chord;
+          }
+          EXPECT_NEAR(walked, boundary, 1e-5 * boundary);
+        }
+      }
+    }
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Spacings, CubeTablesTest,
+  ::testing::Values(std::array<double, 3>{ 1, 1, 1 }, std::array<double, 3>{ 1, 1, 4 },
+    std::array<double, 3>{ 1e-6, 2e-6, 1.5e-6 }, std::array<double, 3>{ 1e6, 1e6, 1e6 }));

@@ -1,0 +1,86 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Physical invariants of the flat global cube: energy balance, the infinite-medium limit, no light
+// through a one-voxel opaque wall, agreement with the independent Monte Carlo reference.
+#include "MonteCarlo.h"
+#include "TestHelpers.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+
+using namespace globalcube;
+
+TEST(Invariants, EnergyBalanceOnEveryScene)
+{
+  for (const auto& entry : SceneLibrary::GetDescriptions())
+  {
+    const Medium medium = ToMedium(SceneLibrary::Make(entry.first, 12));
+    const SolverResult result = test::Solve(medium, 8, 1e-6);
+    ASSERT_TRUE(result.Converged) << entry.first;
+    EXPECT_LT(test::EnergyImbalance(result), 1e-3)
+      << entry.first << ": emitted " << result.EmittedPower[0] << ", absorbed "
+      << result.AbsorbedPower[0] << ", escaped " << result.EscapedPower[0];
+  }
+}
+
+TEST(Invariants, DeepInsideALargeHomogeneousBoxSourceIsEmissionOverOneMinusAlbedo)
+{
+  // 24 mean free paths across (one per voxel); the centre is 12 from the boundary.
+  for (double albedo : { 0.3, 0.7 })
+  {
+    const Medium medium = ToMedium(
+      SceneLibrary::Make("scattering-cube", 24, { { "beta", 24.0 }, { "albedo", albedo } }));
+    const SolverResult result = test::Solve(medium, 8, 1e-7);
+    const double e = (1.0 - albedo) / M_PI;
+    const double S = test::BoxMean(medium, result.Radiosity, { 0.45, 0.55, 0.45, 0.55, 0.45, 0.55 });
+    EXPECT_NEAR(S, e / (1.0 - albedo), 1e-3 * e / (1.0 - albedo)) << "albedo " << albedo;
+  }
+}
+
+TEST(Invariants, NoLightLeaksThroughAOneVoxelOpaqueWall)
+{
+  const Medium medium = ToMedium(SceneLibrary::Make("wall", 16));
+  const SolverResult result = test::Solve(medium, 8, 1e-6);
+  const int wall = medium.GetExtent()[0] / 2;
+  double lit = 0.0, dark = 0.0;
+  for (int k = 0; k < 16; ++k)
+  {
+    for (int j = 0; j < 16; ++j)
+    {
+      for (int i = 0; i < 16; ++i)
+      {
+        const double g = result.IncidentRadiation[medium.Index(i, j, k)];
+        (i < wall ? lit : dark) = std::max(i < wall ? lit : dark, i == wall ? 0.0 : g);
+      }
+    }
+  }
+  EXPECT_GT(lit, 0.0);
+  EXPECT_LT(dark, 1e-9 * lit);
+}
+
+TEST(Invariants, GlobalCubeAgreesWithMonteCarloOnHazeBlock)
+{
+  const Medium medium = ToMedium(SceneLibrary::Make("haze-block", 24));
+  const SolverResult cube = test::Solve(medium, 32, 1e-5);
+  MonteCarloSettings settings;
+  settings.Histories = 4000000;
+  settings.Seed = 2;
+  MonteCarloResult reference;
+  ASSERT_TRUE(MonteCarlo(medium, settings).Solve(reference));
+  const double maximum =
+    *std::max_element(reference.IncidentRadiation.begin(), reference.IncidentRadiation.end());
+  double sum = 0.0;
+  int count = 0;
+  for (std::size_t v = 0; v < reference.IncidentRadiation.size(); ++v)
+  {
+    const double g = reference.IncidentRadiation[v];
+    if (g > 0.01 * maximum && std::isfinite(medium.Extinction[v]))
+    {
+      const double relative = (cube.IncidentRadiation[v] - g) / g;
+      sum += relative * relative;
+      ++count;
+    }
+  }
+  ASSERT_GT(count, 1000);
+  EXPECT_LT(std::sqrt(sum / count), 0.03);
+}
