@@ -19,7 +19,7 @@ double ChordAbsorptionRatio(double sigma, const CubePixel& pixel)
     return 0.0;
   }
   double ratio = 0.0;
-  for (int j = 0; j < 2; ++j)
+  for (int j = 0; j < 3; ++j)
   {
     const double x = sigma * pixel.ChordNode[j];
     ratio += pixel.ChordWeight[j] * (x < 1e-8 ? pixel.ChordNode[j] * (1.0 - 0.5 * x)
@@ -99,7 +99,9 @@ void CellModel::Update(const CellMaterial& material, const float* incident,
       facePower[f] += powerWeight * share;
       if (previousFaces)
       {
-        leavingRadiance += share * previousFaces[f * faceStride];
+        // What leaves along the pixel is what the other voxels' rays see of this one: every face
+        // facing the pixel, by projected area (eq. 30), not only the face the centre ray exits by.
+        leavingRadiance += pixel.FaceShare[a] * previousFaces[f * faceStride];
       }
     }
     if (boundaryTransmittance)

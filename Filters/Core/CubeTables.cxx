@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "CubeTables.h"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -9,12 +10,12 @@ namespace globalcube
 namespace
 {
 /**
- * Moments 1..3 of the chord length of a box with edges @p h along the unit vector @p d, averaged
+ * Moments 0..5 of the chord length of a box with edges @p h along the unit vector @p d, averaged
  * over the box's shadow. With l the distance from a uniform point of the box to its exit along d,
  * the shadow integral of s^(n+1) is (n+1) times the volume integral of l^n, and
  * P(l > t) = prod_a (1 - t / T_a) for t < min T_a, T_a = h_a / |d_a|.
  */
-std::array<double, 3> ChordMoments(const std::array<double, 3>& h, const std::array<double, 3>& d)
+std::array<double, 6> ChordMoments(const std::array<double, 3>& h, const std::array<double, 3>& d)
 {
   std::array<double, 3> T{};
   double tMax = INFINITY;
@@ -23,13 +24,14 @@ std::array<double, 3> ChordMoments(const std::array<double, 3>& h, const std::ar
     T[a] = std::fabs(d[a]) > 0.0 ? h[a] / std::fabs(d[a]) : INFINITY;
     tMax = std::fmin(tMax, T[a]);
   }
-  // The survival function is a polynomial of degree <= 3 in t: 3-point Gauss-Legendre integrates
-  // it, and t times it, exactly.
-  const double nodes[3] = { -std::sqrt(0.6), 0.0, std::sqrt(0.6) };
-  const double weights[3] = { 5.0 / 9.0, 8.0 / 9.0, 5.0 / 9.0 };
-  double meanExit = 0.0;
-  double meanExitSquared = 0.0;
-  for (int i = 0; i < 3; ++i)
+  // E[l^n] = integral of n t^(n-1) P(l > t): a polynomial of degree <= n + 2 <= 6 in t, which
+  // 4-point Gauss-Legendre integrates exactly.
+  const double nodes[4] = { -0.8611363115940526, -0.3399810435848563, 0.3399810435848563,
+    0.8611363115940526 };
+  const double weights[4] = { 0.3478548451374538, 0.6521451548625461, 0.6521451548625461,
+    0.3478548451374538 };
+  std::array<double, 5> exitMoments = { 1.0, 0.0, 0.0, 0.0, 0.0 };
+  for (int i = 0; i < 4; ++i)
   {
     const double t = 0.5 * tMax * (1.0 + nodes[i]);
     double survival = 1.0;
@@ -37,8 +39,10 @@ std::array<double, 3> ChordMoments(const std::array<double, 3>& h, const std::ar
     {
       survival *= std::isinf(T[a]) ? 1.0 : 1.0 - t / T[a];
     }
-    meanExit += 0.5 * tMax * weights[i] * survival;
-    meanExitSquared += 0.5 * tMax * weights[i] * 2.0 * t * survival;
+    for (int n = 1; n <= 4; ++n)
+    {
+      exitMoments[n] += 0.5 * tMax * weights[i] * n * std::pow(t, n - 1) * survival;
+    }
   }
   double projected = 0.0;
   for (int a = 0; a < 3; ++a)
@@ -46,7 +50,148 @@ std::array<double, 3> ChordMoments(const std::array<double, 3>& h, const std::ar
     projected += std::fabs(d[a]) * h[(a + 1) % 3] * h[(a + 2) % 3];
   }
   const double meanChord = h[0] * h[1] * h[2] / projected;
-  return { meanChord, 2.0 * meanChord * meanExit, 3.0 * meanChord * meanExitSquared };
+  std::array<double, 6> moments{};
+  moments[0] = 1.0;
+  for (int n = 0; n <= 4; ++n)
+  {
+    moments[n + 1] = (n + 1) * meanChord * exitMoments[n];
+  }
+  return moments;
+}
+
+/**
+ * Gauss quadrature with @p nodes (1..3) points for the measure with moments @p mu (in units of the
+ * mean chord): the nodes are the roots of the monic polynomial orthogonal to 1, s, ..., s^(n-1).
+ * Returns false when the measure has fewer support points (the system is singular) or the roots
+ * are not real and inside the support.
+ */
+bool GaussFromMoments(const std::array<double, 6>& mu, int nodes, double support,
+  std::array<double, 3>& node, std::array<double, 3>& weight)
+{
+  node = { 0.0, 0.0, 0.0 };
+  weight = { 0.0, 0.0, 0.0 };
+  if (nodes == 1)
+  {
+    node[0] = mu[1];
+    weight[0] = 1.0;
+    return true;
+  }
+  if (nodes == 2)
+  {
+    const double variance = mu[2] - mu[1] * mu[1];
+    if (!(variance > 1e-10))
+    {
+      return false;
+    }
+    const double b = (mu[1] * mu[2] - mu[3]) / variance;
+    const double c = -mu[2] - b * mu[1];
+    const double discriminant = 0.25 * b * b - c;
+    if (!(discriminant > 0.0))
+    {
+      return false;
+    }
+    node[0] = -0.5 * b - std::sqrt(discriminant);
+    node[1] = -0.5 * b + std::sqrt(discriminant);
+  }
+  else
+  {
+    // p(s) = s^3 + c2 s^2 + c1 s + c0 with mu[j+3] + c2 mu[j+2] + c1 mu[j+1] + c0 mu[j] = 0.
+    double A[3][4];
+    for (int j = 0; j < 3; ++j)
+    {
+      A[j][0] = mu[j];
+      A[j][1] = mu[j + 1];
+      A[j][2] = mu[j + 2];
+      A[j][3] = -mu[j + 3];
+    }
+    for (int col = 0; col < 3; ++col) // Gaussian elimination with partial pivoting
+    {
+      int pivot = col;
+      for (int row = col + 1; row < 3; ++row)
+      {
+        pivot = std::fabs(A[row][col]) > std::fabs(A[pivot][col]) ? row : pivot;
+      }
+      if (std::fabs(A[pivot][col]) < 1e-12)
+      {
+        return false;
+      }
+      for (int k = 0; k < 4; ++k)
+      {
+        std::swap(A[col][k], A[pivot][k]);
+      }
+      for (int row = 0; row < 3; ++row)
+      {
+        if (row != col)
+        {
+          const double factor = A[row][col] / A[col][col];
+          for (int k = col; k < 4; ++k)
+          {
+            A[row][k] -= factor * A[col][k];
+          }
+        }
+      }
+    }
+    const double c0 = A[0][3] / A[0][0], c1 = A[1][3] / A[1][1], c2 = A[2][3] / A[2][2];
+    // The three real roots of the cubic (trigonometric form).
+    const double p = c1 - c2 * c2 / 3.0;
+    const double q = 2.0 * c2 * c2 * c2 / 27.0 - c2 * c1 / 3.0 + c0;
+    if (!(p < 0.0))
+    {
+      return false;
+    }
+    const double r = 2.0 * std::sqrt(-p / 3.0);
+    const double argument = 3.0 * q / (p * r);
+    if (!(std::fabs(argument) <= 1.0))
+    {
+      return false;
+    }
+    const double phi = std::acos(argument) / 3.0;
+    for (int k = 0; k < 3; ++k)
+    {
+      node[k] = r * std::cos(phi - 2.0 * M_PI * k / 3.0) - c2 / 3.0;
+    }
+    std::sort(node.begin(), node.end());
+  }
+  for (int k = 0; k < nodes; ++k)
+  {
+    if (!(node[k] >= -1e-9 && node[k] <= support * (1.0 + 1e-9)))
+    {
+      return false;
+    }
+  }
+  // Weights: sum_k w_k node_k^j = mu_j for j < nodes (Lagrange form).
+  for (int k = 0; k < nodes; ++k)
+  {
+    // w_k = integral of prod_{i != k} (s - node_i) / (node_k - node_i)
+    double numerator[3] = { 1.0, 0.0, 0.0 }; // polynomial coefficients, low to high
+    double denominator = 1.0;
+    int degree = 0;
+    for (int i = 0; i < nodes; ++i)
+    {
+      if (i == k)
+      {
+        continue;
+      }
+      for (int e = degree + 1; e > 0; --e)
+      {
+        numerator[e] = numerator[e - 1] - node[i] * numerator[e];
+      }
+      numerator[0] *= -node[i];
+      ++degree;
+      denominator *= node[k] - node[i];
+    }
+    double integral = 0.0;
+    for (int e = 0; e <= degree; ++e)
+    {
+      integral += numerator[e] * mu[e];
+    }
+    weight[k] = integral / denominator;
+    if (!(weight[k] > 0.0))
+    {
+      return false;
+    }
+  }
+  return true;
 }
 } // namespace
 
@@ -94,23 +239,35 @@ CubeTables::CubeTables(
           }
           pixel.ProjectedArea = projected;
           pixel.MeanChord = this->VoxelVolume / projected;
-          // Gauss quadrature from the moments: nodes are the roots of s^2 + b s + c, orthogonal
-          // to 1 and s under the chord distribution.
-          const std::array<double, 3> mu = ChordMoments(spacing, pixel.Direction);
-          const double variance = mu[1] - mu[0] * mu[0];
-          if (variance <= 1e-12 * mu[0] * mu[0])
+          // The chord distribution's Gauss quadrature: 3 points where the distribution has them,
+          // fewer for degenerate directions (along an axis every chord is the same).
+          const std::array<double, 6> moments = ChordMoments(spacing, pixel.Direction);
+          std::array<double, 6> scaled{};
+          for (int n = 0; n < 6; ++n)
           {
-            pixel.ChordNode = { mu[0], mu[0] };
-            pixel.ChordWeight = { 1.0, 0.0 };
+            scaled[n] = moments[n] / std::pow(pixel.MeanChord, n);
           }
-          else
+          double longest = 0.0;
+          for (int a = 0; a < 3; ++a)
           {
-            const double b = (mu[0] * mu[1] - mu[2]) / variance;
-            const double c0 = -mu[1] - b * mu[0];
-            const double root = std::sqrt(std::fmax(0.0, 0.25 * b * b - c0));
-            pixel.ChordNode = { -0.5 * b - root, -0.5 * b + root };
-            const double w0 = (pixel.ChordNode[1] - mu[0]) / (pixel.ChordNode[1] - pixel.ChordNode[0]);
-            pixel.ChordWeight = { w0, 1.0 - w0 };
+            longest = std::fmax(longest, 0.0);
+            if (std::fabs(pixel.Direction[a]) > 0.0)
+            {
+              longest = longest == 0.0 ? spacing[a] / std::fabs(pixel.Direction[a])
+                                       : std::fmin(longest, spacing[a] / std::fabs(pixel.Direction[a]));
+            }
+          }
+          for (int points = 3; points >= 1; --points)
+          {
+            if (GaussFromMoments(scaled, points, longest / pixel.MeanChord, pixel.ChordNode,
+                  pixel.ChordWeight))
+            {
+              break;
+            }
+          }
+          for (double& node : pixel.ChordNode)
+          {
+            node *= pixel.MeanChord;
           }
           for (int a = 0; a < 3; ++a)
           {

@@ -30,10 +30,11 @@ struct CubePixel
   double SolidAngle;               ///< normalised so that all pixels sum to 4 pi
   double ProjectedArea;            ///< A_perp: area of a voxel's shadow along Direction
   double MeanChord;                ///< V / A_perp: mean chord of a voxel along Direction
-  /// Two-point Gauss quadrature of the chord-length distribution of a voxel along Direction (exact
-  /// for moments 0..3): the collision probability of a beam is 1 - sum_j w_j exp(-sigma s_j).
-  std::array<double, 2> ChordNode;
-  std::array<double, 2> ChordWeight;
+  /// Three-point Gauss quadrature of the chord-length distribution of a voxel along Direction
+  /// (exact for moments 0..5; fewer points along degenerate directions, with zero weights for the
+  /// rest): the collision probability of a beam is 1 - sum_j w_j exp(-sigma s_j).
+  std::array<double, 3> ChordNode;
+  std::array<double, 3> ChordWeight;
   /// Share |d_a| A_a / A_perp of the face normal to axis a in the projected area (eq. 30).
   std::array<double, 3> FaceShare;
   /// Receiving faces: the face of the receiver each share belongs to, 2a + (d_a > 0).

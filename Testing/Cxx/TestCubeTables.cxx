@@ -33,9 +33,9 @@ TEST_P(CubeTablesTest, FaceSharesSumToOneAndChordQuadratureKeepsTheMeanChord)
   for (const auto& pixel : tables.GetPixels())
   {
     EXPECT_NEAR(pixel.FaceShare[0] + pixel.FaceShare[1] + pixel.FaceShare[2], 1.0, 1e-12);
-    EXPECT_NEAR(pixel.ChordWeight[0] + pixel.ChordWeight[1], 1.0, 1e-12);
-    const double mean =
-      pixel.ChordWeight[0] * pixel.ChordNode[0] + pixel.ChordWeight[1] * pixel.ChordNode[1];
+    EXPECT_NEAR(pixel.ChordWeight[0] + pixel.ChordWeight[1] + pixel.ChordWeight[2], 1.0, 1e-9);
+    const double mean = pixel.ChordWeight[0] * pixel.ChordNode[0] +
+      pixel.ChordWeight[1] * pixel.ChordNode[1] + pixel.ChordWeight[2] * pixel.ChordNode[2];
     EXPECT_NEAR(mean, pixel.MeanChord, 1e-9 * pixel.MeanChord);
     EXPECT_GE(pixel.ChordNode[0], -1e-12);
     for (int a = 0; a < 3; ++a)
@@ -48,70 +48,51 @@ TEST_P(CubeTablesTest, FaceSharesSumToOneAndChordQuadratureKeepsTheMeanChord)
   }
 }
 
-TEST_P(CubeTablesTest, ChordQuadratureMatchesSampledChordDistribution)
+TEST_P(CubeTablesTest, ChordQuadratureMatchesTheBoxCollisionProbability)
 {
-  // The collision probability of a beam along a pixel, 1 - <exp(-sigma s)>, from the two-point
-  // quadrature against a brute-force average over 400 x 400 parallel rays through the box.
+  // The collision probability of a beam along a pixel, 1 - <exp(-sigma s)> over the shadow,
+  // equals sigma <s> <exp(-sigma l)> over the volume (l: distance from a point to the box's exit
+  // along the pixel). The volume average is taken here on a 60^3 grid of points, independently of
+  // the moments the quadrature is built from.
   const std::array<double, 3> h = GetParam();
   const CubeTables tables(3, h, { 2, 2, 2 });
+  const double size = (h[0] + h[1] + h[2]) / 3.0;
+  const int n = 60;
   for (int k = 0; k < tables.GetNumberOfPixels(); k += 5)
   {
     const auto& pixel = tables.GetPixel(k);
     const auto& d = pixel.Direction;
-    // Rays on a grid over the box's shadow in the plane through the origin orthogonal to d.
-    std::array<double, 3> u = std::fabs(d[0]) < 0.9 ? std::array<double, 3>{ 0, -d[2], d[1] }
-                                                     : std::array<double, 3>{ -d[2], 0, d[0] };
-    const double un = std::sqrt(u[0] * u[0] + u[1] * u[1] + u[2] * u[2]);
-    for (double& c : u)
-    {
-      c /= un;
-    }
-    const std::array<double, 3> v = { d[1] * u[2] - d[2] * u[1], d[2] * u[0] - d[0] * u[2],
-      d[0] * u[1] - d[1] * u[0] };
-    const double reach = std::sqrt(h[0] * h[0] + h[1] * h[1] + h[2] * h[2]);
-    const int n = 400;
-    const double size = (h[0] + h[1] + h[2]) / 3.0;
     for (double tau : { 0.3, 3.0 })
     {
       const double sigma = tau / size;
-      double sum = 0.0, area = 0.0;
+      double sum = 0.0;
       for (int i = 0; i < n; ++i)
       {
         for (int j = 0; j < n; ++j)
         {
-          const double a = reach * (-1.0 + (2.0 * i + 1.0) / n);
-          const double b = reach * (-1.0 + (2.0 * j + 1.0) / n);
-          double tMin = -INFINITY, tMax = INFINITY;
-          for (int c = 0; c < 3; ++c)
+          for (int l = 0; l < n; ++l)
           {
-            const double origin = 0.5 * h[c] + a * u[c] + b * v[c];
-            if (std::fabs(d[c]) < 1e-15)
+            const double x[3] = { (i + 0.5) / n * h[0], (j + 0.5) / n * h[1], (l + 0.5) / n * h[2] };
+            double exit = INFINITY;
+            for (int a = 0; a < 3; ++a)
             {
-              if (origin < 0.0 || origin > h[c])
+              if (d[a] != 0.0)
               {
-                tMin = INFINITY;
+                exit = std::fmin(exit, ((d[a] > 0 ? h[a] : 0.0) - x[a]) / d[a]);
               }
-              continue;
             }
-            const double t0 = (0.0 - origin) / d[c], t1 = (h[c] - origin) / d[c];
-            tMin = std::fmax(tMin, std::fmin(t0, t1));
-            tMax = std::fmin(tMax, std::fmax(t0, t1));
-          }
-          if (tMax > tMin)
-          {
-            area += 1.0;
-            sum += 1.0 - std::exp(-sigma * (tMax - tMin));
+            sum += std::exp(-sigma * exit);
           }
         }
       }
-      const double sampled = sum / area;
-      const double quadrature = 1.0 -
-        pixel.ChordWeight[0] * std::exp(-sigma * pixel.ChordNode[0]) -
-        pixel.ChordWeight[1] * std::exp(-sigma * pixel.ChordNode[1]);
-      // Two-point Gauss is exact for the first three chord moments; for optical sizes up to 3 its
-      // collision probability stays within 2% of the sampled one (1e-3 for thin voxels).
-      EXPECT_NEAR(quadrature, sampled, tau < 1.0 ? 1e-3 : 0.02 * sampled)
-        << "pixel " << k << " optical size " << tau;
+      const double sampled = sigma * pixel.MeanChord * sum / (n * n * n);
+      double quadrature = 1.0;
+      for (int c = 0; c < 3; ++c)
+      {
+        quadrature -= pixel.ChordWeight[c] * std::exp(-sigma * pixel.ChordNode[c]);
+      }
+      // Three-point Gauss (exact to the fifth chord moment) stays within 2e-3 up to optical size 3.
+      EXPECT_NEAR(quadrature, sampled, 2e-3) << "pixel " << k << " optical size " << tau;
     }
   }
 }

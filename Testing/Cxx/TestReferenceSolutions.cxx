@@ -65,3 +65,60 @@ TEST(ReferenceSolutions, ScatteringCubeCentreBoxWithinTwoPercentPlusThreeSigma)
     EXPECT_LT(test::EnergyImbalance(result), 1e-3);
   }
 }
+
+namespace
+{
+/// 4 pi r^2 G averaged over the voxels whose centres lie within half a voxel of radius r (in mean
+/// free paths) from the centre voxel: the shell average removes the ray effect of the gather.
+double ShellAverage(const Medium& medium, const std::vector<float>& G, double r)
+{
+  const std::array<int, 3>& n = medium.GetExtent();
+  const double h = medium.GetSpacing()[0];
+  const int c = n[0] / 2;
+  double sum = 0.0;
+  int count = 0;
+  for (int k = 0; k < n[2]; ++k)
+  {
+    for (int j = 0; j < n[1]; ++j)
+    {
+      for (int i = 0; i < n[0]; ++i)
+      {
+        const double distance = h * std::sqrt(double((i - c) * (i - c) + (j - c) * (j - c) + (k - c) * (k - c)));
+        if (std::fabs(distance - r) < 0.5 * h)
+        {
+          sum += 4.0 * M_PI * distance * distance * G[medium.Index(i, j, k)];
+          ++count;
+        }
+      }
+    }
+  }
+  EXPECT_GT(count, 0);
+  return sum / count;
+}
+} // namespace
+
+TEST(ReferenceSolutions, PointSourceInScatteringMediumWithinFivePercent)
+{
+  // A unit source in the centre voxel (0.24 mean free paths wide) of a box 10 mean free paths wide.
+  // The reference asks for 10 / sqrt(1 - c) = 14 mean free paths to the boundary; 5 are used here
+  // so that the run fits the default suite. The medium missing beyond them only takes away
+  // back-scattered light, which the 5% bound has to absorb as well.
+  const auto reference = test::ReadReference("point_source.csv");
+  const Medium medium = ToMedium(
+    SceneLibrary::Make("point-source", 41, { { "c", 0.5 }, { "width", 10.0 } }));
+  const SolverResult result = test::Solve(medium, 16, 1e-4);
+  int compared = 0;
+  for (const auto& row : reference)
+  {
+    const double r = row.at("r_mfp");
+    if (r < 1.0 || r > 5.0)
+    {
+      continue;
+    }
+    EXPECT_NEAR(ShellAverage(medium, result.IncidentRadiation, r), row.at("c0.5"),
+      0.05 * row.at("c0.5"))
+      << "c = 0.5, r = " << r;
+    ++compared;
+  }
+  EXPECT_EQ(compared, 4);
+}

@@ -1,0 +1,69 @@
+#!/usr/bin/env bash
+# Usage: TestCommandLine.sh GLOBALCUBE WORKDIR
+set -u
+globalcube="$1"
+work="$2"
+rm -rf "$work" && mkdir -p "$work" && cd "$work" || exit 1
+failures=0
+fail() { echo "FAIL: $*"; failures=$((failures + 1)); }
+
+# expect_error "what" "expected text" command...: exit 1, one stderr line containing the text,
+# and no out.vti / summary.json left behind.
+expect_error() {
+  local what="$1" expected="$2"
+  shift 2
+  rm -f out.vti summary.json
+  "$@" >stdout.txt 2>stderr.txt
+  local status=$?
+  [ "$status" -eq 1 ] || fail "$what: exit status $status, expected 1"
+  [ "$(wc -l <stderr.txt)" -eq 1 ] || fail "$what: stderr has $(wc -l <stderr.txt) lines: $(cat stderr.txt)"
+  grep -qF "globalcube: error: " stderr.txt || fail "$what: no error line: $(cat stderr.txt)"
+  grep -qF "$expected" stderr.txt || fail "$what: '$expected' not in: $(cat stderr.txt)"
+  [ ! -e out.vti ] && [ ! -e out.vti.partial ] || fail "$what: left an output file"
+  [ ! -e summary.json ] || fail "$what: left a summary"
+}
+
+# A real run: scene, solve, summary.
+"$globalcube" scene haze-block --size 6 -o scene.vti || fail "scene"
+"$globalcube" solve scene.vti -o result.vti --framebuffer 4 --json result.json 2>/dev/null || fail "solve"
+[ -s result.vti ] || fail "solve wrote no result"
+for key in '"Iterations"' '"Residual"' '"Backend": "CPU"' '"TotalEscapedPower"' '"Convergence"'; do
+  grep -qF "$key" result.json || fail "summary lacks $key"
+done
+"$globalcube" montecarlo scene.vti -o mc.vti --histories 2000 --seed 3 2>/dev/null || fail "montecarlo"
+[ -s mc.vti ] || fail "montecarlo wrote no result"
+
+# Bad input.
+expect_error "missing file" "cannot open 'missing.vti'" "$globalcube" solve missing.vti -o out.vti --json summary.json
+echo "not a vti" >text.vti
+expect_error "non-VTI file" "is not a VTK XML image data" "$globalcube" solve text.vti -o out.vti --json summary.json
+head -c 700 scene.vti >truncated.vti
+expect_error "truncated file" "cannot read 'truncated.vti'" "$globalcube" solve truncated.vti -o out.vti --json summary.json
+expect_error "unknown option" "unknown option '--frame'" "$globalcube" solve scene.vti -o out.vti --frame 4
+expect_error "bad number" "needs a number" "$globalcube" solve scene.vti -o out.vti --tolerance abc
+expect_error "bad backend" "--backend must be" "$globalcube" solve scene.vti -o out.vti --backend gpu
+expect_error "framebuffer 0" "--framebuffer must be between 1 and 1024" "$globalcube" solve scene.vti -o out.vti --framebuffer 0
+expect_error "unknown scene" "unknown scene 'nope'" "$globalcube" scene nope -o out.vti
+expect_error "memory limit" "needs an estimated" "$globalcube" solve scene.vti -o out.vti --memory-limit 0.0001 --json summary.json
+/usr/bin/python3 - <<'PY' || fail "could not write the bad-data files"
+from vtkmodules.vtkIOXML import vtkXMLImageDataReader, vtkXMLImageDataWriter
+r = vtkXMLImageDataReader(); r.SetFileName("scene.vti"); r.Update()
+image = r.GetOutput()
+for name, array, value in [("negative", "Source", -1.0), ("nan", "Source", float("nan")),
+                           ("opacity", "Opacity", 2.0)]:
+    copy = image.NewInstance(); copy.DeepCopy(image)
+    copy.GetPointData().GetArray(array).SetValue(9, value)
+    w = vtkXMLImageDataWriter(); w.SetInputData(copy); w.SetFileName(name + ".vti"); w.Write()
+copy = image.NewInstance(); copy.DeepCopy(image); copy.GetPointData().RemoveArray("Opacity")
+w = vtkXMLImageDataWriter(); w.SetInputData(copy); w.SetFileName("noopacity.vti"); w.Write()
+PY
+expect_error "negative source" "Source array 'Source' component 0 has value -1 at voxel 9 (i, j, k) = (3, 1, 0)" "$globalcube" solve negative.vti -o out.vti --json summary.json
+expect_error "NaN source" "has value nan at voxel 9" "$globalcube" solve nan.vti -o out.vti --json summary.json
+expect_error "opacity above 1" "Opacity array 'Opacity' component 0 has value 2" "$globalcube" solve opacity.vti -o out.vti
+expect_error "missing array" "no Opacity array selected (point arrays: 'Source', 'Albedo'" "$globalcube" solve noopacity.vti -o out.vti
+
+if [ "$failures" -ne 0 ]; then
+  echo "$failures failure(s)"
+  exit 1
+fi
+echo "all command-line checks passed"

@@ -1,0 +1,33 @@
+#!/usr/bin/env bash
+# Set up a bare Debian 12 machine for globalcube and build it (idempotent).
+#   bash scripts/setup.sh [BUILD_DIR]
+# Installs exactly the Debian packages the build and the tests need (as root, or through sudo),
+# then configures and builds in BUILD_DIR (default: build/).
+set -euo pipefail
+here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+build="${1:-$here/build}"
+
+packages=(
+  cmake ninja-build g++ ccache pkg-config  # toolchain
+  paraview-dev python3-paraview           # ParaView 5.11 SDK with its VTK 9.2 and Python modules
+  qtbase5-dev libopenmpi-dev              # asked for by ParaView's CMake package (Qt5, VTK::mpi)
+  libegl-dev libgl1-mesa-dri              # headless OpenGL through EGL and Mesa's llvmpipe
+  libgtest-dev                            # GoogleTest
+  python3-numpy                           # the Python examples and picture scripts
+)
+missing=()
+for package in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$package" 2>/dev/null | grep -q "install ok installed" ||
+    missing+=("$package")
+done
+if ((${#missing[@]})); then
+  sudo_cmd=()
+  if [ "$(id -u)" -ne 0 ]; then sudo_cmd=(sudo); fi
+  echo "setup: installing ${missing[*]}"
+  "${sudo_cmd[@]}" apt-get update -q
+  DEBIAN_FRONTEND=noninteractive "${sudo_cmd[@]}" apt-get install -y -q --no-install-recommends "${missing[@]}"
+fi
+
+cmake -S "$here" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Release \
+  -DVTK_DIR=/usr/lib/x86_64-linux-gnu/cmake/paraview-5.11/vtk >/dev/null
+cmake --build "$build" -j "$(nproc)"
