@@ -2,6 +2,7 @@
 #include "CellModel.h"
 
 #include <cmath>
+#include <vector>
 
 namespace globalcube
 {
@@ -50,18 +51,29 @@ double CellModel::UniformEscapeProbability(double extinction) const
   return sum / (4.0 * M_PI);
 }
 
-void CellModel::Update(const CellMaterial& material, const float* incident,
-  const float* boundaryTransmittance, int stride, const float* previousFaces, int faceStride,
-  CellUpdate& result) const
+void CellModel::Update(const CellMaterial& material, const Gather& gather, CellUpdate& result) const
 {
   const double sigma = material.Extinction;
   const bool opaque = std::isinf(sigma);
   const double volume = this->Tables.GetVoxelVolume();
+  const int pixels = this->Tables.GetNumberOfPixels();
+  const int stride = gather.Stride;
+
+  // First pass: the collision probability ratio of every pixel, and from it P_u.
+  thread_local std::vector<double> ratios;
+  ratios.resize(pixels);
+  double escapeSum = 0.0;
+  for (int k = 0; k < pixels; ++k)
+  {
+    const CubePixel& pixel = this->Tables.GetPixel(k);
+    ratios[k] = ChordAbsorptionRatio(sigma, pixel);
+    escapeSum += pixel.SolidAngle * ratios[k];
+  }
+  const double uniformEscape = escapeSum / (4.0 * M_PI);
 
   // Per pixel, the power weight A_perp (1 - <exp(-sigma s)>) is the collision cross-section of the
   // voxel for light along the pixel. Means of the incident radiance use it divided by sigma
   // (finite at sigma = 0); opaque voxels use A_perp itself.
-  double escapeSum = 0.0;
   double meanNumerator = 0.0;
   double meanDenominator = 0.0;
   double collided = 0.0;
@@ -73,45 +85,50 @@ void CellModel::Update(const CellMaterial& material, const float* incident,
   std::array<double, FaceCount> faceNumerator{};
   std::array<double, FaceCount> faceDenominator{};
   std::array<double, FaceCount> facePower{};
-  const int pixels = this->Tables.GetNumberOfPixels();
   for (int k = 0; k < pixels; ++k)
   {
     const CubePixel& pixel = this->Tables.GetPixel(k);
-    const double ratio = ChordAbsorptionRatio(sigma, pixel);
+    const double ratio = ratios[k];
     const double meanWeight = pixel.SolidAngle * (opaque ? pixel.ProjectedArea : volume * ratio);
     const double powerWeight =
       pixel.SolidAngle * (opaque ? pixel.ProjectedArea : sigma * volume * ratio);
-    escapeSum += pixel.SolidAngle * ratio;
-    const double radiance = incident ? incident[k * stride] : 0.0;
-    meanNumerator += meanWeight * radiance;
+    const double radiance = gather.Radiance ? gather.Radiance[k * stride] : 0.0;
     const double halfChordTransmittance = std::exp(-sigma * this->Tables.GetReceiverExit(k));
     centreIncident += pixel.SolidAngle * halfChordTransmittance * radiance;
     centreOwnShare += pixel.SolidAngle * (1.0 - halfChordTransmittance);
-    meanDenominator += meanWeight;
-    collided += powerWeight * radiance;
     double leavingRadiance = 0.0;
+    double entering = 0.0;
     for (int a = 0; a < 3; ++a)
     {
       const int f = pixel.ReceivingFace[a];
-      const double share = pixel.ExitShare[a];
-      faceNumerator[f] += meanWeight * share * radiance;
+      const double share = pixel.FaceShare[a];
+      // Light uniformly collided (P_u) is what the centre ray saw; light collided at the face is
+      // what reaches that face past its neighbour.
+      const double faceRadiance = gather.FaceRadiance
+        ? uniformEscape * radiance +
+          (1.0 - uniformEscape) * gather.FaceRadiance[(3 * k + a) * stride]
+        : radiance;
+      entering += share * faceRadiance;
+      faceNumerator[f] += meanWeight * share * faceRadiance;
       faceDenominator[f] += meanWeight * share;
       facePower[f] += powerWeight * share;
-      if (previousFaces)
+      if (gather.PreviousFaces)
       {
         // What leaves along the pixel is what the other voxels' rays see of this one: every face
-        // facing the pixel, by projected area (eq. 30), not only the face the centre ray exits by.
-        leavingRadiance += pixel.FaceShare[a] * previousFaces[f * faceStride];
+        // facing the pixel, by projected area (eq. 30).
+        leavingRadiance += share * gather.PreviousFaces[f * stride];
       }
     }
-    if (boundaryTransmittance)
+    meanNumerator += meanWeight * entering;
+    meanDenominator += meanWeight;
+    collided += powerWeight * entering;
+    if (gather.BoundaryTransmittance)
     {
-      escaped += powerWeight * leavingRadiance * boundaryTransmittance[k * stride];
+      escaped += powerWeight * leavingRadiance * gather.BoundaryTransmittance[k * stride];
     }
   }
 
   const double a = material.Albedo;
-  const double uniformEscape = escapeSum / (4.0 * M_PI);
   const double collisionEscape =
     uniformEscape + (1.0 - uniformEscape) * SurfaceEscapeProbability(a);
   const double denominator = 1.0 - a + a * collisionEscape;

@@ -11,7 +11,8 @@
  *     S_f = Q e + R ( P_u cbar + (1 - P_u) c_f )
  *
  * where cbar is the collision-weighted mean of the incident radiance, c_f the same mean over the
- * light that enters through face f, P_u the escape probability of light born uniformly in the voxel,
+ * light that enters through face f (each pixel's light split over the faces facing it by projected
+ * area, Fig. 6; a face's share of the light is what reaches it past its own neighbour), P_u the escape probability of light born uniformly in the voxel,
  * and Q, R the emission gain and reflectance of a voxel of that thickness and albedo. The limits:
  * an optically thin voxel gives S_f = e + a G / 4 pi on every face; an opaque voxel's face f depends
  * only on e and on the light entering through f; power is conserved exactly (what enters or is born
@@ -54,14 +55,19 @@ public:
   explicit CellModel(const CubeTables& tables);
 
   /**
-   * Update one voxel. @p incident[k * stride] is the radiance arriving along pixel k,
-   * @p boundaryTransmittance[k * stride] the transmittance from the voxel's surface to the grid's
-   * boundary along pixel k, @p previousFaces the faces whose light was gathered (for the escape
-   * tally). Pass nullptr for both arrays to get the voxel's value with no incident light.
+   * Update one voxel from what its global cube gathered (all pointers may be null: no light).
+   * Values of pixel k are at index k * Stride, values of its receiving-face slot a at
+   * (3 k + a) * Stride, face f of the previous faces at f * Stride.
    */
-  void Update(const CellMaterial& material, const float* incident,
-    const float* boundaryTransmittance, int stride, const float* previousFaces, int faceStride,
-    CellUpdate& result) const;
+  struct Gather
+  {
+    const float* Radiance = nullptr;              ///< L_k along the pixel's ray from the centre
+    const float* FaceRadiance = nullptr;          ///< light entering through each receiving face
+    const float* BoundaryTransmittance = nullptr; ///< from the voxel's surface to the boundary
+    const float* PreviousFaces = nullptr;         ///< the faces that were gathered (escape tally)
+    int Stride = 1;
+  };
+  void Update(const CellMaterial& material, const Gather& gather, CellUpdate& result) const;
 
   /// P_u: probability that light born uniformly in the voxel leaves it without a collision.
   double UniformEscapeProbability(double extinction) const;

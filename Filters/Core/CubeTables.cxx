@@ -303,14 +303,10 @@ CubeTables::CubeTables(
     }
     double t = std::fmin(tNext[0], std::fmin(tNext[1], tNext[2]));
     this->ReceiverExit.push_back(t);
-    double exitShares = 0.0;
+    pixel.ExitMask = 0;
     for (int a = 0; a < 3; ++a)
     {
-      exitShares += tNext[a] == t ? pixel.FaceShare[a] : 0.0;
-    }
-    for (int a = 0; a < 3; ++a)
-    {
-      pixel.ExitShare[a] = tNext[a] == t ? pixel.FaceShare[a] / exitShares : 0.0;
+      pixel.ExitMask |= tNext[a] == t ? 1u << a : 0u;
     }
     std::array<int, 3> stepped = { 0, 0, 0 };
     for (;;)

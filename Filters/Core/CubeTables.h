@@ -39,12 +39,8 @@ struct CubePixel
   std::array<double, 3> FaceShare;
   /// Receiving faces: the face of the receiver each share belongs to, 2a + (d_a > 0).
   std::array<std::uint8_t, 3> ReceivingFace;
-  /// The share of each receiving face in the light gathered along this pixel: the face (or, through
-  /// an edge or corner, the faces) the pixel's ray leaves the receiver by, weighted like FaceShare.
-  /// This is the positional correction of Fig. 6 resolved per ray: over the pixels of a frustum it
-  /// distributes the light over every face whose hemisphere it lies in, and it never credits a
-  /// face with light that reached the ray through a neighbouring voxel (no leaks through walls).
-  std::array<double, 3> ExitShare;
+  /// Axes (bit a: axis a) of the face or faces the pixel's ray leaves the receiver by.
+  std::uint32_t ExitMask;
   /// Source faces: the face of a voxel further along the ray that looks back at the receiver.
   std::array<std::uint8_t, 3> SourceFace;
 };

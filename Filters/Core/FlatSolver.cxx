@@ -43,6 +43,10 @@ struct SweepOutputs
   }
 };
 
+/// Optical thickness (sigma_t times the smallest voxel edge) from which a voxel's faces are shaded
+/// separately (1 - P_u is then above 2%).
+constexpr float ThickOpticalSize = 0.05f;
+
 /// One Jacobi sweep over a range of receivers: gather every pixel, then update the voxel.
 template <int Channels>
 class SweepFunctor
@@ -57,12 +61,15 @@ public:
     , Previous(previous)
     , Outputs(outputs)
   {
+    const std::array<double, 3>& h = medium.GetSpacing();
+    this->ThinSize = static_cast<float>(std::min(h[0], std::min(h[1], h[2])));
   }
 
   void Initialize()
   {
     const std::size_t values = static_cast<std::size_t>(this->Tables.GetNumberOfPixels()) * Channels;
     this->Radiance.Local().assign(values, 0.0f);
+    this->FaceRadiance.Local().assign(3 * values, 0.0f);
     this->Transmittance.Local().assign(values, 0.0f);
     this->MaxUpdate.Local() = 0.0;
     this->Steps.Local() = 0.0;
@@ -71,6 +78,7 @@ public:
   void operator()(vtkIdType begin, vtkIdType end)
   {
     std::vector<float>& radiance = this->Radiance.Local();
+    std::vector<float>& faceRadiance = this->FaceRadiance.Local();
     std::vector<float>& transmittance = this->Transmittance.Local();
     double& maxUpdate = this->MaxUpdate.Local();
     double& steps = this->Steps.Local();
@@ -85,6 +93,7 @@ public:
         static_cast<int>((p / extent[0]) % extent[1]),
         static_cast<int>(p / (static_cast<vtkIdType>(extent[0]) * extent[1])) };
       long raySteps = 0;
+      const bool thick = this->ThickVoxel(p);
       for (int k = 0; k < pixels; ++k)
       {
         CompositeRay<Channels>(this->Tables, k, this->Walks[k], ijk, extent,
@@ -95,6 +104,7 @@ public:
           radiance[k * Channels + c] = ray.Radiance[c];
           transmittance[k * Channels + c] = ray.Transmittance[c];
         }
+        this->ShadeFaces(k, ijk, p, thick, ray, faceRadiance.data() + 3 * k * Channels, raySteps);
       }
       steps += static_cast<double>(raySteps);
       for (int c = 0; c < Channels; ++c)
@@ -103,8 +113,13 @@ public:
         const CellMaterial material = { this->TheMedium.Extinction[n], this->TheMedium.Albedo[n],
           this->TheMedium.Emission[n] };
         const float* previousFaces = this->Previous + p * FaceCount * Channels + c;
-        this->Cell.Update(material, radiance.data() + c, transmittance.data() + c, Channels,
-          previousFaces, Channels, update);
+        CellModel::Gather gather;
+        gather.Radiance = radiance.data() + c;
+        gather.FaceRadiance = faceRadiance.data() + c;
+        gather.BoundaryTransmittance = transmittance.data() + c;
+        gather.PreviousFaces = previousFaces;
+        gather.Stride = Channels;
+        this->Cell.Update(material, gather, update);
         for (int f = 0; f < FaceCount; ++f)
         {
           const float value = static_cast<float>(update.Faces[f]);
@@ -146,13 +161,76 @@ public:
   double SweepSteps = 0.0;
 
 private:
+  /**
+   * The light entering each face of the receiver that faces pixel k. The face the pixel's ray leaves
+   * by sees what the ray gathered. Another face facing the pixel first sees its neighbour: the
+   * light reaching it is what arrives at that neighbour's centre along the pixel (the neighbour's
+   * own ray), through the neighbour's half chord, which shows the neighbour's face that touches the
+   * receiver. A face on the grid's boundary receives nothing (vacuum). Only optically thick
+   * receivers need this (ThickVoxel): a thin voxel collides light in its volume, where the centre
+   * ray is the right sample, and the model weights the faces by 1 - P_u, which vanishes there.
+   */
+  void ShadeFaces(int k, const std::array<int, 3>& ijk, vtkIdType p, bool thick,
+    const RayResult<Channels>& ray, float* faceRadiance, long& steps) const
+  {
+    const CubePixel& pixel = this->Tables.GetPixel(k);
+    const std::array<int, 3>& extent = this->TheMedium.GetExtent();
+    const std::ptrdiff_t stride[3] = { 1, extent[0],
+      static_cast<std::ptrdiff_t>(extent[0]) * extent[1] };
+    for (int a = 0; a < 3; ++a)
+    {
+      float* slot = faceRadiance + a * Channels;
+      const int side = pixel.Direction[a] > 0.0 ? 1 : -1;
+      if (!thick || (pixel.ExitMask & (1u << a)) || pixel.FaceShare[a] == 0.0)
+      {
+        std::copy(ray.Radiance, ray.Radiance + Channels, slot);
+        continue;
+      }
+      std::array<int, 3> neighbour = ijk;
+      neighbour[a] += side;
+      if (neighbour[a] < 0 || neighbour[a] >= extent[a])
+      {
+        std::fill(slot, slot + Channels, 0.0f);
+        continue;
+      }
+      const std::ptrdiff_t n = p + side * stride[a];
+      RayResult<Channels> beyond;
+      CompositeRay<Channels>(this->Tables, k, this->Walks[k], neighbour, extent,
+        static_cast<std::size_t>(n), this->TheMedium.Extinction.data(), this->Previous, beyond);
+      steps += beyond.Steps;
+      const float* sigma = this->TheMedium.Extinction.data() + n * Channels;
+      const float* shown = this->Previous + (n * FaceCount + pixel.SourceFace[a]) * Channels;
+      const float halfChord = static_cast<float>(this->Tables.GetReceiverExit(k));
+      for (int c = 0; c < Channels; ++c)
+      {
+        const float through = std::exp(-sigma[c] * halfChord);
+        slot[c] = shown[c] * (1.0f - through) + through * beyond.Radiance[c];
+      }
+    }
+  }
+
+  /// Whether a voxel is optically thick enough in some channel for its faces to differ.
+  bool ThickVoxel(vtkIdType p) const
+  {
+    for (int c = 0; c < Channels; ++c)
+    {
+      if (this->TheMedium.Extinction[p * Channels + c] * this->ThinSize >= ThickOpticalSize)
+      {
+        return true;
+      }
+    }
+    return false;
+  }
+
   const Medium& TheMedium;
   const CubeTables& Tables;
   const CellModel& Cell;
   const std::vector<PixelWalk>& Walks;
   const float* Previous;
   SweepOutputs& Outputs;
+  float ThinSize = 0.0f; ///< the smallest voxel edge
   vtkSMPThreadLocal<std::vector<float>> Radiance;
+  vtkSMPThreadLocal<std::vector<float>> FaceRadiance;
   vtkSMPThreadLocal<std::vector<float>> Transmittance;
   vtkSMPThreadLocal<double> MaxUpdate;
   vtkSMPThreadLocal<double> Steps;
@@ -173,7 +251,7 @@ void InitialFaces(const Medium& medium, const CellModel& cell, std::vector<float
         continue;
       }
       const CellMaterial material = { medium.Extinction[n], medium.Albedo[n], medium.Emission[n] };
-      cell.Update(material, nullptr, nullptr, 0, nullptr, 0, update);
+      cell.Update(material, CellModel::Gather(), update);
       const vtkIdType voxel = n / channels;
       const int c = static_cast<int>(n % channels);
       for (int f = 0; f < FaceCount; ++f)

@@ -24,8 +24,11 @@ struct Fixture
   CellUpdate Update(double sigma, double albedo, double emission)
   {
     CellUpdate update;
-    this->Cell.Update({ sigma, albedo, emission }, this->Incident.data(),
-      this->Transmittance.data(), 1, this->Previous.data(), 1, update);
+    CellModel::Gather gather;
+    gather.Radiance = this->Incident.data();
+    gather.BoundaryTransmittance = this->Transmittance.data();
+    gather.PreviousFaces = this->Previous.data();
+    this->Cell.Update({ sigma, albedo, emission }, gather, update);
     return update;
   }
   /// Light of radiance @p value arriving along every pixel whose direction has d[axis] * side > 0.
