@@ -33,7 +33,7 @@ const char* const Usage = R"(usage:
   globalcube solve IN.vti -o OUT.vti [--backend auto|opengl|cpu] [--framebuffer R]
                    [--tolerance T] [--max-iterations N] [--albedo A]
                    [--opacity-unit-distance D] [--threads N] [--memory-limit MIB]
-                   [--json SUMMARY.json]
+                   [--acceleration auto|jacobi|krylov] [--json SUMMARY.json]
   globalcube montecarlo IN.vti -o OUT.vti --histories N [--seed S] [--batches B]
                    [--albedo A] [--opacity-unit-distance D] [--threads N] [--json SUMMARY.json]
   globalcube bench flat [--sizes 32,64] [--framebuffer R] [--steps N] [--threads N]
@@ -123,10 +123,22 @@ int Solve(const std::vector<std::string>& args)
   const Options options(args,
     { { "-o", true }, { "--backend", true }, { "--framebuffer", true }, { "--tolerance", true },
       { "--max-iterations", true }, { "--albedo", true }, { "--opacity-unit-distance", true },
-      { "--threads", true }, { "--memory-limit", true }, { "--json", true } });
+      { "--threads", true }, { "--memory-limit", true }, { "--json", true },
+      { "--acceleration", true } });
   const std::string input = RequireOneInput(options, "input .vti file");
   const std::string output = RequireOutput(options);
   vtkNew<vtkGlobalCubeRadiosity> filter;
+  const std::string acceleration = options.String("--acceleration", "auto");
+  if (acceleration == "auto" || acceleration == "jacobi" || acceleration == "krylov")
+  {
+    filter->SetAcceleration(acceleration == "auto"
+        ? vtkGlobalCubeRadiosity::AUTO_ACCELERATION
+        : (acceleration == "jacobi" ? vtkGlobalCubeRadiosity::JACOBI : vtkGlobalCubeRadiosity::KRYLOV));
+  }
+  else
+  {
+    throw UsageError("--acceleration must be auto, jacobi or krylov, not '" + acceleration + "'");
+  }
   const std::string backend = options.String("--backend", "auto");
   if (backend == "auto")
   {

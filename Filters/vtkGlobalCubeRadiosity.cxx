@@ -139,6 +139,10 @@ int vtkGlobalCubeRadiosity::RequestData(
   settings.ConvergenceTolerance = this->ConvergenceTolerance;
   settings.MaximumIterations = this->MaximumIterations;
   settings.NumberOfThreads = this->NumberOfThreads;
+  settings.Acceleration = this->Acceleration == JACOBI
+    ? globalcube::SolverSettings::AccelerationType::Jacobi
+    : (this->Acceleration == KRYLOV ? globalcube::SolverSettings::AccelerationType::Krylov
+                                    : globalcube::SolverSettings::AccelerationType::Auto);
   const double estimateMiB =
     static_cast<double>(globalcube::FlatSolver::EstimateMemory(medium, settings)) / 1048576.0;
   double limitMiB = this->MemoryLimit;
@@ -194,7 +198,7 @@ int vtkGlobalCubeRadiosity::RequestData(
   vtkGlobalCubeSummary summary;
   summary.Backend = "CPU";
   summary.Device = vtkGlobalCubeSummary::DescribeCPU(this->NumberOfThreads);
-  summary.Effects = vtkGlobalCubeSummary::DescribeEffects(medium);
+  summary.Effects = vtkGlobalCubeSummary::DescribeEffects(medium, result.Accelerated);
   summary.FrameBufferSize = this->FrameBufferSize;
   summary.SetFromResult(result);
   summary.AddToFieldData(output->GetFieldData());
@@ -217,4 +221,8 @@ void vtkGlobalCubeRadiosity::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Backend: "
      << (this->Backend == AUTO ? "Auto" : (this->Backend == OPENGL ? "OpenGL" : "CPU")) << "\n";
   os << indent << "MemoryLimit: " << this->MemoryLimit << "\n";
+  os << indent << "Acceleration: "
+     << (this->Acceleration == JACOBI ? "Jacobi"
+                                      : (this->Acceleration == KRYLOV ? "Krylov" : "Auto"))
+     << "\n";
 }

@@ -87,6 +87,24 @@ public:
   void SetBackendToCPU() { this->SetBackend(CPU); }
   ///@}
 
+  /// How the relaxation converges.
+  enum AccelerationType
+  {
+    AUTO_ACCELERATION = 0, ///< GMRES where some albedo is 0.5 or more, else Jacobi
+    JACOBI = 1,            ///< plain Jacobi sweeps (paper eq. 21)
+    KRYLOV = 2             ///< GMRES with the sweep as its operator
+  };
+
+  ///@{
+  /**
+   * Acceleration of the relaxation (AUTO_ACCELERATION, JACOBI or KRYLOV). Jacobi's error
+   * shrinks by about the albedo per sweep, which stalls in thick media at albedo near 1; GMRES
+   * reaches the same answer in far fewer sweeps there. Default AUTO_ACCELERATION.
+   */
+  vtkSetClampMacro(Acceleration, int, AUTO_ACCELERATION, KRYLOV);
+  vtkGetMacro(Acceleration, int);
+  ///@}
+
   ///@{
   /**
    * Refuse runs whose memory estimate exceeds this many MiB; 0 (the default) means the physical
@@ -112,6 +130,7 @@ protected:
   double ConvergenceTolerance = 1e-4;
   int MaximumIterations = 1000;
   int Backend = AUTO;
+  int Acceleration = AUTO_ACCELERATION;
   double MemoryLimit = 0.0;
 
 private:

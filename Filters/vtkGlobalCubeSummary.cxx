@@ -92,7 +92,7 @@ std::string vtkGlobalCubeSummary::DescribeCPU(int requestedThreads)
   return text.str();
 }
 
-std::string vtkGlobalCubeSummary::DescribeEffects(const globalcube::Medium& medium)
+std::string vtkGlobalCubeSummary::DescribeEffects(const globalcube::Medium& medium, bool accelerated)
 {
   const std::array<double, 3>& h = medium.GetSpacing();
   const double size = (h[0] + h[1] + h[2]) / 3.0;
@@ -109,7 +109,8 @@ std::string vtkGlobalCubeSummary::DescribeEffects(const globalcube::Medium& medi
   text << (medium.GetNumberOfChannels() == 3 ? "RGB (3 channels)" : "gray (1 channel)") << "; ";
   if (maximumAlbedo > 0.0)
   {
-    text << "isotropic scattering (largest albedo " << maximumAlbedo << "): Jacobi relaxation";
+    text << "isotropic scattering (largest albedo " << maximumAlbedo << "): "
+         << (accelerated ? "GMRES-accelerated relaxation" : "Jacobi relaxation");
   }
   else
   {

@@ -47,6 +47,10 @@ struct SweepOutputs
 /// separately (1 - P_u is then above 2%).
 constexpr float ThickOpticalSize = 0.05f;
 
+/// Largest albedo from which Auto acceleration uses GMRES: below it Jacobi converges in a few
+/// sweeps (the error shrinks by about the albedo per sweep).
+constexpr float KrylovAlbedo = 0.5f;
+
 /// One Jacobi sweep over a range of receivers: gather every pixel, then update the voxel.
 template <int Channels>
 class SweepFunctor
@@ -262,99 +266,314 @@ void InitialFaces(const Medium& medium, const CellModel& cell, std::vector<float
   });
 }
 
+/// The relaxation of one medium: Jacobi sweeps, or GMRES with the sweep as its operator.
 template <int Channels>
-bool Relax(const Medium& medium, const SolverSettings& settings, SolverResult& result,
-  const FlatSolver::ProgressCallback& progress)
+class Relaxation
 {
-  const Clock::time_point start = Clock::now();
-  const std::array<int, 3>& extent = medium.GetExtent();
-  const CubeTables tables(settings.FrameBufferSize, medium.GetSpacing(), extent);
-  const CellModel cell(tables);
-  std::vector<PixelWalk> walks;
-  for (const CubePixel& pixel : tables.GetPixels())
+public:
+  Relaxation(const Medium& medium, const SolverSettings& settings,
+    const FlatSolver::ProgressCallback& progress)
+    : TheMedium(medium)
+    , Settings(settings)
+    , Progress(progress)
+    , Tables(settings.FrameBufferSize, medium.GetSpacing(), medium.GetExtent())
+    , Cell(Tables)
+    , Voxels(static_cast<vtkIdType>(medium.GetNumberOfVoxels()))
+    // Batches bound the time between progress reports and abort checks.
+    , Batch(std::max<vtkIdType>(1, 262144 / Tables.GetNumberOfPixels()))
   {
-    walks.push_back(MakePixelWalk(pixel, extent));
+    for (const CubePixel& pixel : this->Tables.GetPixels())
+    {
+      this->Walks.push_back(MakePixelWalk(pixel, medium.GetExtent()));
+    }
+    this->Outputs.Allocate(medium.GetNumberOfVoxels(), Channels);
   }
-  const vtkIdType voxels = static_cast<vtkIdType>(medium.GetNumberOfVoxels());
-  // Batches bound the time between progress reports and abort checks.
-  const vtkIdType batch = std::max<vtkIdType>(1, 262144 / tables.GetNumberOfPixels());
 
-  std::vector<float> previous;
-  InitialFaces(medium, cell, previous);
-  SweepOutputs outputs;
-  outputs.Allocate(medium.GetNumberOfVoxels(), Channels);
+  /// Run to convergence; false when aborted.
+  bool Run(SolverResult& result)
+  {
+    const Clock::time_point start = Clock::now();
+    std::vector<float> faces;
+    InitialFaces(this->TheMedium, this->Cell, faces);
+    this->Emission = faces;
+    const bool finished = this->UseKrylov() ? this->Gmres(faces) : this->Jacobi(faces);
+    if (!finished)
+    {
+      return false;
+    }
+    result.Channels = Channels;
+    result.Faces = std::move(this->Outputs.Faces);
+    result.Radiosity = std::move(this->Outputs.Radiosity);
+    result.IncidentRadiation = std::move(this->Outputs.IncidentRadiation);
+    result.AbsorbedPowerDensity = std::move(this->Outputs.AbsorbedPowerDensity);
+    result.Steps = std::move(this->Steps);
+    result.Iterations = static_cast<int>(result.Steps.size());
+    result.Residual = this->Residual;
+    result.Converged = this->Residual < this->Settings.ConvergenceTolerance;
+    result.Accelerated = this->UseKrylov();
+    result.EmittedPower.assign(Channels, 0.0);
+    result.AbsorbedPower.assign(Channels, 0.0);
+    result.EscapedPower.assign(Channels, 0.0);
+    for (std::size_t n = 0; n < this->Outputs.Emitted.size(); ++n)
+    {
+      result.EmittedPower[n % Channels] += this->Outputs.Emitted[n];
+      result.AbsorbedPower[n % Channels] += this->Outputs.Absorbed[n];
+      result.EscapedPower[n % Channels] += this->Outputs.Escaped[n];
+    }
+    result.Seconds = std::chrono::duration<double>(Clock::now() - start).count();
+    return true;
+  }
 
-  std::vector<RelaxationStep> steps;
-  double residual = INFINITY;
-  double expectedSweeps = 1.0;
-  int sweep = 0;
-  bool converged = false;
-  while (sweep < settings.MaximumIterations && !converged)
+private:
+  bool UseKrylov() const
+  {
+    switch (this->Settings.Acceleration)
+    {
+      case SolverSettings::AccelerationType::Jacobi:
+        return false;
+      case SolverSettings::AccelerationType::Krylov:
+        return true;
+      default:
+        return *std::max_element(this->TheMedium.Albedo.begin(), this->TheMedium.Albedo.end()) >=
+          KrylovAlbedo;
+    }
+  }
+
+  /**
+   * One gather of every receiver from @p faces into Outputs (Outputs.Faces = Q e + K faces).
+   * Returns false when aborted; @p maxUpdate is the largest relative change of a face.
+   */
+  bool Sweep(const float* faces, double& maxUpdate)
   {
     const Clock::time_point sweepStart = Clock::now();
-    SweepFunctor<Channels> functor(medium, tables, cell, walks, previous.data(), outputs);
-    double sweepSteps = 0.0;
-    double sweepUpdate = 0.0;
-    for (vtkIdType begin = 0; begin < voxels; begin += batch)
+    SweepFunctor<Channels> functor(
+      this->TheMedium, this->Tables, this->Cell, this->Walks, faces, this->Outputs);
+    double steps = 0.0;
+    maxUpdate = 0.0;
+    const int done = static_cast<int>(this->Steps.size());
+    for (vtkIdType begin = 0; begin < this->Voxels; begin += this->Batch)
     {
-      const vtkIdType end = std::min(voxels, begin + batch);
+      const vtkIdType end = std::min(this->Voxels, begin + this->Batch);
       vtkSMPTools::For(begin, end, functor);
-      sweepSteps += functor.SweepSteps;
-      sweepUpdate = std::max(sweepUpdate, functor.SweepMaxUpdate);
-      const double done = (sweep + static_cast<double>(end) / voxels) / expectedSweeps;
-      if (progress && !progress(std::min(0.99, done)))
+      steps += functor.SweepSteps;
+      maxUpdate = std::max(maxUpdate, functor.SweepMaxUpdate);
+      const double fraction =
+        (done + static_cast<double>(end) / this->Voxels) / this->ExpectedSweeps;
+      if (this->Progress && !this->Progress(std::min(0.99, fraction)))
       {
         return false;
       }
     }
-    ++sweep;
-    previous.swap(outputs.Faces);
-    // Relaxation converges geometrically: extrapolate the sweeps left from the last two updates.
-    if (std::isfinite(residual) && sweepUpdate > 0.0 && sweepUpdate < residual)
+    RelaxationStep row;
+    row.Step = done + 1;
+    row.Elements = static_cast<std::size_t>(this->Voxels);
+    row.Rays = static_cast<std::size_t>(this->Voxels) * this->Tables.GetNumberOfPixels();
+    row.VoxelSteps = steps;
+    row.Seconds = std::chrono::duration<double>(Clock::now() - sweepStart).count();
+    row.MaxUpdate = maxUpdate;
+    this->Steps.push_back(row);
+    return true;
+  }
+
+  /// Geometric convergence: extrapolate the sweeps still needed from the last two residuals.
+  void EstimateSweeps(double previous, double current)
+  {
+    const double tolerance = this->Settings.ConvergenceTolerance;
+    const int done = static_cast<int>(this->Steps.size());
+    if (std::isfinite(previous) && current > 0.0 && current < previous)
     {
-      const double rate = sweepUpdate / residual;
-      const double left = std::log(settings.ConvergenceTolerance / sweepUpdate) / std::log(rate);
-      expectedSweeps = std::min<double>(settings.MaximumIterations, sweep + std::max(0.0, left));
+      const double left = std::log(tolerance / current) / std::log(current / previous);
+      this->ExpectedSweeps =
+        std::min<double>(this->Settings.MaximumIterations, done + std::max(0.0, left) + 1.0);
     }
     else
     {
-      expectedSweeps = std::max<double>(expectedSweeps, sweep + 1);
+      this->ExpectedSweeps = std::max<double>(this->ExpectedSweeps, done + 1);
     }
-    residual = sweepUpdate;
-    converged = residual < settings.ConvergenceTolerance;
-
-    RelaxationStep row;
-    row.Level = 0;
-    row.Step = sweep;
-    row.Elements = static_cast<std::size_t>(voxels);
-    row.Rays = static_cast<std::size_t>(voxels) * tables.GetNumberOfPixels();
-    row.VoxelSteps = sweepSteps;
-    row.Seconds = std::chrono::duration<double>(Clock::now() - sweepStart).count();
-    row.MaxUpdate = sweepUpdate;
-    steps.push_back(row);
   }
 
-  result.Channels = Channels;
-  result.Faces = std::move(previous);
-  result.Radiosity = std::move(outputs.Radiosity);
-  result.IncidentRadiation = std::move(outputs.IncidentRadiation);
-  result.AbsorbedPowerDensity = std::move(outputs.AbsorbedPowerDensity);
-  result.Steps = std::move(steps);
-  result.Iterations = sweep;
-  result.Residual = residual;
-  result.Converged = converged;
-  result.EmittedPower.assign(Channels, 0.0);
-  result.AbsorbedPower.assign(Channels, 0.0);
-  result.EscapedPower.assign(Channels, 0.0);
-  for (std::size_t n = 0; n < outputs.Emitted.size(); ++n)
+  bool Jacobi(std::vector<float>& faces)
   {
-    result.EmittedPower[n % Channels] += outputs.Emitted[n];
-    result.AbsorbedPower[n % Channels] += outputs.Absorbed[n];
-    result.EscapedPower[n % Channels] += outputs.Escaped[n];
+    double previous = INFINITY;
+    while (static_cast<int>(this->Steps.size()) < this->Settings.MaximumIterations)
+    {
+      if (!this->Sweep(faces.data(), this->Residual))
+      {
+        return false;
+      }
+      faces = this->Outputs.Faces;
+      this->EstimateSweeps(previous, this->Residual);
+      previous = this->Residual;
+      if (this->Residual < this->Settings.ConvergenceTolerance)
+      {
+        break;
+      }
+    }
+    return true;
   }
-  result.Seconds = std::chrono::duration<double>(Clock::now() - start).count();
-  return true;
-}
+
+  /**
+   * GMRES(m) on (I - K) S = Q e, where K is the linear part of a sweep (one sweep per Krylov
+   * vector). Each cycle ends with a Jacobi sweep from its solution: that sweep's largest relative
+   * update is the convergence measure of the Jacobi path, and it leaves consistent outputs.
+   */
+  bool Gmres(std::vector<float>& faces)
+  {
+    const std::size_t size = faces.size();
+    const std::vector<double> source(faces.begin(), faces.end()); // b = Q e
+    std::vector<double> x = source;
+    const double sourceNorm = Norm(source);
+    const int m = std::max(1, this->Settings.KrylovDimension);
+    std::vector<std::vector<double>> basis(m + 1, std::vector<double>(size));
+    std::vector<float> argument(size);
+    double innerTolerance = 0.1 * this->Settings.ConvergenceTolerance;
+    double previous = INFINITY;
+    for (;;)
+    {
+      // The Jacobi sweep from x: S = Q e + K x. Its change S - x is the residual b - (I - K) x.
+      std::copy(x.begin(), x.end(), argument.begin());
+      if (!this->Sweep(argument.data(), this->Residual))
+      {
+        return false;
+      }
+      this->EstimateSweeps(previous, this->Residual);
+      previous = this->Residual;
+      if (this->Residual < this->Settings.ConvergenceTolerance || sourceNorm == 0.0 ||
+        static_cast<int>(this->Steps.size()) >= this->Settings.MaximumIterations)
+      {
+        return true;
+      }
+      std::vector<double>& r = basis[0];
+      for (std::size_t n = 0; n < size; ++n)
+      {
+        r[n] = this->Outputs.Faces[n] - x[n];
+      }
+      double beta = Norm(r);
+      if (!(beta > 0.0))
+      {
+        continue;
+      }
+      Scale(r, 1.0 / beta);
+      std::vector<std::vector<double>> H(m + 1, std::vector<double>(m, 0.0));
+      std::vector<double> cs(m), sn(m), g(m + 1, 0.0);
+      g[0] = beta;
+      int j = 0;
+      for (; j < m && static_cast<int>(this->Steps.size()) < this->Settings.MaximumIterations;)
+      {
+        // w = (I - K) v_j
+        std::copy(basis[j].begin(), basis[j].end(), argument.begin());
+        std::vector<double>& w = basis[j + 1];
+        if (!this->ApplyK(argument, w))
+        {
+          return false;
+        }
+        for (std::size_t n = 0; n < size; ++n)
+        {
+          w[n] = basis[j][n] - w[n];
+        }
+        for (int i = 0; i <= j; ++i) // modified Gram-Schmidt
+        {
+          H[i][j] = Dot(w, basis[i]);
+          Axpy(-H[i][j], basis[i], w);
+        }
+        H[j + 1][j] = Norm(w);
+        if (H[j + 1][j] > 0.0)
+        {
+          Scale(w, 1.0 / H[j + 1][j]);
+        }
+        for (int i = 0; i < j; ++i) // Givens rotations
+        {
+          const double t = cs[i] * H[i][j] + sn[i] * H[i + 1][j];
+          H[i + 1][j] = -sn[i] * H[i][j] + cs[i] * H[i + 1][j];
+          H[i][j] = t;
+        }
+        const double rho = std::hypot(H[j][j], H[j + 1][j]);
+        cs[j] = rho > 0.0 ? H[j][j] / rho : 1.0;
+        sn[j] = rho > 0.0 ? H[j + 1][j] / rho : 0.0;
+        H[j][j] = rho;
+        H[j + 1][j] = 0.0;
+        g[j + 1] = -sn[j] * g[j];
+        g[j] = cs[j] * g[j];
+        ++j;
+        this->Steps.back().MaxUpdate = std::fabs(g[j]) / sourceNorm;
+        if (std::fabs(g[j]) < innerTolerance * sourceNorm || rho == 0.0)
+        {
+          break;
+        }
+      }
+      // x += V y with H y = g (upper triangular).
+      std::vector<double> y(j, 0.0);
+      for (int i = j - 1; i >= 0; --i)
+      {
+        double sum = g[i];
+        for (int k = i + 1; k < j; ++k)
+        {
+          sum -= H[i][k] * y[k];
+        }
+        y[i] = H[i][i] != 0.0 ? sum / H[i][i] : 0.0;
+      }
+      for (int i = 0; i < j; ++i)
+      {
+        Axpy(y[i], basis[i], x);
+      }
+      innerTolerance *= 0.1;
+    }
+  }
+
+  /// out = K v: a sweep of v less its emission part Q e.
+  bool ApplyK(const std::vector<float>& v, std::vector<double>& out)
+  {
+    double ignored = 0.0;
+    if (!this->Sweep(v.data(), ignored))
+    {
+      return false;
+    }
+    for (std::size_t n = 0; n < out.size(); ++n)
+    {
+      out[n] = static_cast<double>(this->Outputs.Faces[n]) - this->Emission[n];
+    }
+    return true;
+  }
+
+  static double Dot(const std::vector<double>& a, const std::vector<double>& b)
+  {
+    double sum = 0.0;
+    for (std::size_t n = 0; n < a.size(); ++n)
+    {
+      sum += a[n] * b[n];
+    }
+    return sum;
+  }
+  static double Norm(const std::vector<double>& a) { return std::sqrt(Dot(a, a)); }
+  static void Scale(std::vector<double>& a, double factor)
+  {
+    for (double& value : a)
+    {
+      value *= factor;
+    }
+  }
+  static void Axpy(double alpha, const std::vector<double>& x, std::vector<double>& y)
+  {
+    for (std::size_t n = 0; n < x.size(); ++n)
+    {
+      y[n] += alpha * x[n];
+    }
+  }
+
+  const Medium& TheMedium;
+  const SolverSettings& Settings;
+  const FlatSolver::ProgressCallback& Progress;
+  const CubeTables Tables;
+  const CellModel Cell;
+  std::vector<PixelWalk> Walks;
+  const vtkIdType Voxels;
+  const vtkIdType Batch;
+  SweepOutputs Outputs;
+  std::vector<float> Emission; ///< Q e per face, for ApplyK
+  std::vector<RelaxationStep> Steps;
+  double Residual = INFINITY;
+  double ExpectedSweeps = 1.0;
+};
 } // namespace
 
 FlatSolver::FlatSolver(const Medium& medium, const SolverSettings& settings)
@@ -370,9 +589,14 @@ bool FlatSolver::Solve(SolverResult& result, const ProgressCallback& progress) c
   // ParaView's VTK defaults to the Sequential SMP backend; the relaxation needs every core.
   const vtkSMPTools::Config threads(this->Settings.NumberOfThreads, "STDThread", false);
   vtkSMPTools::LocalScope(threads, [&]() {
-    finished = this->TheMedium.GetNumberOfChannels() == 3
-      ? Relax<3>(this->TheMedium, this->Settings, computed, progress)
-      : Relax<1>(this->TheMedium, this->Settings, computed, progress);
+    if (this->TheMedium.GetNumberOfChannels() == 3)
+    {
+      finished = Relaxation<3>(this->TheMedium, this->Settings, progress).Run(computed);
+    }
+    else
+    {
+      finished = Relaxation<1>(this->TheMedium, this->Settings, progress).Run(computed);
+    }
   });
   if (finished)
   {
@@ -389,12 +613,15 @@ std::size_t FlatSolver::EstimateMemory(const Medium& medium, const SolverSetting
   const std::array<int, 3>& e = medium.GetExtent();
   const std::size_t templateSteps = pixels * (e[0] + e[1] + e[2]);
   const std::size_t threads = 64; // generous bound on the per-thread gather buffers
+  const std::size_t krylov = static_cast<std::size_t>(settings.KrylovDimension + 3) * FaceCount *
+    sizeof(double); // GMRES basis, solution and source
   return values * (3 * sizeof(float)            // the medium
+           + krylov
            + 2 * FaceCount * sizeof(float)      // previous and new faces
            + 3 * sizeof(float)                  // radiosity, G, absorbed density
            + 3 * sizeof(double))                // per-voxel energy tallies
     + templateSteps * sizeof(TraversalStep) + pixels * (sizeof(CubePixel) + sizeof(PixelWalk)) +
-    threads * pixels * medium.GetNumberOfChannels() * 2 * sizeof(float);
+    threads * pixels * medium.GetNumberOfChannels() * 5 * sizeof(float);
 }
 
 } // namespace globalcube

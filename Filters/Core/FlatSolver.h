@@ -24,6 +24,17 @@ struct SolverSettings
   double ConvergenceTolerance = 1e-4; ///< stop when the largest relative face update is below
   int MaximumIterations = 1000;       ///< relaxation sweeps at most
   int NumberOfThreads = 0;            ///< 0: all cores
+  /// How the relaxation converges. Jacobi: plain sweeps, the error shrinks by about the albedo
+  /// per sweep. Krylov: GMRES(KrylovDimension) with the sweep as its operator, for high albedo.
+  /// Auto: Krylov where some albedo is 0.5 or more, else Jacobi.
+  enum class AccelerationType
+  {
+    Auto,
+    Jacobi,
+    Krylov
+  };
+  AccelerationType Acceleration = AccelerationType::Auto;
+  int KrylovDimension = 20;
 };
 
 /// One relaxation sweep, a row of the convergence table (the paper's Table 1).
@@ -51,6 +62,7 @@ struct SolverResult
   int Iterations = 0;
   double Residual = 0.0;
   bool Converged = false;
+  bool Accelerated = false; ///< GMRES was used
   double Seconds = 0.0;
   /// Energy balance per channel: emitted = absorbed + escaped up to the discretisation.
   std::vector<double> EmittedPower;
