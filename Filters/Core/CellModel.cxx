@@ -59,17 +59,36 @@ void CellModel::Update(const CellMaterial& material, const Gather& gather, CellU
   const int pixels = this->Tables.GetNumberOfPixels();
   const int stride = gather.Stride;
 
-  // First pass: the collision probability ratio of every pixel, and from it P_u.
-  thread_local std::vector<double> ratios;
-  ratios.resize(pixels);
-  double escapeSum = 0.0;
-  for (int k = 0; k < pixels; ++k)
+  // The per-pixel functions of sigma: collision probability ratio and half-chord transmittance,
+  // and from them P_u. Neighbouring receivers mostly share their material, so the last ones are
+  // kept per thread (keyed by the tables too: one thread may serve several solves).
+  struct SigmaFunctions
   {
-    const CubePixel& pixel = this->Tables.GetPixel(k);
-    ratios[k] = ChordAbsorptionRatio(sigma, pixel);
-    escapeSum += pixel.SolidAngle * ratios[k];
+    std::uint64_t Tables = 0;
+    double Sigma = -1.0;
+    std::vector<double> Ratio;
+    std::vector<double> HalfChordTransmittance;
+    double UniformEscape = 1.0;
+  };
+  thread_local SigmaFunctions cache;
+  if (cache.Tables != this->Tables.GetIdentity() || !(cache.Sigma == sigma))
+  {
+    cache.Tables = this->Tables.GetIdentity();
+    cache.Sigma = sigma;
+    cache.Ratio.resize(pixels);
+    cache.HalfChordTransmittance.resize(pixels);
+    double escapeSum = 0.0;
+    for (int k = 0; k < pixels; ++k)
+    {
+      const CubePixel& pixel = this->Tables.GetPixel(k);
+      cache.Ratio[k] = ChordAbsorptionRatio(sigma, pixel);
+      cache.HalfChordTransmittance[k] = std::exp(-sigma * this->Tables.GetReceiverExit(k));
+      escapeSum += pixel.SolidAngle * cache.Ratio[k];
+    }
+    cache.UniformEscape = escapeSum / (4.0 * M_PI);
   }
-  const double uniformEscape = escapeSum / (4.0 * M_PI);
+  const std::vector<double>& ratios = cache.Ratio;
+  const double uniformEscape = cache.UniformEscape;
 
   // Per pixel, the power weight A_perp (1 - <exp(-sigma s)>) is the collision cross-section of the
   // voxel for light along the pixel. Means of the incident radiance use it divided by sigma
@@ -93,7 +112,7 @@ void CellModel::Update(const CellMaterial& material, const Gather& gather, CellU
     const double powerWeight =
       pixel.SolidAngle * (opaque ? pixel.ProjectedArea : sigma * volume * ratio);
     const double radiance = gather.Radiance ? gather.Radiance[k * stride] : 0.0;
-    const double halfChordTransmittance = std::exp(-sigma * this->Tables.GetReceiverExit(k));
+    const double halfChordTransmittance = cache.HalfChordTransmittance[k];
     centreIncident += pixel.SolidAngle * halfChordTransmittance * radiance;
     centreOwnShare += pixel.SolidAngle * (1.0 - halfChordTransmittance);
     double leavingRadiance = 0.0;

@@ -2,6 +2,7 @@
 #include "CubeTables.h"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <stdexcept>
 
@@ -199,6 +200,8 @@ CubeTables::CubeTables(
   int resolution, const std::array<double, 3>& spacing, const std::array<int, 3>& extent)
   : Resolution(resolution)
 {
+  static std::atomic<std::uint64_t> identities(0);
+  this->Identity = ++identities;
   if (resolution < 1)
   {
     throw std::invalid_argument("FrameBufferSize must be at least 1");

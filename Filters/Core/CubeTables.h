@@ -67,6 +67,8 @@ public:
   CubeTables(int resolution, const std::array<double, 3>& spacing, const std::array<int, 3>& extent);
 
   int GetResolution() const { return this->Resolution; }
+  /// A number no other CubeTables of this process has: a key for caches of per-table values.
+  std::uint64_t GetIdentity() const { return this->Identity; }
   int GetNumberOfPixels() const { return static_cast<int>(this->Pixels.size()); }
   const CubePixel& GetPixel(int k) const { return this->Pixels[k]; }
   const std::vector<CubePixel>& GetPixels() const { return this->Pixels; }
@@ -86,6 +88,7 @@ public:
   std::size_t GetTemplateMemory() const { return this->Steps.size() * sizeof(TraversalStep); }
 
 private:
+  std::uint64_t Identity;
   int Resolution;
   double VoxelVolume;
   std::vector<CubePixel> Pixels;

@@ -15,9 +15,39 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <cstring>
 
 namespace globalcube
 {
+
+/**
+ * exp(-x) for x >= 0 (x may be +infinity) in single precision, relative error below 2e-7:
+ * 2^t = 2^round(t) 2^f with f in [-0.5, 0.5] and a degree-6 polynomial for 2^f (Cephes' exp2f).
+ * The compositing loop spends most of its time here; the library expf is several times slower.
+ */
+inline float ExpNegative(float x)
+{
+  if (!(x < 87.0f))
+  {
+    return 0.0f;
+  }
+  const float t = -x * 1.44269504088896341f;
+  // Round to nearest by the float addition of 1.5 * 2^23 (no libm call, exact for |t| < 2^22).
+  const float whole = (t + 12582912.0f) - 12582912.0f;
+  const float f = t - whole;
+  float p = 1.535336188319500e-4f;
+  p = p * f + 1.339887440266574e-3f;
+  p = p * f + 9.618437357674640e-3f;
+  p = p * f + 5.550332471162809e-2f;
+  p = p * f + 2.402264791363012e-1f;
+  p = p * f + 6.931472028550421e-1f;
+  p = p * f + 1.0f;
+  // 2^whole by building the exponent bits (whole is in [-126, 0] here).
+  const std::int32_t bits = (static_cast<std::int32_t>(whole) + 127) << 23;
+  float scale;
+  std::memcpy(&scale, &bits, sizeof(scale));
+  return p * scale;
+}
 
 /// What a pixel's ray needs beyond its template: grid strides per axis mask and the step budget.
 struct PixelWalk
@@ -87,7 +117,7 @@ inline void CompositeRay(const CubeTables& tables, int k, const PixelWalk& walk,
     bool blocked = true;
     for (int c = 0; c < Channels; ++c)
     {
-      const float transmittance = std::exp(-sigma[c] * step->Chord);
+      const float transmittance = ExpNegative(sigma[c] * step->Chord);
       const float shown = share[0] * face[faceOffset[0] + c] + share[1] * face[faceOffset[1] + c] +
         share[2] * face[faceOffset[2] + c];
       ray.Radiance[c] += ray.Transmittance[c] * (1.0f - transmittance) * shown;

@@ -116,3 +116,40 @@ TEST(Invariants, GlobalCubeAgreesWithMonteCarloOnHazeBlock)
   ASSERT_GT(count, 1000);
   EXPECT_LT(std::sqrt(sum / count), 0.03);
 }
+
+TEST(Invariants, KrylovAccelerationReachesTheJacobiAnswerInFewerSweeps)
+{
+  // 12 mean free paths across, albedo 0.95: Jacobi's error shrinks by about 0.95 per sweep.
+  const Medium medium = ToMedium(
+    SceneLibrary::Make("scattering-cube", 12, { { "beta", 12.0 }, { "albedo", 0.95 } }));
+  SolverSettings settings;
+  settings.FrameBufferSize = 4;
+  settings.ConvergenceTolerance = 1e-7;
+  settings.MaximumIterations = 5000;
+  SolverResult jacobi, krylov;
+  settings.Acceleration = SolverSettings::AccelerationType::Jacobi;
+  ASSERT_TRUE(FlatSolver(medium, settings).Solve(jacobi));
+  settings.Acceleration = SolverSettings::AccelerationType::Krylov;
+  ASSERT_TRUE(FlatSolver(medium, settings).Solve(krylov));
+  ASSERT_TRUE(jacobi.Converged);
+  ASSERT_TRUE(krylov.Converged);
+  EXPECT_TRUE(krylov.Accelerated);
+  EXPECT_LT(krylov.Iterations * 3, jacobi.Iterations);
+  double worst = 0.0;
+  for (std::size_t n = 0; n < jacobi.Faces.size(); ++n)
+  {
+    worst = std::max<double>(worst, std::fabs(krylov.Faces[n] - jacobi.Faces[n]) / jacobi.Faces[n]);
+  }
+  // Jacobi stops when one sweep changes nothing by 1e-7, which leaves it about
+  // 1e-7 / (1 - 0.95) from the fixed point; GMRES is closer.
+  EXPECT_LT(worst, 1e-5);
+  for (const RelaxationStep& step : jacobi.Steps)
+  {
+    EXPECT_TRUE(std::isfinite(step.MaxUpdate));
+  }
+  // Jacobi's update shrinks monotonically after the first sweeps.
+  for (std::size_t s = 3; s < jacobi.Steps.size(); ++s)
+  {
+    EXPECT_LE(jacobi.Steps[s].MaxUpdate, jacobi.Steps[s - 1].MaxUpdate * (1.0 + 1e-6)) << s;
+  }
+}

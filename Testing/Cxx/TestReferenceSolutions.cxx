@@ -4,6 +4,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <ostream>
+
 using namespace globalcube;
 
 TEST(ReferenceSolutions, IsothermalCubeCentreWithinOnePercent)
@@ -96,28 +99,54 @@ double ShellAverage(const Medium& medium, const std::vector<float>& G, double r)
 }
 } // namespace
 
-TEST(ReferenceSolutions, PointSourceInScatteringMediumWithinFivePercent)
+/// One point-source run: scattering ratio c, box width and voxels, and the radii compared there.
+struct PointSourceCase
 {
-  // A unit source in the centre voxel (0.24 mean free paths wide) of a box 10 mean free paths wide.
-  // The reference asks for 10 / sqrt(1 - c) = 14 mean free paths to the boundary; 5 are used here
-  // so that the run fits the default suite. The medium missing beyond them only takes away
-  // back-scattered light, which the 5% bound has to absorb as well.
+  double C;
+  double Width;
+  int Size;
+  std::vector<double> Radii;
+};
+
+void PrintTo(const PointSourceCase& c, std::ostream* os)
+{
+  *os << "c " << c.C << ", width " << c.Width << " mfp, " << c.Size << "^3";
+}
+
+class PointSource : public ::testing::TestWithParam<PointSourceCase>
+{
+};
+
+TEST_P(PointSource, FourPiRSquaredPhiWithinFivePercent)
+{
+  // A unit source in the centre voxel of a box of Width mean free paths. The reference asks for
+  // 10 / sqrt(1 - c) mean free paths to the boundary; to fit the default suite the boxes here are
+  // smaller, and each radius is compared in a box where it lies at least 2 mean free paths inside.
+  // The fine box (voxels 0.24 mfp: r = 1 is 4 source widths) serves r <= 3, a coarser, wider one
+  // r = 5. The shell average over voxel centres within half a voxel of r removes the ray effect.
+  const PointSourceCase& param = GetParam();
   const auto reference = test::ReadReference("point_source.csv");
-  const Medium medium = ToMedium(
-    SceneLibrary::Make("point-source", 41, { { "c", 0.5 }, { "width", 10.0 } }));
-  const SolverResult result = test::Solve(medium, 16, 1e-4);
+  const Medium medium = ToMedium(SceneLibrary::Make(
+    "point-source", param.Size, { { "c", param.C }, { "width", param.Width } }));
+  const SolverResult result = test::Solve(medium, 8, 1e-4);
+  ASSERT_TRUE(result.Converged);
+  const std::string column = param.C == 0.5 ? "c0.5" : "c0.9";
   int compared = 0;
   for (const auto& row : reference)
   {
     const double r = row.at("r_mfp");
-    if (r < 1.0 || r > 5.0)
+    if (std::find(param.Radii.begin(), param.Radii.end(), r) == param.Radii.end())
     {
       continue;
     }
-    EXPECT_NEAR(ShellAverage(medium, result.IncidentRadiation, r), row.at("c0.5"),
-      0.05 * row.at("c0.5"))
-      << "c = 0.5, r = " << r;
+    EXPECT_NEAR(ShellAverage(medium, result.IncidentRadiation, r), row.at(column),
+      0.05 * row.at(column))
+      << "c = " << param.C << ", r = " << r;
     ++compared;
   }
-  EXPECT_EQ(compared, 4);
+  EXPECT_EQ(compared, static_cast<int>(param.Radii.size()));
 }
+
+INSTANTIATE_TEST_SUITE_P(ReferenceSolutions, PointSource,
+  ::testing::Values(PointSourceCase{ 0.5, 10.0, 41, { 1.0, 2.0, 3.0 } },
+    PointSourceCase{ 0.5, 16.0, 33, { 5.0 } }, PointSourceCase{ 0.9, 10.0, 41, { 1.0, 2.0, 3.0 } }));
