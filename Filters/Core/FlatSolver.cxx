@@ -69,6 +69,12 @@ public:
     this->ThinSize = static_cast<float>(std::min(h[0], std::min(h[1], h[2])));
   }
 
+  /// Which channels of a voxel are optically thick enough for its faces to be shaded separately.
+  struct ThickChannels
+  {
+    bool Channel[Channels];
+    bool Any;
+  };
   void Initialize()
   {
     const std::size_t values = static_cast<std::size_t>(this->Tables.GetNumberOfPixels()) * Channels;
@@ -97,7 +103,7 @@ public:
         static_cast<int>((p / extent[0]) % extent[1]),
         static_cast<int>(p / (static_cast<vtkIdType>(extent[0]) * extent[1])) };
       long raySteps = 0;
-      const bool thick = this->ThickVoxel(p);
+      const ThickChannels thick = this->Thickness(p);
       for (int k = 0; k < pixels; ++k)
       {
         CompositeRay<Channels>(this->Tables, k, this->Walks[k], ijk, extent,
@@ -174,7 +180,7 @@ private:
    * receivers need this (ThickVoxel): a thin voxel collides light in its volume, where the centre
    * ray is the right sample, and the model weights the faces by 1 - P_u, which vanishes there.
    */
-  void ShadeFaces(int k, const std::array<int, 3>& ijk, vtkIdType p, bool thick,
+  void ShadeFaces(int k, const std::array<int, 3>& ijk, vtkIdType p, const ThickChannels& thick,
     const RayResult<Channels>& ray, float* faceRadiance, long& steps) const
   {
     const CubePixel& pixel = this->Tables.GetPixel(k);
@@ -185,7 +191,7 @@ private:
     {
       float* slot = faceRadiance + a * Channels;
       const int side = pixel.Direction[a] > 0.0 ? 1 : -1;
-      if (!thick || (pixel.ExitMask & (1u << a)) || pixel.FaceShare[a] == 0.0)
+      if (!thick.Any || (pixel.ExitMask & (1u << a)) || pixel.FaceShare[a] == 0.0)
       {
         std::copy(ray.Radiance, ray.Radiance + Channels, slot);
         continue;
@@ -208,22 +214,22 @@ private:
       for (int c = 0; c < Channels; ++c)
       {
         const float through = std::exp(-sigma[c] * halfChord);
-        slot[c] = shown[c] * (1.0f - through) + through * beyond.Radiance[c];
+        slot[c] = thick.Channel[c] ? shown[c] * (1.0f - through) + through * beyond.Radiance[c]
+                                   : ray.Radiance[c];
       }
     }
   }
 
-  /// Whether a voxel is optically thick enough in some channel for its faces to differ.
-  bool ThickVoxel(vtkIdType p) const
+  ThickChannels Thickness(vtkIdType p) const
   {
+    ThickChannels thick{};
     for (int c = 0; c < Channels; ++c)
     {
-      if (this->TheMedium.Extinction[p * Channels + c] * this->ThinSize >= ThickOpticalSize)
-      {
-        return true;
-      }
+      thick.Channel[c] =
+        this->TheMedium.Extinction[p * Channels + c] * this->ThinSize >= ThickOpticalSize;
+      thick.Any = thick.Any || thick.Channel[c];
     }
-    return false;
+    return thick;
   }
 
   const Medium& TheMedium;

@@ -18,7 +18,7 @@ expect_error() {
   [ "$status" -eq 1 ] || fail "$what: exit status $status, expected 1"
   [ "$(wc -l <stderr.txt)" -eq 1 ] || fail "$what: stderr has $(wc -l <stderr.txt) lines: $(cat stderr.txt)"
   grep -qF "globalcube: error: " stderr.txt || fail "$what: no error line: $(cat stderr.txt)"
-  grep -qF "$expected" stderr.txt || fail "$what: '$expected' not in: $(cat stderr.txt)"
+  grep -qF -- "$expected" stderr.txt || fail "$what: '$expected' not in: $(cat stderr.txt)"
   [ ! -e out.vti ] && [ ! -e out.vti.partial ] || fail "$what: left an output file"
   [ ! -e summary.json ] || fail "$what: left a summary"
 }

@@ -124,7 +124,8 @@ TEST(Invariants, KrylovAccelerationReachesTheJacobiAnswerInFewerSweeps)
     SceneLibrary::Make("scattering-cube", 12, { { "beta", 12.0 }, { "albedo", 0.95 } }));
   SolverSettings settings;
   settings.FrameBufferSize = 4;
-  settings.ConvergenceTolerance = 1e-7;
+  // Sweeps run in single precision: a relative update of 1e-6 is well above their round-off.
+  settings.ConvergenceTolerance = 1e-6;
   settings.MaximumIterations = 5000;
   SolverResult jacobi, krylov;
   settings.Acceleration = SolverSettings::AccelerationType::Jacobi;
@@ -140,9 +141,9 @@ TEST(Invariants, KrylovAccelerationReachesTheJacobiAnswerInFewerSweeps)
   {
     worst = std::max<double>(worst, std::fabs(krylov.Faces[n] - jacobi.Faces[n]) / jacobi.Faces[n]);
   }
-  // Jacobi stops when one sweep changes nothing by 1e-7, which leaves it about
-  // 1e-7 / (1 - 0.95) from the fixed point; GMRES is closer.
-  EXPECT_LT(worst, 1e-5);
+  // Jacobi stops when one sweep changes nothing by 1e-6, which leaves it up to about
+  // 1e-6 / (1 - 0.95) = 2e-5 from the fixed point.
+  EXPECT_LT(worst, 1e-4);
   for (const RelaxationStep& step : jacobi.Steps)
   {
     EXPECT_TRUE(std::isfinite(step.MaxUpdate));
@@ -151,5 +152,44 @@ TEST(Invariants, KrylovAccelerationReachesTheJacobiAnswerInFewerSweeps)
   for (std::size_t s = 3; s < jacobi.Steps.size(); ++s)
   {
     EXPECT_LE(jacobi.Steps[s].MaxUpdate, jacobi.Steps[s - 1].MaxUpdate * (1.0 + 1e-6)) << s;
+  }
+}
+
+TEST(Invariants, ColourChannelsAreIndependentGrayProblems)
+{
+  // An RGB medium whose channels differ in albedo and extinction: every channel must be exactly the
+  // gray solve of that channel's properties.
+  const Medium gray = ToMedium(SceneLibrary::Make("wall", 8));
+  Medium rgb(gray.GetExtent(), gray.GetSpacing(), 3);
+  std::array<Medium, 3> channels = { gray, gray, gray };
+  for (std::size_t v = 0; v < gray.GetNumberOfVoxels(); ++v)
+  {
+    channels[1].Albedo[v] = 0.5f * gray.Albedo[v];
+    channels[2].Extinction[v] = 3.0f * gray.Extinction[v];
+    channels[2].Emission[v] = 2.0f * gray.Emission[v];
+    for (int c = 0; c < 3; ++c)
+    {
+      rgb.Extinction[3 * v + c] = channels[c].Extinction[v];
+      rgb.Albedo[3 * v + c] = channels[c].Albedo[v];
+      rgb.Emission[3 * v + c] = channels[c].Emission[v];
+    }
+  }
+  SolverSettings settings;
+  settings.FrameBufferSize = 4;
+  settings.ConvergenceTolerance = 1e-6;
+  settings.Acceleration = SolverSettings::AccelerationType::Jacobi;
+  SolverResult colour;
+  ASSERT_TRUE(FlatSolver(rgb, settings).Solve(colour));
+  for (int c = 0; c < 3; ++c)
+  {
+    SolverResult single;
+    ASSERT_TRUE(FlatSolver(channels[c], settings).Solve(single));
+    // Jacobi runs until every channel has converged, so the colour run may take more sweeps.
+    for (std::size_t v = 0; v < gray.GetNumberOfVoxels(); ++v)
+    {
+      EXPECT_NEAR(colour.IncidentRadiation[3 * v + c], single.IncidentRadiation[v],
+        1e-5 * single.IncidentRadiation[v] + 1e-30)
+        << "channel " << c << " voxel " << v;
+    }
   }
 }
