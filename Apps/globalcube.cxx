@@ -58,6 +58,29 @@ std::string RequireOneInput(const Options& options, const char* what)
   return options.Positional()[0];
 }
 
+/**
+ * Run @p filter on the image in @p input and write its output to @p output and, if @p json is not
+ * empty, its summary (with @p convergence, if given) there. Any error throws before a file is
+ * written.
+ */
+void RunOnFile(vtkGlobalCubeVolumeAlgorithm* filter, const std::string& command,
+  const std::string& input, const std::string& output, const std::string& json,
+  vtkTable* convergence)
+{
+  vtkSmartPointer<vtkImageData> image = ReadImage(input);
+  filter->SetInputData(image);
+  ErrorCollector errors;
+  errors.Watch(filter);
+  AttachProgressBar(filter, command);
+  filter->Update();
+  errors.ThrowIfError(command + " '" + input + "': ");
+  WriteImage(filter->GetOutput(), output);
+  if (!json.empty())
+  {
+    WriteText(json, SummaryJson(filter->GetOutput(), convergence));
+  }
+}
+
 int ListScenes()
 {
   for (const auto& entry : SceneLibrary::GetDescriptions())
@@ -199,18 +222,7 @@ int Solve(const std::vector<std::string>& args)
   }
   filter->SetMemoryLimit(memory);
 
-  vtkSmartPointer<vtkImageData> image = ReadImage(input);
-  filter->SetInputData(image);
-  ErrorCollector errors;
-  errors.Watch(filter);
-  AttachProgressBar(filter, "solve");
-  filter->Update();
-  errors.ThrowIfError("solve '" + input + "': ");
-  WriteImage(filter->GetOutput(), output);
-  if (options.Has("--json"))
-  {
-    WriteText(options.String("--json"), SummaryJson(filter->GetOutput(), filter->GetConvergenceOutput()));
-  }
+  RunOnFile(filter, "solve", input, output, options.String("--json"), filter->GetConvergenceOutput());
   return 0;
 }
 
@@ -245,18 +257,7 @@ int MonteCarloCommand(const std::vector<std::string>& args)
   filter->SetAlbedo(albedo);
   filter->SetOpacityUnitDistance(unit);
   filter->SetNumberOfThreads(static_cast<int>(threads));
-  vtkSmartPointer<vtkImageData> image = ReadImage(input);
-  filter->SetInputData(image);
-  ErrorCollector errors;
-  errors.Watch(filter);
-  AttachProgressBar(filter, "montecarlo");
-  filter->Update();
-  errors.ThrowIfError("montecarlo '" + input + "': ");
-  WriteImage(filter->GetOutput(), output);
-  if (options.Has("--json"))
-  {
-    WriteText(options.String("--json"), SummaryJson(filter->GetOutput(), nullptr));
-  }
+  RunOnFile(filter, "montecarlo", input, output, options.String("--json"), nullptr);
   return 0;
 }
 } // namespace
