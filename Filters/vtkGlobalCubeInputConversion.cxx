@@ -174,7 +174,7 @@ std::string vtkGlobalCubeConvertInput(vtkImageData* image, const vtkGlobalCubeIn
     opacityUnitDistance > 0.0 ? opacityUnitDistance : (spacing[0] + spacing[1] + spacing[2]) / 3.0;
   layout.HasAlbedoArray = arrays.Albedo != nullptr;
   int channels = 1;
-  for (vtkDataArray* array : { arrays.Source, arrays.Opacity, arrays.Albedo })
+  for (vtkDataArray* array : { arrays.Source, arrays.Opacity, arrays.Albedo, arrays.Anisotropy })
   {
     if (array && array->GetNumberOfComponents() == 3)
     {
@@ -209,16 +209,10 @@ std::string vtkGlobalCubeConvertInput(vtkImageData* image, const vtkGlobalCubeIn
   }
   if (problem.empty() && arrays.Anisotropy)
   {
-    std::vector<float> anisotropy(medium.GetNumberOfVoxels(), 0.0f);
-    problem = ReadChannels("Anisotropy", arrays.Anisotropy, 1, layout.Voxels, anisotropy,
+    problem = ReadChannels("Anisotropy", arrays.Anisotropy, channels, layout.Voxels,
+      medium.Anisotropy,
       [](double v) {
-        if (!(v > -1.0 && v < 1.0))
-        {
-          return std::string("must be in (-1, 1)");
-        }
-        return v == 0.0 ? std::string()
-                        : std::string("anisotropic (Henyey-Greenstein) scattering is not "
-                                      "implemented yet; only g = 0 is accepted");
+        return v > -1.0 && v < 1.0 ? std::string() : std::string("must be in (-1, 1)");
       },
       [](double v) { return static_cast<float>(v); });
   }

@@ -95,6 +95,10 @@ int vtkGlobalCubeScene::RequestData(
   vtkGlobalCubeAddVoxelArray(pointData, "Source", scene.Source, scene.Channels);
   vtkGlobalCubeAddVoxelArray(pointData, "Opacity", scene.Opacity, scene.Channels);
   vtkGlobalCubeAddVoxelArray(pointData, "Albedo", scene.Albedo, scene.Channels);
+  if (!scene.Anisotropy.empty())
+  {
+    vtkGlobalCubeAddVoxelArray(pointData, "Anisotropy", scene.Anisotropy, scene.Channels);
+  }
   output->GetPointData()->SetActiveScalars("Source");
   return 1;
 }

@@ -6,6 +6,7 @@ get_filename_component(_gc_root "${CMAKE_CURRENT_LIST_DIR}/.." ABSOLUTE)
 set(_gc_core
   CubeTables
   CellModel
+  PhaseTables
   Medium
   FlatSolver
   MonteCarlo

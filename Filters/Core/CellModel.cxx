@@ -30,8 +30,9 @@ double ChordAbsorptionRatio(double sigma, const CubePixel& pixel)
 }
 } // namespace
 
-CellModel::CellModel(const CubeTables& tables)
+CellModel::CellModel(const CubeTables& tables, const PhaseTables* phase)
   : Tables(tables)
+  , Phase(phase)
 {
 }
 
@@ -59,62 +60,82 @@ void CellModel::Update(const CellMaterial& material, const Gather& gather, CellU
   const int pixels = this->Tables.GetNumberOfPixels();
   const int stride = gather.Stride;
 
-  // The per-pixel functions of sigma: collision probability ratio and half-chord transmittance,
-  // and from them P_u. Neighbouring receivers mostly share their material, so the last ones are
-  // kept per thread (keyed by the tables too: one thread may serve several solves).
+  // Everything that depends only on sigma: per pixel the collision weights and the half-chord
+  // transmittance, per face the weights' sums, and P_u. Neighbouring receivers mostly share their
+  // material, so the last ones are kept per thread (keyed by the tables too: one thread may serve
+  // several solves).
+  //
+  // Per pixel, the power weight A_perp (1 - <exp(-sigma s)>) is the collision cross-section of the
+  // voxel for light along the pixel. Means of the incident radiance use it divided by sigma
+  // (finite at sigma = 0); opaque voxels use A_perp itself.
   struct SigmaFunctions
   {
     std::uint64_t Tables = 0;
     double Sigma = -1.0;
-    std::vector<double> Ratio;
+    std::vector<double> MeanWeight;
+    std::vector<double> PowerWeight;
     std::vector<double> HalfChordTransmittance;
     double UniformEscape = 1.0;
+    double MeanDenominator = 0.0;
+    double CentreOwnShare = 0.0;
+    std::array<double, FaceCount> FaceDenominator{};
+    std::array<double, FaceCount> FacePower{};
+    double EmittingPower = 0.0;
   };
   thread_local SigmaFunctions cache;
   if (cache.Tables != this->Tables.GetIdentity() || !(cache.Sigma == sigma))
   {
     cache.Tables = this->Tables.GetIdentity();
     cache.Sigma = sigma;
-    cache.Ratio.resize(pixels);
+    cache.MeanWeight.resize(pixels);
+    cache.PowerWeight.resize(pixels);
     cache.HalfChordTransmittance.resize(pixels);
+    cache.FaceDenominator.fill(0.0);
+    cache.FacePower.fill(0.0);
     double escapeSum = 0.0;
+    cache.MeanDenominator = 0.0;
+    cache.CentreOwnShare = 0.0;
     for (int k = 0; k < pixels; ++k)
     {
       const CubePixel& pixel = this->Tables.GetPixel(k);
-      cache.Ratio[k] = ChordAbsorptionRatio(sigma, pixel);
+      const double ratio = ChordAbsorptionRatio(sigma, pixel);
+      escapeSum += pixel.SolidAngle * ratio;
+      cache.MeanWeight[k] = pixel.SolidAngle * (opaque ? pixel.ProjectedArea : volume * ratio);
+      cache.PowerWeight[k] =
+        pixel.SolidAngle * (opaque ? pixel.ProjectedArea : sigma * volume * ratio);
       cache.HalfChordTransmittance[k] = std::exp(-sigma * this->Tables.GetReceiverExit(k));
-      escapeSum += pixel.SolidAngle * cache.Ratio[k];
+      cache.CentreOwnShare += pixel.SolidAngle * (1.0 - cache.HalfChordTransmittance[k]);
+      cache.MeanDenominator += cache.MeanWeight[k];
+      for (int a = 0; a < 3; ++a)
+      {
+        cache.FaceDenominator[pixel.ReceivingFace[a]] += cache.MeanWeight[k] * pixel.FaceShare[a];
+        cache.FacePower[pixel.ReceivingFace[a]] += cache.PowerWeight[k] * pixel.FaceShare[a];
+      }
     }
     cache.UniformEscape = escapeSum / (4.0 * M_PI);
+    cache.EmittingPower = 0.0;
+    for (double p : cache.FacePower)
+    {
+      cache.EmittingPower += p;
+    }
   }
-  const std::vector<double>& ratios = cache.Ratio;
   const double uniformEscape = cache.UniformEscape;
+  const bool anisotropic = material.Anisotropy != 0.0 && this->Phase;
 
-  // Per pixel, the power weight A_perp (1 - <exp(-sigma s)>) is the collision cross-section of the
-  // voxel for light along the pixel. Means of the incident radiance use it divided by sigma
-  // (finite at sigma = 0); opaque voxels use A_perp itself.
   double meanNumerator = 0.0;
-  double meanDenominator = 0.0;
   double collided = 0.0;
   double escaped = 0.0;
   // G at the receiver's centre: what arrives through the half chord of the receiver itself, which
   // shows its own (mean) radiance, plus the gathered light attenuated along that half chord.
   double centreIncident = 0.0;
-  double centreOwnShare = 0.0;
   std::array<double, FaceCount> faceNumerator{};
-  std::array<double, FaceCount> faceDenominator{};
-  std::array<double, FaceCount> facePower{};
+  std::array<double, FaceCount> scatteredNumerator{};
   for (int k = 0; k < pixels; ++k)
   {
     const CubePixel& pixel = this->Tables.GetPixel(k);
-    const double ratio = ratios[k];
-    const double meanWeight = pixel.SolidAngle * (opaque ? pixel.ProjectedArea : volume * ratio);
-    const double powerWeight =
-      pixel.SolidAngle * (opaque ? pixel.ProjectedArea : sigma * volume * ratio);
+    const double meanWeight = cache.MeanWeight[k];
     const double radiance = gather.Radiance ? gather.Radiance[k * stride] : 0.0;
-    const double halfChordTransmittance = cache.HalfChordTransmittance[k];
-    centreIncident += pixel.SolidAngle * halfChordTransmittance * radiance;
-    centreOwnShare += pixel.SolidAngle * (1.0 - halfChordTransmittance);
+    centreIncident += pixel.SolidAngle * cache.HalfChordTransmittance[k] * radiance;
     double leavingRadiance = 0.0;
     double entering = 0.0;
     for (int a = 0; a < 3; ++a)
@@ -129,8 +150,6 @@ void CellModel::Update(const CellMaterial& material, const Gather& gather, CellU
         : radiance;
       entering += share * faceRadiance;
       faceNumerator[f] += meanWeight * share * faceRadiance;
-      faceDenominator[f] += meanWeight * share;
-      facePower[f] += powerWeight * share;
       if (gather.PreviousFaces)
       {
         // What leaves along the pixel is what the other voxels' rays see of this one: every face
@@ -139,11 +158,27 @@ void CellModel::Update(const CellMaterial& material, const Gather& gather, CellU
       }
     }
     meanNumerator += meanWeight * entering;
-    meanDenominator += meanWeight;
-    collided += powerWeight * entering;
+    collided += cache.PowerWeight[k] * entering;
+    if (anisotropic && entering != 0.0)
+    {
+      // The phase function's share of this pixel's light per face, renormalised so that the
+      // scattered power is exactly the collided power for this voxel's own face weights.
+      const std::array<double, FaceCount> weights = this->Phase->Lookup(material.Anisotropy, k);
+      // (FaceDenominator is FacePower / sigma: the same ratio, and finite at sigma = 0.)
+      double total = 0.0;
+      for (int f = 0; f < FaceCount; ++f)
+      {
+        total += cache.FaceDenominator[f] * weights[f];
+      }
+      const double normalise = cache.MeanDenominator / total;
+      for (int f = 0; f < FaceCount; ++f)
+      {
+        scatteredNumerator[f] += meanWeight * entering * weights[f] * normalise;
+      }
+    }
     if (gather.BoundaryTransmittance)
     {
-      escaped += powerWeight * leavingRadiance * gather.BoundaryTransmittance[k * stride];
+      escaped += cache.PowerWeight[k] * leavingRadiance * gather.BoundaryTransmittance[k * stride];
     }
   }
 
@@ -155,7 +190,7 @@ void CellModel::Update(const CellMaterial& material, const Gather& gather, CellU
   // not emit (Medium::Validate rejects that), so Q e is 0 and R is 1 there.
   const double gain = denominator > 0.0 ? 1.0 / denominator : 0.0;
   const double reflectance = denominator > 0.0 ? a * collisionEscape / denominator : 1.0;
-  const double meanIncident = meanNumerator / meanDenominator;
+  const double meanIncident = meanNumerator / cache.MeanDenominator;
   const double emitted = gain * material.Emission;
 
   double leaving = 0.0;
@@ -163,24 +198,21 @@ void CellModel::Update(const CellMaterial& material, const Gather& gather, CellU
   double emittingArea = 0.0;
   for (int f = 0; f < FaceCount; ++f)
   {
-    const double faceIncident = faceNumerator[f] / faceDenominator[f];
+    const double faceIncident = faceNumerator[f] / cache.FaceDenominator[f];
+    const double scattered =
+      anisotropic ? scatteredNumerator[f] / cache.MeanDenominator : meanIncident;
     const double value =
-      emitted + reflectance * (uniformEscape * meanIncident + (1.0 - uniformEscape) * faceIncident);
+      emitted + reflectance * (uniformEscape * scattered + (1.0 - uniformEscape) * faceIncident);
     result.Faces[f] = value;
-    leaving += value * facePower[f];
-    meanRadiance += value * faceDenominator[f];
-    emittingArea += faceDenominator[f];
+    leaving += value * cache.FacePower[f];
+    meanRadiance += value * cache.FaceDenominator[f];
+    emittingArea += cache.FaceDenominator[f];
   }
   meanRadiance /= emittingArea;
 
-  double emittingPower = 0.0;
-  for (double p : facePower)
-  {
-    emittingPower += p;
-  }
   result.MeanRadiance = meanRadiance;
-  result.IncidentRadiation = centreIncident + centreOwnShare * meanRadiance;
-  result.EmittedPower = opaque ? emitted * emittingPower
+  result.IncidentRadiation = centreIncident + cache.CentreOwnShare * meanRadiance;
+  result.EmittedPower = opaque ? emitted * cache.EmittingPower
                                : 4.0 * M_PI * sigma * material.Emission * volume;
   result.CollidedPower = collided;
   result.LeavingPower = leaving;

@@ -10,7 +10,8 @@
  *
  *     S_f = Q e + R ( P_u cbar + (1 - P_u) c_f )
  *
- * where cbar is the collision-weighted mean of the incident radiance, c_f the same mean over the
+ * where cbar is the collision-weighted mean of the incident radiance (for anisotropic scattering,
+ * per face: weighted by the Henyey-Greenstein share of each pixel's light leaving that face), c_f the same mean over the
  * light that enters through face f (each pixel's light split over the faces facing it by projected
  * area, Fig. 6; a face's share of the light is what reaches it past its own neighbour), P_u the escape probability of light born uniformly in the voxel,
  * and Q, R the emission gain and reflectance of a voxel of that thickness and albedo. The limits:
@@ -22,6 +23,7 @@
 #define globalcube_CellModel_h
 
 #include "CubeTables.h"
+#include "PhaseTables.h"
 
 #include <array>
 
@@ -34,6 +36,7 @@ struct CellMaterial
   double Extinction; ///< sigma_t, may be +infinity
   double Albedo;
   double Emission;   ///< e, a radiance
+  double Anisotropy = 0.0; ///< Henyey-Greenstein g
 };
 
 /// The result of one update of one voxel in one channel; powers in radiance x area x solid angle.
@@ -52,7 +55,8 @@ struct CellUpdate
 class CellModel
 {
 public:
-  explicit CellModel(const CubeTables& tables);
+  /// @p phase holds the tables of every asymmetry the voxels use (may be null: all isotropic).
+  explicit CellModel(const CubeTables& tables, const PhaseTables* phase = nullptr);
 
   /**
    * Update one voxel from what its global cube gathered (all pointers may be null: no light).
@@ -80,6 +84,7 @@ public:
 
 private:
   const CubeTables& Tables;
+  const PhaseTables* Phase;
 };
 
 } // namespace globalcube

@@ -199,6 +199,7 @@ bool GaussFromMoments(const std::array<double, 6>& mu, int nodes, double support
 CubeTables::CubeTables(
   int resolution, const std::array<double, 3>& spacing, const std::array<int, 3>& extent)
   : Resolution(resolution)
+  , Spacing(spacing)
 {
   static std::atomic<std::uint64_t> identities(0);
   this->Identity = ++identities;

@@ -73,6 +73,7 @@ public:
   const CubePixel& GetPixel(int k) const { return this->Pixels[k]; }
   const std::vector<CubePixel>& GetPixels() const { return this->Pixels; }
   double GetVoxelVolume() const { return this->VoxelVolume; }
+  const std::array<double, 3>& GetSpacing() const { return this->Spacing; }
   /// Half-chord of the receiver itself along pixel k (the ray starts at its centre).
   double GetReceiverExit(int k) const { return this->ReceiverExit[k]; }
 
@@ -90,6 +91,7 @@ public:
 private:
   std::uint64_t Identity;
   int Resolution;
+  std::array<double, 3> Spacing;
   double VoxelVolume;
   std::vector<CubePixel> Pixels;
   std::vector<double> ReceiverExit;

@@ -121,7 +121,7 @@ public:
       {
         const std::size_t n = static_cast<std::size_t>(p) * Channels + c;
         const CellMaterial material = { this->TheMedium.Extinction[n], this->TheMedium.Albedo[n],
-          this->TheMedium.Emission[n] };
+          this->TheMedium.Emission[n], this->TheMedium.Anisotropy[n] };
         const float* previousFaces = this->Previous + p * FaceCount * Channels + c;
         CellModel::Gather gather;
         gather.Radiance = radiance.data() + c;
@@ -260,7 +260,8 @@ void InitialFaces(const Medium& medium, const CellModel& cell, std::vector<float
       {
         continue;
       }
-      const CellMaterial material = { medium.Extinction[n], medium.Albedo[n], medium.Emission[n] };
+      const CellMaterial material = { medium.Extinction[n], medium.Albedo[n], medium.Emission[n],
+        medium.Anisotropy[n] };
       cell.Update(material, CellModel::Gather(), update);
       const vtkIdType voxel = n / channels;
       const int c = static_cast<int>(n % channels);
@@ -283,11 +284,13 @@ public:
     , Settings(settings)
     , Progress(progress)
     , Tables(settings.FrameBufferSize, medium.GetSpacing(), medium.GetExtent())
-    , Cell(Tables)
+    , Phase(Tables)
+    , Cell(Tables, &Phase)
     , Voxels(static_cast<vtkIdType>(medium.GetNumberOfVoxels()))
     // Batches bound the time between progress reports and abort checks.
     , Batch(std::max<vtkIdType>(1, 262144 / Tables.GetNumberOfPixels()))
   {
+    this->Phase.Prepare(medium.Anisotropy);
     for (const CubePixel& pixel : this->Tables.GetPixels())
     {
       this->Walks.push_back(MakePixelWalk(pixel, medium.GetExtent()));
@@ -570,6 +573,7 @@ private:
   const SolverSettings& Settings;
   const FlatSolver::ProgressCallback& Progress;
   const CubeTables Tables;
+  PhaseTables Phase;
   const CellModel Cell;
   std::vector<PixelWalk> Walks;
   const vtkIdType Voxels;

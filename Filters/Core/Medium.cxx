@@ -16,6 +16,7 @@ Medium::Medium(const std::array<int, 3>& extent, const std::array<double, 3>& sp
   this->Extinction.assign(values, 0.0f);
   this->Albedo.assign(values, 0.0f);
   this->Emission.assign(values, 0.0f);
+  this->Anisotropy.assign(values, 0.0f);
 }
 
 float Medium::ExtinctionFromOpacity(double alpha, double unitDistance)
@@ -58,6 +59,11 @@ std::string Medium::Validate() const
       {
         error << "albedo " << this->Albedo[n] << " at " << describe(v) << ", channel " << c
               << " is outside [0, 1]";
+      }
+      else if (!(this->Anisotropy[n] > -1.0f && this->Anisotropy[n] < 1.0f))
+      {
+        error << "anisotropy " << this->Anisotropy[n] << " at " << describe(v) << ", channel " << c
+              << " is outside (-1, 1)";
       }
       else if (std::isinf(this->Extinction[n]) && this->Albedo[n] == 1.0f &&
         this->Emission[n] > 0.0f)

@@ -4,9 +4,10 @@
  * The participating medium on a voxel grid: the input of the solvers.
  *
  * Every voxel is a box of constant properties (the Haar scaling functions of the paper, eq. 25):
- * extinction sigma_t (may be +infinity: an exactly opaque voxel), single-scattering albedo a, and
- * emitted radiance e (the Source: an opaque, non-scattering voxel with Source e shows radiance e).
- * All three are per channel; a medium has one (gray) or three (RGB) channels.
+ * extinction sigma_t (may be +infinity: an exactly opaque voxel), single-scattering albedo a,
+ * emitted radiance e (the Source: an opaque, non-scattering voxel with Source e shows radiance e),
+ * and the Henyey-Greenstein asymmetry g of its scattering (0: isotropic).
+ * All are per channel; a medium has one (gray) or three (RGB) channels.
  */
 #ifndef globalcube_Medium_h
 #define globalcube_Medium_h
@@ -43,12 +44,14 @@ public:
   std::vector<float> Extinction;
   std::vector<float> Albedo;
   std::vector<float> Emission;
+  std::vector<float> Anisotropy;
 
   /// Extinction from an opacity alpha over @p unitDistance: sigma_t = -ln(1 - alpha) / d.
   static float ExtinctionFromOpacity(double alpha, double unitDistance);
 
   /**
-   * Check the physical ranges (finite e >= 0, sigma_t >= 0, a in [0, 1]) and the one configuration
+   * Check the physical ranges (finite e >= 0, sigma_t >= 0, a in [0, 1], g in (-1, 1)) and the one
+   * configuration
    * without an equilibrium (an opaque, conservative, emitting voxel). Returns an empty string when
    * the medium is valid, else one sentence naming the quantity, the value and the first bad voxel.
    */

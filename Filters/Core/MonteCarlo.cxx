@@ -27,6 +27,38 @@ std::array<double, 3> IsotropicDirection(std::mt19937_64& rng)
   return { s * std::cos(phi), s * std::sin(phi), mu };
 }
 
+/// A direction scattered from @p d by the Henyey-Greenstein phase function with asymmetry @p g.
+std::array<double, 3> HenyeyGreensteinDirection(
+  const std::array<double, 3>& d, double g, std::mt19937_64& rng)
+{
+  if (g == 0.0)
+  {
+    return IsotropicDirection(rng);
+  }
+  const double s = (1.0 - g * g) / (1.0 - g + 2.0 * g * Uniform(rng));
+  const double mu = std::max(-1.0, std::min(1.0, (1.0 + g * g - s * s) / (2.0 * g)));
+  const double phi = 2.0 * M_PI * Uniform(rng);
+  const double sine = std::sqrt(std::max(0.0, 1.0 - mu * mu));
+  // An orthonormal frame (u, v, d).
+  const std::array<double, 3> helper =
+    std::fabs(d[0]) < 0.9 ? std::array<double, 3>{ 1, 0, 0 } : std::array<double, 3>{ 0, 1, 0 };
+  std::array<double, 3> u = { d[1] * helper[2] - d[2] * helper[1],
+    d[2] * helper[0] - d[0] * helper[2], d[0] * helper[1] - d[1] * helper[0] };
+  const double norm = std::sqrt(u[0] * u[0] + u[1] * u[1] + u[2] * u[2]);
+  for (double& c : u)
+  {
+    c /= norm;
+  }
+  const std::array<double, 3> v = { d[1] * u[2] - d[2] * u[1], d[2] * u[0] - d[0] * u[2],
+    d[0] * u[1] - d[1] * u[0] };
+  std::array<double, 3> out;
+  for (int a = 0; a < 3; ++a)
+  {
+    out[a] = sine * std::cos(phi) * u[a] + sine * std::sin(phi) * v[a] + mu * d[a];
+  }
+  return out;
+}
+
 /// The tallies of one batch and one channel.
 struct BatchTally
 {
@@ -148,7 +180,9 @@ public:
           tally.Absorbed += weight;
           break;
         }
-        d = IsotropicDirection(rng);
+        d = HenyeyGreensteinDirection(d,
+          this->TheMedium.Anisotropy[q * this->TheMedium.GetNumberOfChannels() + this->Channel],
+          rng);
       }
     }
   }

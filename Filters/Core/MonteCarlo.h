@@ -2,7 +2,8 @@
 /**
  * @file MonteCarlo.h
  * An independent reference solver of the same radiative transfer equation: analog random walks
- * (emission sampled by power, exponential free paths, analog absorption, isotropic scattering,
+ * (emission sampled by power, exponential free paths, analog absorption, Henyey-Greenstein
+ * scattering,
  * vacuum boundary) with a track-length estimator of the incident radiation G per voxel. It shares
  * no code with the global cube: it is the check the global cube is measured against.
  */

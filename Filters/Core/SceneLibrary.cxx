@@ -15,6 +15,7 @@ struct Voxel
   double Extinction = 0.0; ///< per unit length; +infinity: opaque
   double Albedo = 0.0;
   double Source = 0.0;
+  double Anisotropy = 0.0;
 };
 
 using VoxelFunction = std::function<Voxel(double x, double y, double z)>;
@@ -36,6 +37,8 @@ SceneArrays Sample(int size, double width, const VoxelFunction& voxel)
   scene.Source.resize(voxels);
   scene.Opacity.resize(voxels);
   scene.Albedo.resize(voxels);
+  std::vector<float> anisotropy(voxels);
+  bool anisotropic = false;
   std::size_t n = 0;
   for (int k = 0; k < size; ++k)
   {
@@ -49,8 +52,14 @@ SceneArrays Sample(int size, double width, const VoxelFunction& voxel)
         scene.Opacity[n] =
           std::isinf(v.Extinction) ? 1.0f : static_cast<float>(-std::expm1(-v.Extinction * h));
         scene.Albedo[n] = static_cast<float>(v.Albedo);
+        anisotropy[n] = static_cast<float>(v.Anisotropy);
+        anisotropic = anisotropic || v.Anisotropy != 0.0;
       }
     }
+  }
+  if (anisotropic)
+  {
+    scene.Anisotropy = std::move(anisotropy);
   }
   return scene;
 }
@@ -86,13 +95,14 @@ const std::map<std::string, SceneDefinition>& Definitions()
           });
         } } },
     { "scattering-cube",
-      { "unit cube, extinction beta, isotropic albedo, Source (1 - albedo)/pi", 32,
-        { { "beta", 1.0 }, { "albedo", 0.5 } },
+      { "unit cube, extinction beta, albedo, Henyey-Greenstein g, Source (1 - albedo)/pi", 32,
+        { { "beta", 1.0 }, { "albedo", 0.5 }, { "g", 0.0 } },
         [](int size, const std::map<std::string, double>& p) {
           const double beta = p.at("beta");
           const double albedo = p.at("albedo");
-          return Sample(size, 1.0, [beta, albedo](double, double, double) {
-            return Voxel{ beta, albedo, (1.0 - albedo) / M_PI };
+          const double g = p.at("g");
+          return Sample(size, 1.0, [beta, albedo, g](double, double, double) {
+            return Voxel{ beta, albedo, (1.0 - albedo) / M_PI, g };
           });
         } } },
     { "point-source",
@@ -131,12 +141,14 @@ const std::map<std::string, SceneDefinition>& Definitions()
           });
         } } },
     { "haze-block",
-      { "unit cube of scattering haze with an opaque block and a dense emitting light", 32,
-        { { "haze", 1.0 }, { "albedo", 0.6 }, { "block-albedo", 0.4 } },
+      { "unit cube of scattering haze (Henyey-Greenstein g) with an opaque block and a dense "
+        "emitting light",
+        32, { { "haze", 1.0 }, { "albedo", 0.6 }, { "block-albedo", 0.4 }, { "g", 0.0 } },
         [](int size, const std::map<std::string, double>& p) {
           const double haze = p.at("haze");
           const double albedo = p.at("albedo");
           const double blockAlbedo = p.at("block-albedo");
+          const double g = p.at("g");
           return Sample(size, 1.0, [=](double x, double y, double z) {
             if (Inside(x, y, z, { 0.55, 0.85, 0.2, 0.6, 0.3, 0.7 }))
             {
@@ -146,7 +158,7 @@ const std::map<std::string, SceneDefinition>& Definitions()
             {
               return Voxel{ 5.0, 0.0, 1.0 };
             }
-            return Voxel{ haze, albedo, 0.0 };
+            return Voxel{ haze, albedo, 0.0, g };
           });
         } } },
   };
@@ -178,6 +190,7 @@ Medium ToMedium(const SceneArrays& scene)
     medium.Emission[n] = scene.Source[n];
     medium.Extinction[n] = Medium::ExtinctionFromOpacity(scene.Opacity[n], unit);
     medium.Albedo[n] = scene.Albedo[n];
+    medium.Anisotropy[n] = scene.Anisotropy.empty() ? 0.0f : scene.Anisotropy[n];
   }
   return medium;
 }

@@ -29,6 +29,7 @@ struct SceneArrays
   std::vector<float> Source;
   std::vector<float> Opacity;
   std::vector<float> Albedo;
+  std::vector<float> Anisotropy; ///< Henyey-Greenstein g; empty for isotropic scenes
 };
 
 /// The medium a scene describes, reading Opacity per voxel (OpacityUnitDistance = mean spacing).

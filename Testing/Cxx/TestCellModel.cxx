@@ -159,3 +159,43 @@ TEST(CellModel, EscapeProbabilityGoesFromOneToZero)
   EXPECT_NEAR(CellModel::SurfaceEscapeProbability(1.0), 0.0, 1e-12);
   EXPECT_NEAR(CellModel::SurfaceEscapeProbability(0.0), 0.25, 1e-12);
 }
+
+TEST(CellModel, AnisotropicScatteringSendsLightForwardAndConservesPower)
+{
+  Fixture f;
+  const std::vector<float> g = { 0.8f, -0.5f };
+  PhaseTables phase(f.Tables);
+  phase.Prepare(g);
+  const CellModel anisotropic(f.Tables, &phase);
+  f.IlluminateFrom(0, 1, 1.0f); // light arriving from +x travels towards -x
+  CellModel::Gather gather;
+  gather.Radiance = f.Incident.data();
+  for (double sigma : { 1e-6, 0.5, 20.0 })
+  {
+    CellUpdate isotropic, forward, backward;
+    f.Cell.Update({ sigma, 0.9, 0.0, 0.0 }, gather, isotropic);
+    anisotropic.Update({ sigma, 0.9, 0.0, 0.8 }, gather, forward);
+    anisotropic.Update({ sigma, 0.9, 0.0, -0.5 }, gather, backward);
+    // Forward scattering (g > 0) carries the light on through the -x face, back scattering
+    // (g < 0) returns it through +x.
+    EXPECT_GT(forward.Faces[0], isotropic.Faces[0]) << sigma;
+    EXPECT_LT(forward.Faces[1], isotropic.Faces[1]) << sigma;
+    EXPECT_LT(backward.Faces[0], isotropic.Faces[0]) << sigma;
+    EXPECT_GT(backward.Faces[1], isotropic.Faces[1]) << sigma;
+    for (const CellUpdate* u : { &forward, &backward })
+    {
+      // The phase function moves light between faces; the power that leaves is unchanged.
+      EXPECT_NEAR(u->LeavingPower, isotropic.LeavingPower, 1e-9 * isotropic.LeavingPower);
+      EXPECT_NEAR(u->AbsorbedPower, isotropic.AbsorbedPower, 1e-9 * isotropic.CollidedPower);
+    }
+  }
+  // Thin voxel, single scattering: the face weights average 4 pi p over each face's directions.
+  EXPECT_NEAR(PhaseTables::HenyeyGreenstein(0.0, 0.3), 1.0 / (4.0 * M_PI), 1e-15);
+  const auto weights = phase.Lookup(0.8, 0);
+  double mean = 0.0;
+  for (double w : weights)
+  {
+    mean += w / 6.0;
+  }
+  EXPECT_NEAR(mean, 1.0, 0.05); // a cube's faces share the sphere equally
+}

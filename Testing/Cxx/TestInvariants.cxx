@@ -39,6 +39,22 @@ TEST(Invariants, EnergyBalanceOnEverySceneWithoutOpaqueSurfaces)
   EXPECT_GE(checked, 4);
 }
 
+TEST(Invariants, EnergyBalanceWithAnisotropicScattering)
+{
+  // Known limitation (docs/method.md, "Energy balance"): with strongly different face values a
+  // neighbour sees the face its ray enters by, while the voxel's own bookkeeping spreads what it
+  // sends over the faces by projected area. Measured 1.3e-3 (g = 0.7) and 1.0e-3 (g = -0.4) at
+  // 12^3, R = 8, just above the 1e-3 of isotropic media; this guards that size.
+  for (double g : { 0.7, -0.4 })
+  {
+    const Medium medium = ToMedium(
+      SceneLibrary::Make("scattering-cube", 12, { { "albedo", 0.8 }, { "g", g } }));
+    const SolverResult result = test::Solve(medium, 8, 1e-6);
+    ASSERT_TRUE(result.Converged);
+    EXPECT_LT(test::EnergyImbalance(result), 2e-3) << "g " << g;
+  }
+}
+
 TEST(Invariants, EnergyBalanceNearOpaqueSurfacesIsWithinTheKnownNearFieldError)
 {
   // Known limitation (docs/method.md, "Energy balance"): a voxel gathers along rays from its

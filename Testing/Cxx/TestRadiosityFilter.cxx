@@ -168,6 +168,16 @@ TEST(RadiosityFilter, BadInputGivesOneClearErrorAndNoOutput)
     ExpectErrorAndNoOutput(image, "spacing (0.1, 0, 0.1) must be finite and > 0");
   }
   {
+    vtkSmartPointer<vtkImageData> image = Scene("haze-block", 4);
+    vtkNew<vtkFloatArray> g;
+    g->SetName("Anisotropy");
+    g->SetNumberOfTuples(64);
+    g->Fill(0.5f);
+    g->SetValue(7, 1.0f);
+    image->GetPointData()->AddArray(g);
+    ExpectErrorAndNoOutput(image, "Anisotropy array 'Anisotropy' component 0 has value 1 at voxel 7");
+  }
+  {
     vtkNew<vtkImageData> empty;
     ExpectErrorAndNoOutput(empty, "the input image is empty");
   }
