@@ -97,11 +97,15 @@ std::string vtkGlobalCubeSummary::DescribeEffects(const globalcube::Medium& medi
   const std::array<double, 3>& h = medium.GetSpacing();
   const double size = (h[0] + h[1] + h[2]) / 3.0;
   double maximumAlbedo = 0.0;
+  double smallestG = 0.0;
+  double largestG = 0.0;
   std::size_t thick = 0;
   std::size_t opaque = 0;
   for (std::size_t n = 0; n < medium.Extinction.size(); ++n)
   {
     maximumAlbedo = std::max<double>(maximumAlbedo, medium.Albedo[n]);
+    smallestG = std::min<double>(smallestG, medium.Anisotropy[n]);
+    largestG = std::max<double>(largestG, medium.Anisotropy[n]);
     opaque += std::isinf(medium.Extinction[n]) ? 1 : 0;
     thick += medium.Extinction[n] * size > 1.0 ? 1 : 0;
   }
@@ -109,7 +113,15 @@ std::string vtkGlobalCubeSummary::DescribeEffects(const globalcube::Medium& medi
   text << (medium.GetNumberOfChannels() == 3 ? "RGB (3 channels)" : "gray (1 channel)") << "; ";
   if (maximumAlbedo > 0.0)
   {
-    text << "isotropic scattering (largest albedo " << maximumAlbedo << "): "
+    if (smallestG != 0.0 || largestG != 0.0)
+    {
+      text << "Henyey-Greenstein scattering (g from " << smallestG << " to " << largestG << ")";
+    }
+    else
+    {
+      text << "isotropic scattering";
+    }
+    text << " (largest albedo " << maximumAlbedo << "): "
          << (accelerated ? "GMRES-accelerated relaxation" : "Jacobi relaxation");
   }
   else
