@@ -39,7 +39,8 @@ std::vector<int> ParseSizes(const std::string& text)
     }
     catch (const std::exception&)
     {
-      throw UsageError("--sizes needs a comma-separated list of sizes in [1, 1024], not '" + text + "'");
+      throw UsageError(
+        "--sizes needs a comma-separated list of sizes in [1, 1024], not '" + text + "'");
     }
   }
   return sizes;
@@ -53,7 +54,8 @@ int BenchFlat(const Options& options)
   settings.MaximumIterations = static_cast<int>(options.Integer("--steps", 2));
   settings.NumberOfThreads = static_cast<int>(options.Integer("--threads", 0));
   settings.ConvergenceTolerance = 1e-30; // run exactly --steps sweeps
-  if (settings.FrameBufferSize < 1 || settings.MaximumIterations < 1 || settings.NumberOfThreads < 0)
+  if (settings.FrameBufferSize < 1 || settings.MaximumIterations < 1 ||
+    settings.NumberOfThreads < 0)
   {
     throw UsageError("--framebuffer and --steps must be >= 1, --threads >= 0");
   }
@@ -63,8 +65,8 @@ int BenchFlat(const Options& options)
   std::printf("bench flat: haze-block, R = %d, %d relaxation step(s) per size, CPU backend, "
               "%d thread(s)\n",
     settings.FrameBufferSize, settings.MaximumIterations, threads);
-  std::printf("%6s %10s %12s %14s %12s %14s %14s %12s\n", "size", "voxels", "rays/step",
-    "s/step", "rays/s", "voxel steps/s", "steps/ray", "peak MiB");
+  std::printf("%6s %10s %12s %14s %12s %14s %14s %12s\n", "size", "voxels", "rays/step", "s/step",
+    "rays/s", "voxel steps/s", "steps/ray", "peak MiB");
   for (int size : sizes)
   {
     const Medium medium = ToMedium(SceneLibrary::Make("haze-block", size));

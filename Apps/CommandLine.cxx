@@ -115,7 +115,8 @@ ErrorCollector::ErrorCollector()
 {
   this->Internal->Callback->SetClientData(this->Internal);
   this->Internal->Callback->SetCallback(
-    [](vtkObject*, unsigned long, void* clientData, void* callData) {
+    [](vtkObject*, unsigned long, void* clientData, void* callData)
+    {
       auto* internal = static_cast<Internals*>(clientData);
       std::string message = callData ? static_cast<const char*>(callData) : "unknown error";
       // VTK prefixes "ERROR: In file, line N\nclass (address): "; keep what follows.
@@ -217,37 +218,39 @@ void AttachProgressBar(vtkAlgorithm* algorithm, const std::string& label)
   vtkNew<vtkCallbackCommand> callback;
   callback->SetClientData(bar);
   callback->SetClientDataDeleteCallback([](void* data) { delete static_cast<Bar*>(data); });
-  callback->SetCallback([](vtkObject* caller, unsigned long event, void* clientData, void*) {
-    auto* state = static_cast<Bar*>(clientData);
-    const double seconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - state->Start).count();
-    if (event == vtkCommand::EndEvent)
+  callback->SetCallback(
+    [](vtkObject* caller, unsigned long event, void* clientData, void*)
     {
-      if (state->Shown)
+      auto* state = static_cast<Bar*>(clientData);
+      const double seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - state->Start).count();
+      if (event == vtkCommand::EndEvent)
       {
-        std::cerr << "\r" << state->Label << " done in " << std::fixed << std::setprecision(1)
-                  << seconds << " s" << std::string(30, ' ') << "\n";
+        if (state->Shown)
+        {
+          std::cerr << "\r" << state->Label << " done in " << std::fixed << std::setprecision(1)
+                    << seconds << " s" << std::string(30, ' ') << "\n";
+        }
+        return;
       }
-      return;
-    }
-    if (seconds < 1.0)
-    {
-      return;
-    }
-    const double fraction = static_cast<vtkAlgorithm*>(caller)->GetProgress();
-    if (static_cast<int>(100 * fraction) == state->Percent)
-    {
-      return;
-    }
-    state->Shown = true;
-    state->Percent = static_cast<int>(100 * fraction);
-    const int width = 30;
-    const int filled = static_cast<int>(fraction * width);
-    std::cerr << "\r" << state->Label << " [" << std::string(filled, '#')
-              << std::string(width - filled, '.') << "] " << std::setw(3)
-              << static_cast<int>(100 * fraction) << "% " << std::fixed << std::setprecision(1)
-              << seconds << " s" << std::flush;
-  });
+      if (seconds < 1.0)
+      {
+        return;
+      }
+      const double fraction = static_cast<vtkAlgorithm*>(caller)->GetProgress();
+      if (static_cast<int>(100 * fraction) == state->Percent)
+      {
+        return;
+      }
+      state->Shown = true;
+      state->Percent = static_cast<int>(100 * fraction);
+      const int width = 30;
+      const int filled = static_cast<int>(fraction * width);
+      std::cerr << "\r" << state->Label << " [" << std::string(filled, '#')
+                << std::string(width - filled, '.') << "] " << std::setw(3)
+                << static_cast<int>(100 * fraction) << "% " << std::fixed << std::setprecision(1)
+                << seconds << " s" << std::flush;
+    });
   algorithm->AddObserver(vtkCommand::ProgressEvent, callback);
   algorithm->AddObserver(vtkCommand::EndEvent, callback);
 }

@@ -13,8 +13,8 @@
 #include "SceneLibrary.h"
 
 #include <vtkImageData.h>
-#include <vtkNew.h>
 #include <vtkLogger.h>
+#include <vtkNew.h>
 #include <vtkOutputWindow.h>
 #include <vtkTable.h>
 
@@ -156,7 +156,8 @@ int Solve(const std::vector<std::string>& args)
   {
     filter->SetAcceleration(acceleration == "auto"
         ? vtkGlobalCubeRadiosity::AUTO_ACCELERATION
-        : (acceleration == "jacobi" ? vtkGlobalCubeRadiosity::JACOBI : vtkGlobalCubeRadiosity::KRYLOV));
+        : (acceleration == "jacobi" ? vtkGlobalCubeRadiosity::JACOBI
+                                    : vtkGlobalCubeRadiosity::KRYLOV));
   }
   else
   {
@@ -222,7 +223,8 @@ int Solve(const std::vector<std::string>& args)
   }
   filter->SetMemoryLimit(memory);
 
-  RunOnFile(filter, "solve", input, output, options.String("--json"), filter->GetConvergenceOutput());
+  RunOnFile(
+    filter, "solve", input, output, options.String("--json"), filter->GetConvergenceOutput());
   return 0;
 }
 
@@ -245,8 +247,8 @@ int MonteCarloCommand(const std::vector<std::string>& args)
   const double albedo = options.Number("--albedo", filter->GetAlbedo());
   const double unit = options.Number("--opacity-unit-distance", 0.0);
   const long long threads = options.Integer("--threads", 0);
-  if (histories < 1 || seed < 0 || batches < 2 || batches > 100000 || !(albedo >= 0.0 && albedo <= 1.0) ||
-    unit < 0.0 || threads < 0 || threads > 4096)
+  if (histories < 1 || seed < 0 || batches < 2 || batches > 100000 ||
+    !(albedo >= 0.0 && albedo <= 1.0) || unit < 0.0 || threads < 0 || threads > 4096)
   {
     throw UsageError("need --histories >= 1, --seed >= 0, 2 <= --batches <= 100000, --albedo in "
                      "[0, 1], --opacity-unit-distance >= 0, 0 <= --threads <= 4096");

@@ -5,8 +5,8 @@
 #include <vtkDataArray.h>
 #include <vtkDataObject.h>
 #include <vtkFloatArray.h>
-#include <vtkNew.h>
 #include <vtkImageData.h>
+#include <vtkNew.h>
 #include <vtkPointData.h>
 
 #include <algorithm>
@@ -26,8 +26,8 @@ std::string DescribeVoxel(vtkIdType voxel, const std::array<int, 3>& voxels)
 }
 
 /// Check an array's association, size and components; on success returns "".
-std::string CheckArray(const char* role, vtkDataArray* array, int association,
-  const vtkGlobalCubeInputLayout& layout)
+std::string CheckArray(
+  const char* role, vtkDataArray* array, int association, const vtkGlobalCubeInputLayout& layout)
 {
   std::ostringstream error;
   const char* name = array->GetName() ? array->GetName() : "(unnamed)";
@@ -46,8 +46,8 @@ std::string CheckArray(const char* role, vtkDataArray* array, int association,
   }
   else if (array->GetNumberOfTuples() != voxels)
   {
-    error << role << " array '" << name << "' has " << array->GetNumberOfTuples()
-          << " tuples for " << voxels << " voxels";
+    error << role << " array '" << name << "' has " << array->GetNumberOfTuples() << " tuples for "
+          << voxels << " voxels";
   }
   return error.str();
 }
@@ -84,7 +84,8 @@ std::string ReadChannels(const char* role, vtkDataArray* array, int channels,
 std::string vtkGlobalCubeListArrays(vtkImageData* image)
 {
   std::ostringstream text;
-  auto list = [&text](const char* kind, vtkFieldData* data) {
+  auto list = [&text](const char* kind, vtkFieldData* data)
+  {
     text << kind << ": ";
     if (data->GetNumberOfArrays() == 0)
     {
@@ -113,8 +114,8 @@ std::string vtkGlobalCubeConvertInput(vtkImageData* image, const vtkGlobalCubeIn
   }
   if (!arrays.Source || !arrays.Opacity)
   {
-    error << "the input has no " << (!arrays.Source ? "Source" : "Opacity")
-          << " array selected (" << vtkGlobalCubeListArrays(image) << ")";
+    error << "the input has no " << (!arrays.Source ? "Source" : "Opacity") << " array selected ("
+          << vtkGlobalCubeListArrays(image) << ")";
     return error.str();
   }
   double spacing[3];
@@ -183,12 +184,10 @@ std::string vtkGlobalCubeConvertInput(vtkImageData* image, const vtkGlobalCubeIn
   }
   medium = globalcube::Medium(layout.Voxels, { spacing[0], spacing[1], spacing[2] }, channels);
 
-  auto finiteNonNegative = [](double v) {
-    return std::isfinite(v) && v >= 0.0 ? std::string() : std::string("must be finite and >= 0");
-  };
-  auto unitInterval = [](double v) {
-    return v >= 0.0 && v <= 1.0 ? std::string() : std::string("must be in [0, 1]");
-  };
+  auto finiteNonNegative = [](double v)
+  { return std::isfinite(v) && v >= 0.0 ? std::string() : std::string("must be finite and >= 0"); };
+  auto unitInterval = [](double v)
+  { return v >= 0.0 && v <= 1.0 ? std::string() : std::string("must be in [0, 1]"); };
   const double unit = layout.OpacityUnitDistance;
   std::string problem = ReadChannels("Source", arrays.Source, channels, layout.Voxels,
     medium.Emission, finiteNonNegative, [](double v) { return static_cast<float>(v); });
@@ -209,11 +208,10 @@ std::string vtkGlobalCubeConvertInput(vtkImageData* image, const vtkGlobalCubeIn
   }
   if (problem.empty() && arrays.Anisotropy)
   {
-    problem = ReadChannels("Anisotropy", arrays.Anisotropy, channels, layout.Voxels,
-      medium.Anisotropy,
-      [](double v) {
-        return v > -1.0 && v < 1.0 ? std::string() : std::string("must be in (-1, 1)");
-      },
+    problem = ReadChannels(
+      "Anisotropy", arrays.Anisotropy, channels, layout.Voxels, medium.Anisotropy,
+      [](double v)
+      { return v > -1.0 && v < 1.0 ? std::string() : std::string("must be in (-1, 1)"); },
       [](double v) { return static_cast<float>(v); });
   }
   if (problem.empty())
@@ -234,8 +232,8 @@ vtkDataSetAttributes* vtkGlobalCubeVoxelAttributes(
 }
 
 template <typename T>
-void vtkGlobalCubeAddVoxelArray(vtkDataSetAttributes* attributes, const char* name,
-  const std::vector<T>& values, int components)
+void vtkGlobalCubeAddVoxelArray(
+  vtkDataSetAttributes* attributes, const char* name, const std::vector<T>& values, int components)
 {
   vtkNew<vtkFloatArray> array;
   array->SetName(name);

@@ -59,7 +59,7 @@ vtkDataSetAttributes* vtkGlobalCubeVoxelAttributes(
 
 /// Add a float array of @p components per voxel to @p attributes, converted from @p values.
 template <typename T>
-void vtkGlobalCubeAddVoxelArray(vtkDataSetAttributes* attributes, const char* name,
-  const std::vector<T>& values, int components);
+void vtkGlobalCubeAddVoxelArray(
+  vtkDataSetAttributes* attributes, const char* name, const std::vector<T>& values, int components);
 
 #endif

@@ -33,12 +33,15 @@ int vtkGlobalCubeMonteCarlo::RequestData(
   settings.NumberOfThreads = this->NumberOfThreads;
   globalcube::MonteCarloResult result;
   const globalcube::MonteCarlo solver(medium, settings);
-  if (!solver.Solve(result, [this](double fraction) {
-        this->UpdateProgress(fraction);
-        // GetAbortExecute, not CheckAbort: CheckAbort makes the executive clear the output, and an
-    // aborted run must keep the previous one.
-    return !this->GetAbortExecute();
-      }))
+  if (!solver.Solve(result,
+        [this](double fraction)
+        {
+          this->UpdateProgress(fraction);
+          // GetAbortExecute, not CheckAbort: CheckAbort makes the executive clear the
+          // output, and an
+          // aborted run must keep the previous one.
+          return !this->GetAbortExecute();
+        }))
   {
     return 1;
   }

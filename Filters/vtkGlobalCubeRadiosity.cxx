@@ -163,12 +163,15 @@ int vtkGlobalCubeRadiosity::RequestData(
 
   globalcube::SolverResult result;
   const globalcube::FlatSolver solver(medium, settings);
-  const bool finished = solver.Solve(result, [this](double fraction) {
-    this->UpdateProgress(fraction);
-    // GetAbortExecute, not CheckAbort: CheckAbort makes the executive clear the output, and an
-    // aborted run must keep the previous one.
-    return !this->GetAbortExecute();
-  });
+  const bool finished = solver.Solve(result,
+    [this](double fraction)
+    {
+      this->UpdateProgress(fraction);
+      // GetAbortExecute, not CheckAbort: CheckAbort makes the
+      // executive clear the output, and an aborted run must keep
+      // the previous one.
+      return !this->GetAbortExecute();
+    });
   if (!finished)
   {
     output->ShallowCopy(this->Previous->Image);
@@ -181,7 +184,8 @@ int vtkGlobalCubeRadiosity::RequestData(
   vtkDataSetAttributes* attributes = vtkGlobalCubeVoxelAttributes(output, layout);
   const int channels = result.Channels;
   vtkGlobalCubeAddVoxelArray(attributes, "Radiosity", result.Radiosity, channels);
-  vtkGlobalCubeAddVoxelArray(attributes, "RadiosityFaces", result.Faces, globalcube::FaceCount * channels);
+  vtkGlobalCubeAddVoxelArray(
+    attributes, "RadiosityFaces", result.Faces, globalcube::FaceCount * channels);
   vtkDataArray* faces = attributes->GetArray("RadiosityFaces");
   for (int f = 0; f < globalcube::FaceCount; ++f)
   {

@@ -88,11 +88,13 @@ std::string vtkGlobalCubeSummary::DescribeCPU(int requestedThreads)
     vtkSMPTools::LocalScope(vtkSMPTools::Config(0, "STDThread", false),
       [&threads]() { threads = vtkSMPTools::GetEstimatedNumberOfThreads(); });
   }
-  text << "CPU, " << threads << " thread" << (threads == 1 ? "" : "s") << " (vtkSMPTools STDThread)";
+  text << "CPU, " << threads << " thread" << (threads == 1 ? "" : "s")
+       << " (vtkSMPTools STDThread)";
   return text.str();
 }
 
-std::string vtkGlobalCubeSummary::DescribeEffects(const globalcube::Medium& medium, bool accelerated)
+std::string vtkGlobalCubeSummary::DescribeEffects(
+  const globalcube::Medium& medium, bool accelerated)
 {
   const std::array<double, 3>& h = medium.GetSpacing();
   const double size = (h[0] + h[1] + h[2]) / 3.0;
@@ -121,8 +123,8 @@ std::string vtkGlobalCubeSummary::DescribeEffects(const globalcube::Medium& medi
     {
       text << "isotropic scattering";
     }
-    text << " (largest albedo " << maximumAlbedo << "): "
-         << (accelerated ? "GMRES-accelerated relaxation" : "Jacobi relaxation");
+    text << " (largest albedo " << maximumAlbedo
+         << "): " << (accelerated ? "GMRES-accelerated relaxation" : "Jacobi relaxation");
   }
   else
   {

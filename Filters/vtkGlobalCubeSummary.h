@@ -39,7 +39,8 @@ struct vtkGlobalCubeSummary
   static std::string DescribeCPU(int requestedThreads);
   /// What the run simulates for this medium, and why.
   static std::string DescribeEffects(const globalcube::Medium& medium, bool accelerated);
-  static void FillConvergenceTable(vtkTable* table, const std::vector<globalcube::RelaxationStep>& steps);
+  static void FillConvergenceTable(
+    vtkTable* table, const std::vector<globalcube::RelaxationStep>& steps);
 };
 
 #endif

@@ -15,7 +15,6 @@
 #include "vtkGlobalCubeModule.h" // For export macro
 #include "vtkImageAlgorithm.h"
 
-
 namespace globalcube
 {
 class Medium;
@@ -62,8 +61,8 @@ protected:
   int RequestUpdateExtent(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
   /// Read and check the medium; on bad input report the error and return false.
-  bool ReadMedium(
-    vtkInformationVector** inputVector, globalcube::Medium& medium, vtkGlobalCubeInputLayout& layout);
+  bool ReadMedium(vtkInformationVector** inputVector, globalcube::Medium& medium,
+    vtkGlobalCubeInputLayout& layout);
 
   double OpacityUnitDistance = 0.0;
   double Albedo = 0.5;

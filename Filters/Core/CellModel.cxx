@@ -23,8 +23,8 @@ double ChordAbsorptionRatio(double sigma, const CubePixel& pixel)
   for (int j = 0; j < 3; ++j)
   {
     const double x = sigma * pixel.ChordNode[j];
-    ratio += pixel.ChordWeight[j] * (x < 1e-8 ? pixel.ChordNode[j] * (1.0 - 0.5 * x)
-                                              : -std::expm1(-x) / sigma);
+    ratio += pixel.ChordWeight[j] *
+      (x < 1e-8 ? pixel.ChordNode[j] * (1.0 - 0.5 * x) : -std::expm1(-x) / sigma);
   }
   return ratio / pixel.MeanChord;
 }
@@ -144,10 +144,9 @@ void CellModel::Update(const CellMaterial& material, const Gather& gather, CellU
       const double share = pixel.FaceShare[a];
       // Light uniformly collided (P_u) is what the centre ray saw; light collided at the face is
       // what reaches that face past its neighbour.
-      const double faceRadiance = gather.FaceRadiance
-        ? uniformEscape * radiance +
+      const double faceRadiance = gather.FaceRadiance ? uniformEscape * radiance +
           (1.0 - uniformEscape) * gather.FaceRadiance[(3 * k + a) * stride]
-        : radiance;
+                                                      : radiance;
       entering += share * faceRadiance;
       faceNumerator[f] += meanWeight * share * faceRadiance;
       if (gather.PreviousFaces)
@@ -212,8 +211,8 @@ void CellModel::Update(const CellMaterial& material, const Gather& gather, CellU
 
   result.MeanRadiance = meanRadiance;
   result.IncidentRadiation = centreIncident + cache.CentreOwnShare * meanRadiance;
-  result.EmittedPower = opaque ? emitted * cache.EmittingPower
-                               : 4.0 * M_PI * sigma * material.Emission * volume;
+  result.EmittedPower =
+    opaque ? emitted * cache.EmittingPower : 4.0 * M_PI * sigma * material.Emission * volume;
   result.CollidedPower = collided;
   result.LeavingPower = leaving;
   result.AbsorbedPower = result.EmittedPower + collided - leaving;

@@ -5,19 +5,20 @@
  * (the paper's Chi[p][side] with its scattering and energy-exchange terms, eqs. 31-32, replaced by
  * the consistent model derived in docs/method.md).
  *
- * A voxel keeps six outgoing radiances S_f, one per face. Given the radiance L_k arriving along each
- * pixel k of its global cube, the model returns
+ * A voxel keeps six outgoing radiances S_f, one per face. Given the radiance L_k arriving along
+ * each pixel k of its global cube, the model returns
  *
  *     S_f = Q e + R ( P_u cbar + (1 - P_u) c_f )
  *
  * where cbar is the collision-weighted mean of the incident radiance (for anisotropic scattering,
- * per face: weighted by the Henyey-Greenstein share of each pixel's light leaving that face), c_f the same mean over the
- * light that enters through face f (each pixel's light split over the faces facing it by projected
- * area, Fig. 6; a face's share of the light is what reaches it past its own neighbour), P_u the escape probability of light born uniformly in the voxel,
- * and Q, R the emission gain and reflectance of a voxel of that thickness and albedo. The limits:
- * an optically thin voxel gives S_f = e + a G / 4 pi on every face; an opaque voxel's face f depends
- * only on e and on the light entering through f; power is conserved exactly (what enters or is born
- * either leaves or is absorbed, never created), and a uniform field S = e / (1 - a) is reproduced.
+ * per face: weighted by the Henyey-Greenstein share of each pixel's light leaving that face), c_f
+ * the same mean over the light that enters through face f (each pixel's light split over the faces
+ * facing it by projected area, Fig. 6; a face's share of the light is what reaches it past its own
+ * neighbour), P_u the escape probability of light born uniformly in the voxel, and Q, R the
+ * emission gain and reflectance of a voxel of that thickness and albedo. The limits: an optically
+ * thin voxel gives S_f = e + a G / 4 pi on every face; an opaque voxel's face f depends only on e
+ * and on the light entering through f; power is conserved exactly (what enters or is born either
+ * leaves or is absorbed, never created), and a uniform field S = e / (1 - a) is reproduced.
  */
 #ifndef globalcube_CellModel_h
 #define globalcube_CellModel_h
@@ -35,7 +36,7 @@ struct CellMaterial
 {
   double Extinction; ///< sigma_t, may be +infinity
   double Albedo;
-  double Emission;   ///< e, a radiance
+  double Emission;         ///< e, a radiance
   double Anisotropy = 0.0; ///< Henyey-Greenstein g
 };
 
@@ -43,13 +44,13 @@ struct CellMaterial
 struct CellUpdate
 {
   std::array<double, FaceCount> Faces; ///< new outgoing radiance per face
-  double MeanRadiance;       ///< the faces averaged over the voxel's emitting area ("Radiosity")
-  double IncidentRadiation;  ///< G at the voxel's centre (where the global cube is)
-  double EmittedPower;       ///< born in the voxel (opaque voxels: net surface emission Q e E)
-  double CollidedPower;      ///< incident power that collides in the voxel
-  double LeavingPower;       ///< power that leaves the voxel through its faces
-  double AbsorbedPower;      ///< EmittedPower + CollidedPower - LeavingPower
-  double EscapedPower;       ///< of the power leaving with the *previous* faces, what leaves the grid
+  double MeanRadiance;      ///< the faces averaged over the voxel's emitting area ("Radiosity")
+  double IncidentRadiation; ///< G at the voxel's centre (where the global cube is)
+  double EmittedPower;      ///< born in the voxel (opaque voxels: net surface emission Q e E)
+  double CollidedPower;     ///< incident power that collides in the voxel
+  double LeavingPower;      ///< power that leaves the voxel through its faces
+  double AbsorbedPower;     ///< EmittedPower + CollidedPower - LeavingPower
+  double EscapedPower; ///< of the power leaving with the *previous* faces, what leaves the grid
 };
 
 class CellModel

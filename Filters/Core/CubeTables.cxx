@@ -194,6 +194,39 @@ bool GaussFromMoments(const std::array<double, 6>& mu, int nodes, double support
   }
   return true;
 }
+/// The chord distribution's Gauss quadrature for @p pixel: 3 points where the distribution has
+/// them, fewer for degenerate directions (along an axis every chord is the same).
+void SetChordQuadrature(CubePixel& pixel, const std::array<double, 3>& spacing)
+{
+  const std::array<double, 6> moments = ChordMoments(spacing, pixel.Direction);
+  std::array<double, 6> scaled{};
+  for (int n = 0; n < 6; ++n)
+  {
+    scaled[n] = moments[n] / std::pow(pixel.MeanChord, n);
+  }
+  // The longest chord (through the centre) bounds the support of the distribution.
+  double longest = INFINITY;
+  for (int a = 0; a < 3; ++a)
+  {
+    if (std::fabs(pixel.Direction[a]) > 0.0)
+    {
+      longest = std::fmin(longest, spacing[a] / std::fabs(pixel.Direction[a]));
+    }
+  }
+  for (int points = 3; points >= 1; --points)
+  {
+    if (GaussFromMoments(
+          scaled, points, longest / pixel.MeanChord, pixel.ChordNode, pixel.ChordWeight))
+    {
+      break;
+    }
+  }
+  for (double& node : pixel.ChordNode)
+  {
+    node *= pixel.MeanChord;
+  }
+}
+
 } // namespace
 
 CubeTables::CubeTables(
@@ -243,36 +276,7 @@ CubeTables::CubeTables(
           }
           pixel.ProjectedArea = projected;
           pixel.MeanChord = this->VoxelVolume / projected;
-          // The chord distribution's Gauss quadrature: 3 points where the distribution has them,
-          // fewer for degenerate directions (along an axis every chord is the same).
-          const std::array<double, 6> moments = ChordMoments(spacing, pixel.Direction);
-          std::array<double, 6> scaled{};
-          for (int n = 0; n < 6; ++n)
-          {
-            scaled[n] = moments[n] / std::pow(pixel.MeanChord, n);
-          }
-          double longest = 0.0;
-          for (int a = 0; a < 3; ++a)
-          {
-            longest = std::fmax(longest, 0.0);
-            if (std::fabs(pixel.Direction[a]) > 0.0)
-            {
-              longest = longest == 0.0 ? spacing[a] / std::fabs(pixel.Direction[a])
-                                       : std::fmin(longest, spacing[a] / std::fabs(pixel.Direction[a]));
-            }
-          }
-          for (int points = 3; points >= 1; --points)
-          {
-            if (GaussFromMoments(scaled, points, longest / pixel.MeanChord, pixel.ChordNode,
-                  pixel.ChordWeight))
-            {
-              break;
-            }
-          }
-          for (double& node : pixel.ChordNode)
-          {
-            node *= pixel.MeanChord;
-          }
+          SetChordQuadrature(pixel, spacing);
           for (int a = 0; a < 3; ++a)
           {
             const bool positive = pixel.Direction[a] > 0.0;

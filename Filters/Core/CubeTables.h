@@ -45,9 +45,9 @@ struct CubePixel
   std::array<std::uint8_t, 3> SourceFace;
 };
 
-/// One voxel boundary crossing of a ray template: the axes stepped (bit a set: axis a) and the chord
-/// of the voxel entered. Crossings through an edge or a corner step several axes at once, so no
-/// zero-length chord is ever produced.
+/// One voxel boundary crossing of a ray template: the axes stepped (bit a set: axis a) and the
+/// chord of the voxel entered. Crossings through an edge or a corner step several axes at once, so
+/// no zero-length chord is ever produced.
 struct TraversalStep
 {
   float Chord;
@@ -64,7 +64,8 @@ public:
    * Build the tables. @p resolution is R (>= 1), @p spacing the voxel edge lengths (> 0),
    * @p extent the voxel counts of the grid (bounds the traversal templates).
    */
-  CubeTables(int resolution, const std::array<double, 3>& spacing, const std::array<int, 3>& extent);
+  CubeTables(
+    int resolution, const std::array<double, 3>& spacing, const std::array<int, 3>& extent);
 
   int GetResolution() const { return this->Resolution; }
   /// A number no other CubeTables of this process has: a key for caches of per-table values.

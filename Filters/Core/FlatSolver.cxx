@@ -18,8 +18,8 @@ namespace
 {
 using Clock = std::chrono::steady_clock;
 
-/// Per voxel and channel results of one sweep, written by the voxel's own receiver only, so that the
-/// sums taken afterwards in voxel order are the same for any number of threads.
+/// Per voxel and channel results of one sweep, written by the voxel's own receiver only, so that
+/// the sums taken afterwards in voxel order are the same for any number of threads.
 struct SweepOutputs
 {
   std::vector<float> Faces;
@@ -77,7 +77,8 @@ public:
   };
   void Initialize()
   {
-    const std::size_t values = static_cast<std::size_t>(this->Tables.GetNumberOfPixels()) * Channels;
+    const std::size_t values =
+      static_cast<std::size_t>(this->Tables.GetNumberOfPixels()) * Channels;
     this->Radiance.Local().assign(values, 0.0f);
     this->FaceRadiance.Local().assign(3 * values, 0.0f);
     this->Transmittance.Local().assign(values, 0.0f);
@@ -154,7 +155,8 @@ public:
   {
     this->SweepMaxUpdate = 0.0;
     this->SweepSteps = 0.0;
-    // Thread-local values outlive one vtkSMPTools::For: take them and reset them for the next batch.
+    // Thread-local values outlive one vtkSMPTools::For: take them and reset them for the next
+    // batch.
     for (double& value : this->MaxUpdate)
     {
       this->SweepMaxUpdate = std::max(this->SweepMaxUpdate, value);
@@ -172,13 +174,14 @@ public:
 
 private:
   /**
-   * The light entering each face of the receiver that faces pixel k. The face the pixel's ray leaves
-   * by sees what the ray gathered. Another face facing the pixel first sees its neighbour: the
-   * light reaching it is what arrives at that neighbour's centre along the pixel (the neighbour's
-   * own ray), through the neighbour's half chord, which shows the neighbour's face that touches the
-   * receiver. A face on the grid's boundary receives nothing (vacuum). Only optically thick
-   * receivers need this (ThickVoxel): a thin voxel collides light in its volume, where the centre
-   * ray is the right sample, and the model weights the faces by 1 - P_u, which vanishes there.
+   * The light entering each face of the receiver that faces pixel k. The face the pixel's ray
+   * leaves by sees what the ray gathered. Another face facing the pixel first sees its neighbour:
+   * the light reaching it is what arrives at that neighbour's centre along the pixel (the
+   * neighbour's own ray), through the neighbour's half chord, which shows the neighbour's face that
+   * touches the receiver. A face on the grid's boundary receives nothing (vacuum). Only optically
+   * thick receivers need this (ThickVoxel): a thin voxel collides light in its volume, where the
+   * centre ray is the right sample, and the model weights the faces by 1 - P_u, which vanishes
+   * there.
    */
   void ShadeFaces(int k, const std::array<int, 3>& ijk, vtkIdType p, const ThickChannels& thick,
     const RayResult<Channels>& ray, float* faceRadiance, long& steps) const
@@ -252,25 +255,27 @@ void InitialFaces(const Medium& medium, const CellModel& cell, std::vector<float
   const int channels = medium.GetNumberOfChannels();
   const std::size_t values = medium.GetNumberOfVoxels() * channels;
   faces.assign(values * FaceCount, 0.0f);
-  vtkSMPTools::For(0, static_cast<vtkIdType>(values), [&](vtkIdType begin, vtkIdType end) {
-    CellUpdate update;
-    for (vtkIdType n = begin; n < end; ++n)
+  vtkSMPTools::For(0, static_cast<vtkIdType>(values),
+    [&](vtkIdType begin, vtkIdType end)
     {
-      if (medium.Emission[n] == 0.0f)
+      CellUpdate update;
+      for (vtkIdType n = begin; n < end; ++n)
       {
-        continue;
+        if (medium.Emission[n] == 0.0f)
+        {
+          continue;
+        }
+        const CellMaterial material = { medium.Extinction[n], medium.Albedo[n], medium.Emission[n],
+          medium.Anisotropy[n] };
+        cell.Update(material, CellModel::Gather(), update);
+        const vtkIdType voxel = n / channels;
+        const int c = static_cast<int>(n % channels);
+        for (int f = 0; f < FaceCount; ++f)
+        {
+          faces[(voxel * FaceCount + f) * channels + c] = static_cast<float>(update.Faces[f]);
+        }
       }
-      const CellMaterial material = { medium.Extinction[n], medium.Albedo[n], medium.Emission[n],
-        medium.Anisotropy[n] };
-      cell.Update(material, CellModel::Gather(), update);
-      const vtkIdType voxel = n / channels;
-      const int c = static_cast<int>(n % channels);
-      for (int f = 0; f < FaceCount; ++f)
-      {
-        faces[(voxel * FaceCount + f) * channels + c] = static_cast<float>(update.Faces[f]);
-      }
-    }
-  });
+    });
 }
 
 /// The relaxation of one medium: Jacobi sweeps, or GMRES with the sweep as its operator.
@@ -457,10 +462,10 @@ private:
       {
         r[n] = this->Outputs.Faces[n] - x[n];
       }
-      double beta = Norm(r);
+      const double beta = Norm(r);
       if (!(beta > 0.0))
       {
-        continue;
+        return true; // x is the exact fixed point of the sweep
       }
       Scale(r, 1.0 / beta);
       std::vector<std::vector<double>> H(m + 1, std::vector<double>(m, 0.0));
@@ -598,16 +603,18 @@ bool FlatSolver::Solve(SolverResult& result, const ProgressCallback& progress) c
   SolverResult computed;
   // ParaView's VTK defaults to the Sequential SMP backend; the relaxation needs every core.
   const vtkSMPTools::Config threads(this->Settings.NumberOfThreads, "STDThread", false);
-  vtkSMPTools::LocalScope(threads, [&]() {
-    if (this->TheMedium.GetNumberOfChannels() == 3)
+  vtkSMPTools::LocalScope(threads,
+    [&]()
     {
-      finished = Relaxation<3>(this->TheMedium, this->Settings, progress).Run(computed);
-    }
-    else
-    {
-      finished = Relaxation<1>(this->TheMedium, this->Settings, progress).Run(computed);
-    }
-  });
+      if (this->TheMedium.GetNumberOfChannels() == 3)
+      {
+        finished = Relaxation<3>(this->TheMedium, this->Settings, progress).Run(computed);
+      }
+      else
+      {
+        finished = Relaxation<1>(this->TheMedium, this->Settings, progress).Run(computed);
+      }
+    });
   if (finished)
   {
     result = std::move(computed);
@@ -618,18 +625,18 @@ bool FlatSolver::Solve(SolverResult& result, const ProgressCallback& progress) c
 std::size_t FlatSolver::EstimateMemory(const Medium& medium, const SolverSettings& settings)
 {
   const std::size_t values = medium.GetNumberOfVoxels() * medium.GetNumberOfChannels();
-  const std::size_t pixels = 6 * static_cast<std::size_t>(settings.FrameBufferSize) *
-    settings.FrameBufferSize;
+  const std::size_t pixels =
+    6 * static_cast<std::size_t>(settings.FrameBufferSize) * settings.FrameBufferSize;
   const std::array<int, 3>& e = medium.GetExtent();
   const std::size_t templateSteps = pixels * (e[0] + e[1] + e[2]);
   const std::size_t threads = 64; // generous bound on the per-thread gather buffers
   const std::size_t krylov = static_cast<std::size_t>(settings.KrylovDimension + 3) * FaceCount *
     sizeof(double); // GMRES basis, solution and source
-  return values * (3 * sizeof(float)            // the medium
-           + krylov
-           + 2 * FaceCount * sizeof(float)      // previous and new faces
-           + 3 * sizeof(float)                  // radiosity, G, absorbed density
-           + 3 * sizeof(double))                // per-voxel energy tallies
+  return values *
+    (3 * sizeof(float)                         // the medium
+      + krylov + 2 * FaceCount * sizeof(float) // previous and new faces
+      + 3 * sizeof(float)                      // radiosity, G, absorbed density
+      + 3 * sizeof(double))                    // per-voxel energy tallies
     + templateSteps * sizeof(TraversalStep) + pixels * (sizeof(CubePixel) + sizeof(PixelWalk)) +
     threads * pixels * medium.GetNumberOfChannels() * 5 * sizeof(float);
 }

@@ -46,7 +46,9 @@ struct RelaxationStep
   std::size_t Rays = 0;     ///< Elements x 6 R^2
   double VoxelSteps = 0.0;  ///< voxels composited along all rays
   double Seconds = 0.0;
-  double MaxUpdate = 0.0;   ///< largest relative change of a face value
+  /// Largest relative change of a face value in this sweep; for the sweeps inside a GMRES cycle,
+  /// GMRES's estimate of the residual relative to the emission.
+  double MaxUpdate = 0.0;
 };
 
 struct SolverResult

@@ -31,7 +31,8 @@ float Medium::ExtinctionFromOpacity(double alpha, double unitDistance)
 std::string Medium::Validate() const
 {
   const std::size_t voxels = this->GetNumberOfVoxels();
-  auto describe = [this](std::size_t v) {
+  auto describe = [this](std::size_t v)
+  {
     std::ostringstream where;
     const std::size_t i = v % this->Extent[0];
     const std::size_t j = (v / this->Extent[0]) % this->Extent[1];

@@ -240,16 +240,20 @@ bool MonteCarlo::Solve(MonteCarloResult& result, const ProgressCallback& progres
     for (int first = 0; first < batches; first += batchesPerRound)
     {
       const int last = std::min(batches, first + batchesPerRound);
-      vtkSMPTools::LocalScope(threads, [&]() {
-        vtkSMPTools::For(first, last, 1, [&](vtkIdType begin, vtkIdType end) {
-          for (vtkIdType b = begin; b < end; ++b)
-          {
-            const std::uint64_t seed = this->Settings.Seed * 0x9E3779B97F4A7C15ULL +
-              static_cast<std::uint64_t>(c * batches + b);
-            walker.Run(perBatch, seed, tallies[b]);
-          }
+      vtkSMPTools::LocalScope(threads,
+        [&]()
+        {
+          vtkSMPTools::For(first, last, 1,
+            [&](vtkIdType begin, vtkIdType end)
+            {
+              for (vtkIdType b = begin; b < end; ++b)
+              {
+                const std::uint64_t seed = this->Settings.Seed * 0x9E3779B97F4A7C15ULL +
+                  static_cast<std::uint64_t>(c * batches + b);
+                walker.Run(perBatch, seed, tallies[b]);
+              }
+            });
         });
-      });
       batchesDone += last - first;
       if (progress && !progress(static_cast<double>(batchesDone) / (batches * channels)))
       {

@@ -79,7 +79,8 @@ void PhaseTables::Prepare(const std::vector<float>& anisotropy)
       continue;
     }
     const double position = g / LevelSpacing;
-    for (int index : { static_cast<int>(std::floor(position)), static_cast<int>(std::ceil(position)) })
+    for (int index :
+      { static_cast<int>(std::floor(position)), static_cast<int>(std::ceil(position)) })
     {
       if (index != 0 && this->Levels.find(index) == this->Levels.end())
       {
@@ -97,9 +98,8 @@ std::array<double, FaceCount> PhaseTables::Lookup(double g, int k) const
   const double t = position - below;
   for (int f = 0; f < FaceCount; ++f)
   {
-    const auto value = [&](int index) {
-      return index == 0 ? 1.0 : this->Levels.at(index)[k * FaceCount + f];
-    };
+    const auto value = [&](int index)
+    { return index == 0 ? 1.0 : this->Levels.at(index)[k * FaceCount + f]; };
     weights[f] = t == 0.0 ? value(below) : (1.0 - t) * value(below) + t * value(below + 1);
   }
   return weights;

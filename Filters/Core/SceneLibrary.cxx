@@ -78,88 +78,104 @@ const std::map<std::string, SceneDefinition>& Definitions()
     { "isothermal-cube",
       { "unit cube, uniform absorption kappa, no scattering, Source 1/pi (sigma T^4 = 1)", 32,
         { { "kappa", 1.0 } },
-        [](int size, const std::map<std::string, double>& p) {
+        [](int size, const std::map<std::string, double>& p)
+        {
           const double kappa = p.at("kappa");
-          return Sample(size, 1.0, [kappa](double, double, double) {
-            return Voxel{ kappa, 0.0, 1.0 / M_PI };
-          });
+          return Sample(size, 1.0,
+            [kappa](double, double, double) {
+              return Voxel{ kappa, 0.0, 1.0 / M_PI };
+            });
         } } },
     { "burns-christon",
       { "unit cube, kappa = 0.9 (1-2|x-.5|)(1-2|y-.5|)(1-2|z-.5|) + 0.1, Source 1/pi", 41, {},
-        [](int size, const std::map<std::string, double>&) {
-          return Sample(size, 1.0, [](double x, double y, double z) {
-            const double kappa = 0.9 * (1.0 - 2.0 * std::fabs(x - 0.5)) *
-                (1.0 - 2.0 * std::fabs(y - 0.5)) * (1.0 - 2.0 * std::fabs(z - 0.5)) +
-              0.1;
-            return Voxel{ kappa, 0.0, 1.0 / M_PI };
-          });
+        [](int size, const std::map<std::string, double>&)
+        {
+          return Sample(size, 1.0,
+            [](double x, double y, double z)
+            {
+              const double kappa = 0.9 * (1.0 - 2.0 * std::fabs(x - 0.5)) *
+                  (1.0 - 2.0 * std::fabs(y - 0.5)) * (1.0 - 2.0 * std::fabs(z - 0.5)) +
+                0.1;
+              return Voxel{ kappa, 0.0, 1.0 / M_PI };
+            });
         } } },
     { "scattering-cube",
       { "unit cube, extinction beta, albedo, Henyey-Greenstein g, Source (1 - albedo)/pi", 32,
         { { "beta", 1.0 }, { "albedo", 0.5 }, { "g", 0.0 } },
-        [](int size, const std::map<std::string, double>& p) {
+        [](int size, const std::map<std::string, double>& p)
+        {
           const double beta = p.at("beta");
           const double albedo = p.at("albedo");
           const double g = p.at("g");
-          return Sample(size, 1.0, [beta, albedo, g](double, double, double) {
-            return Voxel{ beta, albedo, (1.0 - albedo) / M_PI, g };
-          });
+          return Sample(size, 1.0,
+            [beta, albedo, g](double, double, double) {
+              return Voxel{ beta, albedo, (1.0 - albedo) / M_PI, g };
+            });
         } } },
     { "point-source",
       { "a unit-power isotropic source in the centre voxel of a cube of width mean free paths, "
         "sigma_t = 1, scattering ratio c",
         49, { { "c", 0.5 }, { "width", 12.0 } },
-        [](int size, const std::map<std::string, double>& p) {
+        [](int size, const std::map<std::string, double>& p)
+        {
           const double c = p.at("c");
           const double width = p.at("width");
           const double h = width / size;
           const double centre = (size / 2 + 0.5) * h;
           // Unit power: 4 pi sigma_t e h^3 = 1.
           const double source = 1.0 / (4.0 * M_PI * h * h * h);
-          return Sample(size, width, [=](double x, double y, double z) {
-            const bool centreVoxel = std::fabs(x - centre) < 0.5 * h &&
-              std::fabs(y - centre) < 0.5 * h && std::fabs(z - centre) < 0.5 * h;
-            return Voxel{ 1.0, c, centreVoxel ? source : 0.0 };
-          });
+          return Sample(size, width,
+            [=](double x, double y, double z)
+            {
+              const bool centreVoxel = std::fabs(x - centre) < 0.5 * h &&
+                std::fabs(y - centre) < 0.5 * h && std::fabs(z - centre) < 0.5 * h;
+              return Voxel{ 1.0, c, centreVoxel ? source : 0.0 };
+            });
         } } },
     { "wall",
       { "unit cube of scattering haze: a light in the left half, a one-voxel opaque wall at "
         "x = 0.5, a dark right half",
         32, { { "haze", 2.0 }, { "albedo", 0.5 } },
-        [](int size, const std::map<std::string, double>& p) {
+        [](int size, const std::map<std::string, double>& p)
+        {
           const double haze = p.at("haze");
           const double albedo = p.at("albedo");
           const int wall = size / 2;
           const double h = 1.0 / size;
-          return Sample(size, 1.0, [=](double x, double y, double z) {
-            if (static_cast<int>(std::floor(x / h)) == wall)
+          return Sample(size, 1.0,
+            [=](double x, double y, double z)
             {
-              return Voxel{ INFINITY, albedo, 0.0 };
-            }
-            const bool light = Inside(x, y, z, { 0.15, 0.35, 0.35, 0.65, 0.35, 0.65 });
-            return Voxel{ haze, albedo, light ? 1.0 : 0.0 };
-          });
+              if (static_cast<int>(std::floor(x / h)) == wall)
+              {
+                return Voxel{ INFINITY, albedo, 0.0 };
+              }
+              const bool light = Inside(x, y, z, { 0.15, 0.35, 0.35, 0.65, 0.35, 0.65 });
+              return Voxel{ haze, albedo, light ? 1.0 : 0.0 };
+            });
         } } },
     { "haze-block",
       { "unit cube of scattering haze (Henyey-Greenstein g) with an opaque block and a dense "
         "emitting light",
         32, { { "haze", 1.0 }, { "albedo", 0.6 }, { "block-albedo", 0.4 }, { "g", 0.0 } },
-        [](int size, const std::map<std::string, double>& p) {
+        [](int size, const std::map<std::string, double>& p)
+        {
           const double haze = p.at("haze");
           const double albedo = p.at("albedo");
           const double blockAlbedo = p.at("block-albedo");
           const double g = p.at("g");
-          return Sample(size, 1.0, [=](double x, double y, double z) {
-            if (Inside(x, y, z, { 0.55, 0.85, 0.2, 0.6, 0.3, 0.7 }))
+          return Sample(size, 1.0,
+            [=](double x, double y, double z)
             {
-              return Voxel{ INFINITY, blockAlbedo, 0.0 };
-            }
-            if (Inside(x, y, z, { 0.15, 0.3, 0.6, 0.8, 0.4, 0.6 }))
-            {
-              return Voxel{ 5.0, 0.0, 1.0 };
-            }
-            return Voxel{ haze, albedo, 0.0, g };
-          });
+              if (Inside(x, y, z, { 0.55, 0.85, 0.2, 0.6, 0.3, 0.7 }))
+              {
+                return Voxel{ INFINITY, blockAlbedo, 0.0 };
+              }
+              if (Inside(x, y, z, { 0.15, 0.3, 0.6, 0.8, 0.4, 0.6 }))
+              {
+                return Voxel{ 5.0, 0.0, 1.0 };
+              }
+              return Voxel{ haze, albedo, 0.0, g };
+            });
         } } },
   };
   return definitions;
@@ -197,7 +213,8 @@ Medium ToMedium(const SceneArrays& scene)
 
 const std::map<std::string, std::string>& SceneLibrary::GetDescriptions()
 {
-  static const std::map<std::string, std::string> descriptions = [] {
+  static const std::map<std::string, std::string> descriptions = []
+  {
     std::map<std::string, std::string> result;
     for (const auto& entry : Definitions())
     {
@@ -227,8 +244,7 @@ SceneArrays SceneLibrary::Make(
   {
     if (values.find(entry.first) == values.end())
     {
-      throw std::invalid_argument(
-        "scene '" + name + "' has no parameter '" + entry.first + "'");
+      throw std::invalid_argument("scene '" + name + "' has no parameter '" + entry.first + "'");
     }
     values[entry.first] = entry.second;
   }

@@ -72,8 +72,8 @@ struct RayResult
 /**
  * Composite the ray of pixel @p k from receiver @p ijk. @p extinction[q * Channels + c] is sigma_t,
  * @p faces[(q * FaceCount + f) * Channels + c] the outgoing face radiances being gathered.
- * Each voxel q crossed with chord s shows the face (or, through an edge or corner, the faces) the ray
- * enters it by -- the faces that look back at the receiver, eq. 30 -- and adds it with weight
+ * Each voxel q crossed with chord s shows the face (or, through an edge or corner, the faces) the
+ * ray enters it by -- the faces that look back at the receiver, eq. 30 -- and adds it with weight
  * (1 - exp(-sigma s)) times the transmittance so far.
  */
 template <int Channels>

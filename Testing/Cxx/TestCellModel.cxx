@@ -69,8 +69,8 @@ TEST(CellModel, OpaqueVoxelFaceSeesOnlyLightFromOutsideThatFace)
   Fixture f;
   f.IlluminateFrom(0, 1, 3.0f); // light arriving from +x
   const CellUpdate lit = f.Update(INFINITY, 0.8, 0.0);
-  EXPECT_GT(lit.Faces[1], 0.0);     // the +x face is lit
-  EXPECT_EQ(lit.Faces[0], 0.0);     // the -x face stays exactly dark
+  EXPECT_GT(lit.Faces[1], 0.0); // the +x face is lit
+  EXPECT_EQ(lit.Faces[0], 0.0); // the -x face stays exactly dark
   const CellUpdate emitting = f.Update(INFINITY, 0.0, 0.5);
   EXPECT_NEAR(emitting.Faces[0], 0.5, 1e-12); // an opaque black voxel shows its Source
   // Doubling the light on +x doubles the +x face and changes nothing else.

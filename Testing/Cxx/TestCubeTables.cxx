@@ -72,7 +72,8 @@ TEST_P(CubeTablesTest, ChordQuadratureMatchesTheBoxCollisionProbability)
         {
           for (int l = 0; l < n; ++l)
           {
-            const double x[3] = { (i + 0.5) / n * h[0], (j + 0.5) / n * h[1], (l + 0.5) / n * h[2] };
+            const double x[3] = { (i + 0.5) / n * h[0], (j + 0.5) / n * h[1],
+              (l + 0.5) / n * h[2] };
             double exit = INFINITY;
             for (int a = 0; a < 3; ++a)
             {

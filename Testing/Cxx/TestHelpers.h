@@ -83,8 +83,8 @@ inline double BoxMean(const Medium& medium, const std::vector<float>& values,
       for (int i = 0; i < n[0]; ++i)
       {
         const double x = (i + 0.5) * h[0], y = (j + 0.5) * h[1], z = (k + 0.5) * h[2];
-        if (x >= box[0] - 1e-9 && x <= box[1] + 1e-9 && y >= box[2] - 1e-9 &&
-          y <= box[3] + 1e-9 && z >= box[4] - 1e-9 && z <= box[5] + 1e-9)
+        if (x >= box[0] - 1e-9 && x <= box[1] + 1e-9 && y >= box[2] - 1e-9 && y <= box[3] + 1e-9 &&
+          z >= box[4] - 1e-9 && z <= box[5] + 1e-9)
         {
           sum += values[medium.Index(i, j, k) * channels];
           ++count;

@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <iostream>
 
 using namespace globalcube;
 
@@ -47,8 +48,8 @@ TEST(Invariants, EnergyBalanceWithAnisotropicScattering)
   // 12^3, R = 8, just above the 1e-3 of isotropic media; this guards that size.
   for (double g : { 0.7, -0.4 })
   {
-    const Medium medium = ToMedium(
-      SceneLibrary::Make("scattering-cube", 12, { { "albedo", 0.8 }, { "g", g } }));
+    const Medium medium =
+      ToMedium(SceneLibrary::Make("scattering-cube", 12, { { "albedo", 0.8 }, { "g", g } }));
     const SolverResult result = test::Solve(medium, 8, 1e-6);
     ASSERT_TRUE(result.Converged);
     EXPECT_LT(test::EnergyImbalance(result), 2e-3) << "g " << g;
@@ -80,7 +81,8 @@ TEST(Invariants, DeepInsideALargeHomogeneousBoxSourceIsEmissionOverOneMinusAlbed
       SceneLibrary::Make("scattering-cube", 24, { { "beta", 24.0 }, { "albedo", albedo } }));
     const SolverResult result = test::Solve(medium, 8, 1e-7);
     const double e = (1.0 - albedo) / M_PI;
-    const double S = test::BoxMean(medium, result.Radiosity, { 0.45, 0.55, 0.45, 0.55, 0.45, 0.55 });
+    const double S =
+      test::BoxMean(medium, result.Radiosity, { 0.45, 0.55, 0.45, 0.55, 0.45, 0.55 });
     EXPECT_NEAR(S, e / (1.0 - albedo), 1e-3 * e / (1.0 - albedo)) << "albedo " << albedo;
   }
 }
@@ -130,14 +132,16 @@ TEST(Invariants, GlobalCubeAgreesWithMonteCarloOnHazeBlock)
     }
   }
   ASSERT_GT(count, 1000);
+  std::cout << "haze-block 24^3, R = 32: RMS relative difference of G to Monte Carlo "
+            << std::sqrt(sum / count) << " over " << count << " voxels\n";
   EXPECT_LT(std::sqrt(sum / count), 0.03);
 }
 
 TEST(Invariants, KrylovAccelerationReachesTheJacobiAnswerInFewerSweeps)
 {
   // 12 mean free paths across, albedo 0.95: Jacobi's error shrinks by about 0.95 per sweep.
-  const Medium medium = ToMedium(
-    SceneLibrary::Make("scattering-cube", 12, { { "beta", 12.0 }, { "albedo", 0.95 } }));
+  const Medium medium =
+    ToMedium(SceneLibrary::Make("scattering-cube", 12, { { "beta", 12.0 }, { "albedo", 0.95 } }));
   SolverSettings settings;
   settings.FrameBufferSize = 4;
   // Sweeps run in single precision: a relative update of 1e-6 is well above their round-off.

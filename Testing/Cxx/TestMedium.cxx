@@ -20,8 +20,8 @@ TEST(Medium, ValidateNamesTheQuantityAndTheFirstBadVoxel)
   Medium medium({ 3, 2, 2 }, { 1, 1, 1 }, 1);
   EXPECT_EQ(medium.Validate(), "");
   medium.Emission[7] = NAN;
-  EXPECT_NE(medium.Validate().find("emission nan at voxel 7 (i, j, k) = (1, 0, 1)"),
-    std::string::npos)
+  EXPECT_NE(
+    medium.Validate().find("emission nan at voxel 7 (i, j, k) = (1, 0, 1)"), std::string::npos)
     << medium.Validate();
   medium.Emission[7] = 0.0f;
   medium.Albedo[4] = 1.5f;

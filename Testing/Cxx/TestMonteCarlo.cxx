@@ -11,7 +11,8 @@ using namespace globalcube;
 
 namespace
 {
-MonteCarloResult RunMonteCarlo(const Medium& medium, long long histories, int threads, std::uint64_t seed = 7)
+MonteCarloResult RunMonteCarlo(
+  const Medium& medium, long long histories, int threads, std::uint64_t seed = 7)
 {
   MonteCarloSettings settings;
   settings.Histories = histories;
@@ -32,8 +33,8 @@ TEST(MonteCarlo, IsothermalCubeCentreMatchesExactQuadrature)
     {
       continue;
     }
-    const Medium medium =
-      ToMedium(SceneLibrary::Make("isothermal-cube", 16, std::map<std::string, double>{ { "kappa", row.at("kappa") } }));
+    const Medium medium = ToMedium(SceneLibrary::Make(
+      "isothermal-cube", 16, std::map<std::string, double>{ { "kappa", row.at("kappa") } }));
     const MonteCarloResult result = RunMonteCarlo(medium, 2000000, 0);
     std::vector<float> g(result.IncidentRadiation.begin(), result.IncidentRadiation.end());
     std::vector<float> se(result.StandardError.begin(), result.StandardError.end());

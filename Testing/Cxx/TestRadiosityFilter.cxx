@@ -3,8 +3,8 @@
 #include "vtkGlobalCubeRadiosity.h"
 #include "vtkGlobalCubeScene.h"
 
-#include <vtkCellData.h>
 #include <vtkCallbackCommand.h>
+#include <vtkCellData.h>
 #include <vtkCommand.h>
 #include <vtkDataArray.h>
 #include <vtkFieldData.h>
@@ -86,8 +86,8 @@ TEST(RadiosityFilter, ProducesTheDocumentedArraysAndOutputs)
   {
     EXPECT_NE(output->GetFieldData()->GetArray(name), nullptr) << name;
   }
-  EXPECT_EQ(vtkStringArray::SafeDownCast(output->GetFieldData()->GetAbstractArray("Backend"))
-              ->GetValue(0),
+  EXPECT_EQ(
+    vtkStringArray::SafeDownCast(output->GetFieldData()->GetAbstractArray("Backend"))->GetValue(0),
     "CPU");
   vtkMultiBlockDataSet* hierarchy = filter->GetHierarchyOutput();
   ASSERT_EQ(hierarchy->GetNumberOfBlocks(), 1u);
@@ -135,7 +135,8 @@ TEST(RadiosityFilter, BadInputGivesOneClearErrorAndNoOutput)
     vtkSmartPointer<vtkImageData> image = Scene("haze-block", 4);
     vtkDataArray* source = image->GetPointData()->GetArray("Source");
     source->SetComponent(5, 0, NAN);
-    ExpectErrorAndNoOutput(image, "Source array 'Source' component 0 has value nan at voxel 5 (i, j, k) = (1, 1, 0)");
+    ExpectErrorAndNoOutput(
+      image, "Source array 'Source' component 0 has value nan at voxel 5 (i, j, k) = (1, 1, 0)");
   }
   {
     vtkSmartPointer<vtkImageData> image = Scene("haze-block", 4);
@@ -175,7 +176,8 @@ TEST(RadiosityFilter, BadInputGivesOneClearErrorAndNoOutput)
     g->Fill(0.5f);
     g->SetValue(7, 1.0f);
     image->GetPointData()->AddArray(g);
-    ExpectErrorAndNoOutput(image, "Anisotropy array 'Anisotropy' component 0 has value 1 at voxel 7");
+    ExpectErrorAndNoOutput(
+      image, "Anisotropy array 'Anisotropy' component 0 has value 1 at voxel 7");
   }
   {
     vtkNew<vtkImageData> empty;
@@ -214,11 +216,11 @@ TEST(RadiosityFilter, AbortKeepsThePreviousOutput)
 {
   vtkNew<vtkGlobalCubeRadiosity> filter;
   ASSERT_EQ(RunFilter(filter, Scene("haze-block", 6)), "");
-  const double before = filter->GetOutput()->GetPointData()->GetArray("IncidentRadiation")->GetRange()[1];
+  const double before =
+    filter->GetOutput()->GetPointData()->GetArray("IncidentRadiation")->GetRange()[1];
   vtkNew<vtkCallbackCommand> abort;
-  abort->SetCallback([](vtkObject* caller, unsigned long, void*, void*) {
-    static_cast<vtkAlgorithm*>(caller)->SetAbortExecute(1);
-  });
+  abort->SetCallback([](vtkObject* caller, unsigned long, void*, void*)
+    { static_cast<vtkAlgorithm*>(caller)->SetAbortExecute(1); });
   filter->AddObserver(vtkCommand::ProgressEvent, abort);
   filter->SetFrameBufferSize(6);
   filter->Update();

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <iostream>
 #include <ostream>
 
 using namespace globalcube;
@@ -17,9 +18,13 @@ TEST(ReferenceSolutions, IsothermalCubeCentreWithinOnePercent)
       ToMedium(SceneLibrary::Make("isothermal-cube", 32, { { "kappa", row.at("kappa") } }));
     const SolverResult result = test::Solve(medium, 32);
     // The centre of the cube is the corner shared by the 8 central voxels.
-    const double centre = test::BoxMean(
-      medium, result.IncidentRadiation, { 0.46, 0.54, 0.46, 0.54, 0.46, 0.54 });
-    EXPECT_NEAR(centre, row.at("G_centre"), 0.01 * row.at("G_centre")) << "kappa " << row.at("kappa");
+    const double centre =
+      test::BoxMean(medium, result.IncidentRadiation, { 0.46, 0.54, 0.46, 0.54, 0.46, 0.54 });
+    std::cout << "isothermal cube kappa " << row.at("kappa") << ": G centre " << centre
+              << ", reference " << row.at("G_centre") << ", relative difference "
+              << centre / row.at("G_centre") - 1.0 << "\n";
+    EXPECT_NEAR(centre, row.at("G_centre"), 0.01 * row.at("G_centre"))
+      << "kappa " << row.at("kappa");
     EXPECT_LT(test::EnergyImbalance(result), 1e-3);
   }
 }
@@ -46,6 +51,8 @@ TEST(ReferenceSolutions, BurnsChristonDivergenceOfFluxWithinThreePercent)
       t * result.IncidentRadiation[medium.Index(i + 1, 20, 20)];
     const double kappa = 0.9 * (1.0 - 2.0 * std::fabs(x - 0.5)) + 0.1;
     const double divQ = kappa * (4.0 - G);
+    std::cout << "Burns-Christon x " << x << ": divQ " << divQ << ", reference " << row.at("divQ")
+              << ", relative difference " << divQ / row.at("divQ") - 1.0 << "\n";
     EXPECT_NEAR(divQ, row.at("divQ"), 0.03 * row.at("divQ")) << "x = " << x;
     ++compared;
   }
@@ -60,9 +67,13 @@ TEST(ReferenceSolutions, ScatteringCubeCentreBoxWithinTwoPercentPlusThreeSigma)
       "scattering-cube", 20, { { "beta", row.at("beta") }, { "albedo", row.at("albedo") } }));
     const SolverResult result = test::Solve(medium, 16);
     ASSERT_TRUE(result.Converged);
-    const double box = test::BoxMean(
-      medium, result.IncidentRadiation, { 0.4, 0.6, 0.4, 0.6, 0.4, 0.6 });
+    const double box =
+      test::BoxMean(medium, result.IncidentRadiation, { 0.4, 0.6, 0.4, 0.6, 0.4, 0.6 });
     const double reference = row.at("G_centre_box");
+    std::cout << "scattering cube beta " << row.at("beta") << " albedo " << row.at("albedo")
+              << ": G centre box " << box << ", reference " << reference << " +- "
+              << row.at("G_centre_box_sigma") << ", relative difference " << box / reference - 1.0
+              << "\n";
     EXPECT_NEAR(box, reference, 0.02 * reference + 3.0 * row.at("G_centre_box_sigma"))
       << "beta " << row.at("beta") << " albedo " << row.at("albedo");
   }
@@ -85,7 +96,8 @@ double ShellAverage(const Medium& medium, const std::vector<float>& G, double r)
     {
       for (int i = 0; i < n[0]; ++i)
       {
-        const double distance = h * std::sqrt(double((i - c) * (i - c) + (j - c) * (j - c) + (k - c) * (k - c)));
+        const double distance =
+          h * std::sqrt(double((i - c) * (i - c) + (j - c) * (j - c) + (k - c) * (k - c)));
         if (std::fabs(distance - r) < 0.5 * h)
         {
           sum += 4.0 * M_PI * distance * distance * G[medium.Index(i, j, k)];
@@ -126,8 +138,8 @@ TEST_P(PointSource, FourPiRSquaredPhiWithinFivePercent)
   // r = 5. The shell average over voxel centres within half a voxel of r removes the ray effect.
   const PointSourceCase& param = GetParam();
   const auto reference = test::ReadReference("point_source.csv");
-  const Medium medium = ToMedium(SceneLibrary::Make(
-    "point-source", param.Size, { { "c", param.C }, { "width", param.Width } }));
+  const Medium medium = ToMedium(
+    SceneLibrary::Make("point-source", param.Size, { { "c", param.C }, { "width", param.Width } }));
   const SolverResult result = test::Solve(medium, 8, 1e-4);
   ASSERT_TRUE(result.Converged);
   const std::string column = param.C == 0.5 ? "c0.5" : "c0.9";
@@ -139,8 +151,11 @@ TEST_P(PointSource, FourPiRSquaredPhiWithinFivePercent)
     {
       continue;
     }
-    EXPECT_NEAR(ShellAverage(medium, result.IncidentRadiation, r), row.at(column),
-      0.05 * row.at(column))
+    const double measured = ShellAverage(medium, result.IncidentRadiation, r);
+    std::cout << "point source c " << param.C << " r " << r << ": 4 pi r^2 phi " << measured
+              << ", reference " << row.at(column) << ", relative difference "
+              << measured / row.at(column) - 1.0 << "\n";
+    EXPECT_NEAR(measured, row.at(column), 0.05 * row.at(column))
       << "c = " << param.C << ", r = " << r;
     ++compared;
   }
@@ -149,4 +164,5 @@ TEST_P(PointSource, FourPiRSquaredPhiWithinFivePercent)
 
 INSTANTIATE_TEST_SUITE_P(ReferenceSolutions, PointSource,
   ::testing::Values(PointSourceCase{ 0.5, 10.0, 41, { 1.0, 2.0, 3.0 } },
-    PointSourceCase{ 0.5, 16.0, 33, { 5.0 } }, PointSourceCase{ 0.9, 10.0, 41, { 1.0, 2.0, 3.0 } }));
+    PointSourceCase{ 0.5, 16.0, 33, { 5.0 } },
+    PointSourceCase{ 0.9, 10.0, 41, { 1.0, 2.0, 3.0 } }));
