@@ -8,7 +8,7 @@ here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 build="${1:-$here/build}"
 
 packages=(
-  cmake ninja-build g++ ccache pkg-config  # toolchain
+  cmake ninja-build g++ ccache            # toolchain (ccache only speeds up rebuilds)
   paraview-dev python3-paraview           # ParaView 5.11 SDK with its VTK 9.2 and Python modules
   qtbase5-dev libopenmpi-dev              # asked for by ParaView's CMake package (Qt5, VTK::mpi)
   libegl-dev libgl1-mesa-dri              # headless OpenGL through EGL and Mesa's llvmpipe
