@@ -11,9 +11,8 @@ packages=(
   cmake ninja-build g++ ccache            # toolchain (ccache only speeds up rebuilds)
   paraview-dev python3-paraview           # ParaView 5.11 SDK with its VTK 9.2 and Python modules
   qtbase5-dev libopenmpi-dev              # asked for by ParaView's CMake package (Qt5, VTK::mpi)
-  libegl-dev libgl1-mesa-dri              # headless OpenGL through EGL and Mesa's llvmpipe
+  libegl-dev libgl1-mesa-dri              # headless OpenGL (EGL + llvmpipe) for the rendering path
   libgtest-dev                            # GoogleTest
-  python3-numpy                           # the Python examples and picture scripts
 )
 missing=()
 for package in "${packages[@]}"; do
