@@ -194,15 +194,17 @@ bool GaussFromMoments(const std::array<double, 6>& mu, int nodes, double support
   }
   return true;
 }
-/// The chord distribution's Gauss quadrature for @p pixel: 3 points where the distribution has
-/// them, fewer for degenerate directions (along an axis every chord is the same).
-void SetChordQuadrature(CubePixel& pixel, const std::array<double, 3>& spacing)
+/// The chord distribution's Gauss quadrature for @p pixel of a voxel of @p shape times @p size:
+/// 3 points where the distribution has them, fewer for degenerate directions (along an axis every
+/// chord is the same).
+void SetChordQuadrature(CubePixel& pixel, const std::array<double, 3>& shape, double size)
 {
-  const std::array<double, 6> moments = ChordMoments(spacing, pixel.Direction);
+  const std::array<double, 6> moments = ChordMoments(shape, pixel.Direction);
+  const double meanChord = moments[1];
   std::array<double, 6> scaled{};
   for (int n = 0; n < 6; ++n)
   {
-    scaled[n] = moments[n] / std::pow(pixel.MeanChord, n);
+    scaled[n] = moments[n] / std::pow(meanChord, n);
   }
   // The longest chord (through the centre) bounds the support of the distribution.
   double longest = INFINITY;
@@ -210,20 +212,19 @@ void SetChordQuadrature(CubePixel& pixel, const std::array<double, 3>& spacing)
   {
     if (std::fabs(pixel.Direction[a]) > 0.0)
     {
-      longest = std::fmin(longest, spacing[a] / std::fabs(pixel.Direction[a]));
+      longest = std::fmin(longest, shape[a] / std::fabs(pixel.Direction[a]));
     }
   }
   for (int points = 3; points >= 1; --points)
   {
-    if (GaussFromMoments(
-          scaled, points, longest / pixel.MeanChord, pixel.ChordNode, pixel.ChordWeight))
+    if (GaussFromMoments(scaled, points, longest / meanChord, pixel.ChordNode, pixel.ChordWeight))
     {
       break;
     }
   }
   for (double& node : pixel.ChordNode)
   {
-    node *= pixel.MeanChord;
+    node *= meanChord * size;
   }
 }
 
@@ -243,6 +244,10 @@ CubeTables::CubeTables(
   const std::array<double, 3> faceArea = { spacing[1] * spacing[2], spacing[0] * spacing[2],
     spacing[0] * spacing[1] };
   this->VoxelVolume = spacing[0] * spacing[1] * spacing[2];
+  // Decisions on the voxel's geometry (quadrature points, crossing ties) are taken on its shape,
+  // the spacing divided by its largest edge, so that they do not depend on its size.
+  const double size = std::fmax(spacing[0], std::fmax(spacing[1], spacing[2]));
+  const std::array<double, 3> shape = { spacing[0] / size, spacing[1] / size, spacing[2] / size };
 
   // Distance correction: the solid angle of pixel (u, v) on a face of the unit cube is
   // (2/R)^2 / (1 + u^2 + v^2)^(3/2); the sum is renormalised to exactly 4 pi.
@@ -276,7 +281,7 @@ CubeTables::CubeTables(
           }
           pixel.ProjectedArea = projected;
           pixel.MeanChord = this->VoxelVolume / projected;
-          SetChordQuadrature(pixel, spacing);
+          SetChordQuadrature(pixel, shape, size);
           for (int a = 0; a < 3; ++a)
           {
             const bool positive = pixel.Direction[a] > 0.0;
@@ -298,6 +303,8 @@ CubeTables::CubeTables(
   // centre, so the sequence of crossings is the same for every receiver; only where it leaves the
   // grid differs. A template ends once it has stepped extent[a] times along some axis, after which
   // every receiver's ray is outside the grid.
+  // The crossings are computed for the voxel's shape (largest edge 1) and scaled, so that ties
+  // (crossings through an edge or a corner) are decided the same way for any voxel size.
   this->TemplateOffset.push_back(0);
   for (CubePixel& pixel : this->Pixels)
   {
@@ -306,11 +313,11 @@ CubeTables::CubeTables(
     for (int a = 0; a < 3; ++a)
     {
       const double d = std::fabs(pixel.Direction[a]);
-      tDelta[a] = d > 0.0 ? spacing[a] / d : INFINITY;
+      tDelta[a] = d > 0.0 ? shape[a] / d : INFINITY;
       tNext[a] = 0.5 * tDelta[a];
     }
     double t = std::fmin(tNext[0], std::fmin(tNext[1], tNext[2]));
-    this->ReceiverExit.push_back(t);
+    this->ReceiverExit.push_back(t * size);
     pixel.ExitMask = 0;
     for (int a = 0; a < 3; ++a)
     {
@@ -330,7 +337,7 @@ CubeTables::CubeTables(
         }
       }
       const double tExit = std::fmin(tNext[0], std::fmin(tNext[1], tNext[2]));
-      this->Steps.push_back({ static_cast<float>(tExit - t), mask });
+      this->Steps.push_back({ static_cast<float>((tExit - t) * size), mask });
       t = tExit;
       if (stepped[0] >= extent[0] || stepped[1] >= extent[1] || stepped[2] >= extent[2])
       {

@@ -9,7 +9,8 @@ set(_gc_physics_tests
   TestReferenceSolutions
   TestInvariants)
 set(_gc_filter_tests
-  TestRadiosityFilter)
+  TestRadiosityFilter
+  TestHardCases)
 
 foreach (_gc_test IN LISTS _gc_unit_tests _gc_physics_tests _gc_filter_tests)
   add_executable(${_gc_test} ${_gc_test}.cxx)
