@@ -442,6 +442,7 @@ private:
     std::vector<float> argument(size);
     double innerTolerance = 0.1 * this->Settings.ConvergenceTolerance;
     double previous = INFINITY;
+    int stagnantCycles = 0;
     for (;;)
     {
       // The Jacobi sweep from x: S = Q e + K x. Its change S - x is the residual b - (I - K) x.
@@ -451,11 +452,19 @@ private:
         return false;
       }
       this->EstimateSweeps(previous, this->Residual);
-      previous = this->Residual;
       if (this->Residual < this->Settings.ConvergenceTolerance || sourceNorm == 0.0 ||
         static_cast<int>(this->Steps.size()) >= this->Settings.MaximumIterations)
       {
         return true;
+      }
+      // Near the single-precision floor of the sweep GMRES stops gaining; Jacobi sweeps from here
+      // settle on the sweep's own fixed point.
+      stagnantCycles = this->Residual > 0.5 * previous ? stagnantCycles + 1 : 0;
+      previous = this->Residual;
+      if (stagnantCycles >= 2)
+      {
+        faces = this->Outputs.Faces;
+        return this->Jacobi(faces);
       }
       std::vector<double>& r = basis[0];
       for (std::size_t n = 0; n < size; ++n)

@@ -79,7 +79,8 @@ TEST(Invariants, DeepInsideALargeHomogeneousBoxSourceIsEmissionOverOneMinusAlbed
   {
     const Medium medium = ToMedium(
       SceneLibrary::Make("scattering-cube", 24, { { "beta", 24.0 }, { "albedo", albedo } }));
-    const SolverResult result = test::Solve(medium, 8, 1e-7);
+    const SolverResult result = test::Solve(medium, 8, 1e-6);
+    ASSERT_TRUE(result.Converged);
     const double e = (1.0 - albedo) / M_PI;
     const double S =
       test::BoxMean(medium, result.Radiosity, { 0.45, 0.55, 0.45, 0.55, 0.45, 0.55 });
