@@ -173,7 +173,6 @@ std::string vtkGlobalCubeConvertInput(vtkImageData* image, const vtkGlobalCubeIn
 
   layout.OpacityUnitDistance =
     opacityUnitDistance > 0.0 ? opacityUnitDistance : (spacing[0] + spacing[1] + spacing[2]) / 3.0;
-  layout.HasAlbedoArray = arrays.Albedo != nullptr;
   int channels = 1;
   for (vtkDataArray* array : { arrays.Source, arrays.Opacity, arrays.Albedo, arrays.Anisotropy })
   {

@@ -25,7 +25,6 @@ struct vtkGlobalCubeInputLayout
   int Association = 0;
   std::array<int, 3> Voxels = { 0, 0, 0 };
   double OpacityUnitDistance = 0.0;
-  bool HasAlbedoArray = false;
 };
 
 /// The selected arrays; Albedo and Anisotropy may be null (absent).

@@ -87,7 +87,6 @@ public:
   {
     return static_cast<int>(this->TemplateOffset[k + 1] - this->TemplateOffset[k]);
   }
-  std::size_t GetTemplateMemory() const { return this->Steps.size() * sizeof(TraversalStep); }
 
 private:
   std::uint64_t Identity;
