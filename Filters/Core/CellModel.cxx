@@ -42,24 +42,24 @@ double CellModel::SurfaceEscapeProbability(double albedo)
   return s / (2.0 * (1.0 + s));
 }
 
-double CellModel::UniformEscapeProbability(double extinction) const
+/// Everything about a voxel that depends only on its extinction (see FunctionsOf).
+struct CellModel::SigmaFunctions
 {
-  double sum = 0.0;
-  for (const CubePixel& pixel : this->Tables.GetPixels())
-  {
-    sum += pixel.SolidAngle * ChordAbsorptionRatio(extinction, pixel);
-  }
-  return sum / (4.0 * M_PI);
-}
+  std::uint64_t Tables = 0;
+  double Sigma = -1.0;
+  std::vector<double> MeanWeight;
+  std::vector<double> PowerWeight;
+  std::vector<double> HalfChordTransmittance;
+  double UniformEscape = 1.0;
+  double MeanDenominator = 0.0;
+  double CentreOwnShare = 0.0;
+  std::array<double, FaceCount> FaceDenominator{};
+  std::array<double, FaceCount> FacePower{};
+  double EmittingPower = 0.0;
+};
 
-void CellModel::Update(const CellMaterial& material, const Gather& gather, CellUpdate& result) const
+const CellModel::SigmaFunctions& CellModel::FunctionsOf(double sigma) const
 {
-  const double sigma = material.Extinction;
-  const bool opaque = std::isinf(sigma);
-  const double volume = this->Tables.GetVoxelVolume();
-  const int pixels = this->Tables.GetNumberOfPixels();
-  const int stride = gather.Stride;
-
   // Everything that depends only on sigma: per pixel the collision weights and the half-chord
   // transmittance, per face the weights' sums, and P_u. Neighbouring receivers mostly share their
   // material, so the last ones are kept per thread (keyed by the tables too: one thread may serve
@@ -68,21 +68,10 @@ void CellModel::Update(const CellMaterial& material, const Gather& gather, CellU
   // Per pixel, the power weight A_perp (1 - <exp(-sigma s)>) is the collision cross-section of the
   // voxel for light along the pixel. Means of the incident radiance use it divided by sigma
   // (finite at sigma = 0); opaque voxels use A_perp itself.
-  struct SigmaFunctions
-  {
-    std::uint64_t Tables = 0;
-    double Sigma = -1.0;
-    std::vector<double> MeanWeight;
-    std::vector<double> PowerWeight;
-    std::vector<double> HalfChordTransmittance;
-    double UniformEscape = 1.0;
-    double MeanDenominator = 0.0;
-    double CentreOwnShare = 0.0;
-    std::array<double, FaceCount> FaceDenominator{};
-    std::array<double, FaceCount> FacePower{};
-    double EmittingPower = 0.0;
-  };
   thread_local SigmaFunctions cache;
+  const bool opaque = std::isinf(sigma);
+  const double volume = this->Tables.GetVoxelVolume();
+  const int pixels = this->Tables.GetNumberOfPixels();
   if (cache.Tables != this->Tables.GetIdentity() || !(cache.Sigma == sigma))
   {
     cache.Tables = this->Tables.GetIdentity();
@@ -119,6 +108,23 @@ void CellModel::Update(const CellMaterial& material, const Gather& gather, CellU
       cache.EmittingPower += p;
     }
   }
+  return cache;
+}
+
+double CellModel::UniformEscapeProbability(double extinction) const
+{
+  return this->FunctionsOf(extinction).UniformEscape;
+}
+
+void CellModel::Update(const CellMaterial& material, const Gather& gather, CellUpdate& result) const
+{
+  const double sigma = material.Extinction;
+  const bool opaque = std::isinf(sigma);
+  const double volume = this->Tables.GetVoxelVolume();
+  const int pixels = this->Tables.GetNumberOfPixels();
+  const int stride = gather.Stride;
+
+  const SigmaFunctions& cache = this->FunctionsOf(sigma);
   const double uniformEscape = cache.UniformEscape;
   const bool anisotropic = material.Anisotropy != 0.0 && this->Phase;
 

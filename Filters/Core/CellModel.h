@@ -84,6 +84,10 @@ public:
   static double SurfaceEscapeProbability(double albedo);
 
 private:
+  struct SigmaFunctions;
+  /// The per-pixel and per-face functions of @p sigma, cached per thread for the last value.
+  const SigmaFunctions& FunctionsOf(double sigma) const;
+
   const CubeTables& Tables;
   const PhaseTables* Phase;
 };

@@ -434,9 +434,8 @@ private:
   bool Gmres(std::vector<float>& faces)
   {
     const std::size_t size = faces.size();
-    const std::vector<double> source(faces.begin(), faces.end()); // b = Q e
-    std::vector<double> x = source;
-    const double sourceNorm = Norm(source);
+    std::vector<double> x(faces.begin(), faces.end()); // start from b = Q e
+    const double sourceNorm = Norm(x);
     const int m = std::max(1, this->Settings.KrylovDimension);
     std::vector<std::vector<double>> basis(m + 1, std::vector<double>(size));
     std::vector<float> argument(size);
@@ -640,7 +639,7 @@ std::size_t FlatSolver::EstimateMemory(const Medium& medium, const SolverSetting
   const std::size_t templateSteps = pixels * (e[0] + e[1] + e[2]);
   const std::size_t threads = 64; // generous bound on the per-thread gather buffers
   const std::size_t krylov = static_cast<std::size_t>(settings.KrylovDimension + 3) * FaceCount *
-    sizeof(double); // GMRES basis, solution and source
+    sizeof(double); // GMRES basis and solution
   return values *
     (3 * sizeof(float)                         // the medium
       + krylov + 2 * FaceCount * sizeof(float) // previous and new faces
