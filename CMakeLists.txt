@@ -21,7 +21,8 @@ set(BUILD_SHARED_LIBS ON)
 # ParaView 5.11's VTK (DESIGN.md §8): VTK::mpi needs MPI::MPI_C to exist.
 find_package(MPI COMPONENTS C)
 find_package(VTK REQUIRED COMPONENTS
-  CommonCore CommonDataModel CommonExecutionModel CommonSystem IOXML)
+  CommonCore CommonDataModel CommonExecutionModel CommonSystem IOXML
+  RenderingCore RenderingOpenGL2 glew FiltersSources IOImage)
 
 # The module is defined by the top-level vtk.module. vtk_module_build() adds the directory that holds a
 # module's vtk.module as a subdirectory, and a project cannot add its own top level to itself. A small

@@ -29,6 +29,11 @@ foreach (_gc_name IN LISTS _gc_filters)
   list(APPEND _gc_sources "${_gc_root}/Filters/${_gc_name}.cxx")
   list(APPEND _gc_headers "${_gc_root}/Filters/${_gc_name}.h")
 endforeach ()
+# The OpenGL layer: the headless context and the OpenGL backend.
+foreach (_gc_name IN ITEMS vtkGlobalCubeOffscreenWindow)
+  list(APPEND _gc_sources "${_gc_root}/Rendering/${_gc_name}.cxx")
+  list(APPEND _gc_headers "${_gc_root}/Rendering/${_gc_name}.h")
+endforeach ()
 foreach (_gc_name IN ITEMS vtkGlobalCubeInputConversion vtkGlobalCubeSummary)
   list(APPEND _gc_sources "${_gc_root}/Filters/${_gc_name}.cxx")
   list(APPEND _gc_private_headers "${_gc_root}/Filters/${_gc_name}.h")
@@ -41,4 +46,8 @@ vtk_module_add_module(GlobalCube::GlobalCube
 vtk_module_include(GlobalCube::GlobalCube
   PUBLIC
     "$<BUILD_INTERFACE:${_gc_root}/Filters>"
-    "$<BUILD_INTERFACE:${_gc_root}/Filters/Core>")
+    "$<BUILD_INTERFACE:${_gc_root}/Filters/Core>"
+    "$<BUILD_INTERFACE:${_gc_root}/Rendering>")
+# EGL makes the headless context (DESIGN.md §3).
+find_package(OpenGL REQUIRED COMPONENTS EGL)
+vtk_module_link(GlobalCube::GlobalCube PRIVATE OpenGL::EGL)
