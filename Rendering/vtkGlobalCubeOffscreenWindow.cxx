@@ -52,8 +52,8 @@ EGLDeviceEXT FindHardwareDevice(std::string& why)
   }
   auto queryDevices =
     reinterpret_cast<PFNEGLQUERYDEVICESEXTPROC>(eglGetProcAddress("eglQueryDevicesEXT"));
-  auto queryDeviceString = reinterpret_cast<PFNEGLQUERYDEVICESTRINGEXTPROC>(
-    eglGetProcAddress("eglQueryDeviceStringEXT"));
+  auto queryDeviceString =
+    reinterpret_cast<PFNEGLQUERYDEVICESTRINGEXTPROC>(eglGetProcAddress("eglQueryDeviceStringEXT"));
   EGLint count = 0;
   if (!queryDevices || !queryDeviceString || !queryDevices(0, nullptr, &count) || count <= 0)
   {
@@ -94,7 +94,8 @@ vtkGlobalCubeOffscreenWindow::~vtkGlobalCubeOffscreenWindow()
 void vtkGlobalCubeOffscreenWindow::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
-  os << indent << "Device: " << (this->Device == SOFTWARE ? "Software" : (this->Device == GPU ? "GPU" : "Auto")) << "\n";
+  os << indent << "Device: "
+     << (this->Device == SOFTWARE ? "Software" : (this->Device == GPU ? "GPU" : "Auto")) << "\n";
   os << indent << "IsHardware: " << this->IsHardware << "\n";
   os << indent << "RendererDescription: " << this->RendererDescription << "\n";
   os << indent << "ContextError: " << this->ContextError << "\n";
@@ -124,7 +125,8 @@ bool vtkGlobalCubeOffscreenWindow::CreateContext()
     }
     if (egl.Display == EGL_NO_DISPLAY && this->Device == GPU)
     {
-      this->ContextError = "no GPU context: " + (noGpu.empty() ? "the EGL device platform refused the device" : noGpu);
+      this->ContextError =
+        "no GPU context: " + (noGpu.empty() ? "the EGL device platform refused the device" : noGpu);
       return false;
     }
   }
@@ -132,7 +134,8 @@ bool vtkGlobalCubeOffscreenWindow::CreateContext()
   {
     if (!HasExtension(clientExtensions, "EGL_MESA_platform_surfaceless"))
     {
-      this->ContextError = "EGL lacks Mesa's surfaceless platform (install libegl1 and libgl1-mesa-dri)";
+      this->ContextError =
+        "EGL lacks Mesa's surfaceless platform (install libegl1 and libgl1-mesa-dri)";
       return false;
     }
     egl.Display = getPlatformDisplay(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY, nullptr);

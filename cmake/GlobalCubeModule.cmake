@@ -9,6 +9,7 @@ set(_gc_core
   PhaseTables
   Medium
   FlatSolver
+  CpuSweep
   MonteCarlo
   SceneLibrary)
 # The VTK pipeline layer.
@@ -20,7 +21,8 @@ set(_gc_filters
 
 set(_gc_sources)
 set(_gc_headers)
-set(_gc_private_headers "${_gc_root}/Filters/Core/VoxelTraversal.h")
+set(_gc_private_headers "${_gc_root}/Filters/Core/VoxelTraversal.h"
+  "${_gc_root}/Filters/Core/SweepOperator.h")
 foreach (_gc_name IN LISTS _gc_core)
   list(APPEND _gc_sources "${_gc_root}/Filters/Core/${_gc_name}.cxx")
   list(APPEND _gc_private_headers "${_gc_root}/Filters/Core/${_gc_name}.h")

@@ -2,10 +2,11 @@
 #include "FlatSolver.h"
 
 #include "CellModel.h"
+#include "CpuSweep.h"
 #include "CubeTables.h"
+#include "PhaseTables.h"
 #include "VoxelTraversal.h"
 
-#include <vtkSMPThreadLocal.h>
 #include <vtkSMPTools.h>
 
 #include <algorithm>
@@ -18,236 +19,9 @@ namespace
 {
 using Clock = std::chrono::steady_clock;
 
-/// Per voxel and channel results of one sweep, written by the voxel's own receiver only, so that
-/// the sums taken afterwards in voxel order are the same for any number of threads.
-struct SweepOutputs
-{
-  std::vector<float> Faces;
-  std::vector<float> Radiosity;
-  std::vector<float> IncidentRadiation;
-  std::vector<float> AbsorbedPowerDensity;
-  std::vector<double> Emitted;
-  std::vector<double> Absorbed;
-  std::vector<double> Escaped;
-
-  void Allocate(std::size_t voxels, int channels)
-  {
-    const std::size_t values = voxels * channels;
-    this->Faces.assign(values * FaceCount, 0.0f);
-    this->Radiosity.assign(values, 0.0f);
-    this->IncidentRadiation.assign(values, 0.0f);
-    this->AbsorbedPowerDensity.assign(values, 0.0f);
-    this->Emitted.assign(values, 0.0);
-    this->Absorbed.assign(values, 0.0);
-    this->Escaped.assign(values, 0.0);
-  }
-};
-
-/// Optical thickness (sigma_t times the smallest voxel edge) from which a voxel's faces are shaded
-/// separately (1 - P_u is then above 2%).
-constexpr float ThickOpticalSize = 0.05f;
-
 /// Largest albedo from which Auto acceleration uses GMRES: below it Jacobi converges in a few
 /// sweeps (the error shrinks by about the albedo per sweep).
 constexpr float KrylovAlbedo = 0.5f;
-
-/// One Jacobi sweep over a range of receivers: gather every pixel, then update the voxel.
-template <int Channels>
-class SweepFunctor
-{
-public:
-  SweepFunctor(const Medium& medium, const CubeTables& tables, const CellModel& cell,
-    const std::vector<PixelWalk>& walks, const float* previous, SweepOutputs& outputs)
-    : TheMedium(medium)
-    , Tables(tables)
-    , Cell(cell)
-    , Walks(walks)
-    , Previous(previous)
-    , Outputs(outputs)
-  {
-    const std::array<double, 3>& h = medium.GetSpacing();
-    this->ThinSize = static_cast<float>(std::min(h[0], std::min(h[1], h[2])));
-  }
-
-  /// Which channels of a voxel are optically thick enough for its faces to be shaded separately.
-  struct ThickChannels
-  {
-    bool Channel[Channels];
-    bool Any;
-  };
-  void Initialize()
-  {
-    const std::size_t values =
-      static_cast<std::size_t>(this->Tables.GetNumberOfPixels()) * Channels;
-    this->Radiance.Local().assign(values, 0.0f);
-    this->FaceRadiance.Local().assign(3 * values, 0.0f);
-    this->Transmittance.Local().assign(values, 0.0f);
-    this->MaxUpdate.Local() = 0.0;
-    this->Steps.Local() = 0.0;
-  }
-
-  void operator()(vtkIdType begin, vtkIdType end)
-  {
-    std::vector<float>& radiance = this->Radiance.Local();
-    std::vector<float>& faceRadiance = this->FaceRadiance.Local();
-    std::vector<float>& transmittance = this->Transmittance.Local();
-    double& maxUpdate = this->MaxUpdate.Local();
-    double& steps = this->Steps.Local();
-    const std::array<int, 3>& extent = this->TheMedium.GetExtent();
-    const int pixels = this->Tables.GetNumberOfPixels();
-    const double volume = this->TheMedium.GetVoxelVolume();
-    RayResult<Channels> ray;
-    CellUpdate update;
-    for (vtkIdType p = begin; p < end; ++p)
-    {
-      const std::array<int, 3> ijk = { static_cast<int>(p % extent[0]),
-        static_cast<int>((p / extent[0]) % extent[1]),
-        static_cast<int>(p / (static_cast<vtkIdType>(extent[0]) * extent[1])) };
-      long raySteps = 0;
-      const ThickChannels thick = this->Thickness(p);
-      for (int k = 0; k < pixels; ++k)
-      {
-        CompositeRay<Channels>(this->Tables, k, this->Walks[k], ijk, extent,
-          static_cast<std::size_t>(p), this->TheMedium.Extinction.data(), this->Previous, ray);
-        raySteps += ray.Steps;
-        for (int c = 0; c < Channels; ++c)
-        {
-          radiance[k * Channels + c] = ray.Radiance[c];
-          transmittance[k * Channels + c] = ray.Transmittance[c];
-        }
-        this->ShadeFaces(k, ijk, p, thick, ray, faceRadiance.data() + 3 * k * Channels, raySteps);
-      }
-      steps += static_cast<double>(raySteps);
-      for (int c = 0; c < Channels; ++c)
-      {
-        const std::size_t n = static_cast<std::size_t>(p) * Channels + c;
-        const CellMaterial material = { this->TheMedium.Extinction[n], this->TheMedium.Albedo[n],
-          this->TheMedium.Emission[n], this->TheMedium.Anisotropy[n] };
-        const float* previousFaces = this->Previous + p * FaceCount * Channels + c;
-        CellModel::Gather gather;
-        gather.Radiance = radiance.data() + c;
-        gather.FaceRadiance = faceRadiance.data() + c;
-        gather.BoundaryTransmittance = transmittance.data() + c;
-        gather.PreviousFaces = previousFaces;
-        gather.Stride = Channels;
-        this->Cell.Update(material, gather, update);
-        for (int f = 0; f < FaceCount; ++f)
-        {
-          const float value = static_cast<float>(update.Faces[f]);
-          const float old = previousFaces[f * Channels];
-          if (value > 0.0f)
-          {
-            maxUpdate = std::max(maxUpdate, std::fabs(static_cast<double>(value) - old) / value);
-          }
-          this->Outputs.Faces[(p * FaceCount + f) * Channels + c] = value;
-        }
-        this->Outputs.Radiosity[n] = static_cast<float>(update.MeanRadiance);
-        this->Outputs.IncidentRadiation[n] = static_cast<float>(update.IncidentRadiation);
-        this->Outputs.AbsorbedPowerDensity[n] = static_cast<float>(update.AbsorbedPower / volume);
-        this->Outputs.Emitted[n] = update.EmittedPower;
-        this->Outputs.Absorbed[n] = update.AbsorbedPower;
-        this->Outputs.Escaped[n] = update.EscapedPower;
-      }
-    }
-  }
-
-  void Reduce()
-  {
-    this->SweepMaxUpdate = 0.0;
-    this->SweepSteps = 0.0;
-    // Thread-local values outlive one vtkSMPTools::For: take them and reset them for the next
-    // batch.
-    for (double& value : this->MaxUpdate)
-    {
-      this->SweepMaxUpdate = std::max(this->SweepMaxUpdate, value);
-      value = 0.0;
-    }
-    for (double& value : this->Steps)
-    {
-      this->SweepSteps += value;
-      value = 0.0;
-    }
-  }
-
-  double SweepMaxUpdate = 0.0;
-  double SweepSteps = 0.0;
-
-private:
-  /**
-   * The light entering each face of the receiver that faces pixel k. The face the pixel's ray
-   * leaves by sees what the ray gathered. Another face facing the pixel first sees its neighbour:
-   * the light reaching it is what arrives at that neighbour's centre along the pixel (the
-   * neighbour's own ray), through the neighbour's half chord, which shows the neighbour's face that
-   * touches the receiver. A face on the grid's boundary receives nothing (vacuum). Only optically
-   * thick receivers need this (ThickVoxel): a thin voxel collides light in its volume, where the
-   * centre ray is the right sample, and the model weights the faces by 1 - P_u, which vanishes
-   * there.
-   */
-  void ShadeFaces(int k, const std::array<int, 3>& ijk, vtkIdType p, const ThickChannels& thick,
-    const RayResult<Channels>& ray, float* faceRadiance, long& steps) const
-  {
-    const CubePixel& pixel = this->Tables.GetPixel(k);
-    const std::array<int, 3>& extent = this->TheMedium.GetExtent();
-    const std::ptrdiff_t stride[3] = { 1, extent[0],
-      static_cast<std::ptrdiff_t>(extent[0]) * extent[1] };
-    for (int a = 0; a < 3; ++a)
-    {
-      float* slot = faceRadiance + a * Channels;
-      const int side = pixel.Direction[a] > 0.0 ? 1 : -1;
-      if (!thick.Any || (pixel.ExitMask & (1u << a)) || pixel.FaceShare[a] == 0.0)
-      {
-        std::copy(ray.Radiance, ray.Radiance + Channels, slot);
-        continue;
-      }
-      std::array<int, 3> neighbour = ijk;
-      neighbour[a] += side;
-      if (neighbour[a] < 0 || neighbour[a] >= extent[a])
-      {
-        std::fill(slot, slot + Channels, 0.0f);
-        continue;
-      }
-      const std::ptrdiff_t n = p + side * stride[a];
-      RayResult<Channels> beyond;
-      CompositeRay<Channels>(this->Tables, k, this->Walks[k], neighbour, extent,
-        static_cast<std::size_t>(n), this->TheMedium.Extinction.data(), this->Previous, beyond);
-      steps += beyond.Steps;
-      const float* sigma = this->TheMedium.Extinction.data() + n * Channels;
-      const float* shown = this->Previous + (n * FaceCount + pixel.SourceFace[a]) * Channels;
-      const float halfChord = static_cast<float>(this->Tables.GetReceiverExit(k));
-      for (int c = 0; c < Channels; ++c)
-      {
-        const float through = std::exp(-sigma[c] * halfChord);
-        slot[c] = thick.Channel[c] ? shown[c] * (1.0f - through) + through * beyond.Radiance[c]
-                                   : ray.Radiance[c];
-      }
-    }
-  }
-
-  ThickChannels Thickness(vtkIdType p) const
-  {
-    ThickChannels thick{};
-    for (int c = 0; c < Channels; ++c)
-    {
-      thick.Channel[c] =
-        this->TheMedium.Extinction[p * Channels + c] * this->ThinSize >= ThickOpticalSize;
-      thick.Any = thick.Any || thick.Channel[c];
-    }
-    return thick;
-  }
-
-  const Medium& TheMedium;
-  const CubeTables& Tables;
-  const CellModel& Cell;
-  const std::vector<PixelWalk>& Walks;
-  const float* Previous;
-  SweepOutputs& Outputs;
-  float ThinSize = 0.0f; ///< the smallest voxel edge
-  vtkSMPThreadLocal<std::vector<float>> Radiance;
-  vtkSMPThreadLocal<std::vector<float>> FaceRadiance;
-  vtkSMPThreadLocal<std::vector<float>> Transmittance;
-  vtkSMPThreadLocal<double> MaxUpdate;
-  vtkSMPThreadLocal<double> Steps;
-};
 
 /// The value of every face before any light is gathered: the voxel's own emission, Q e.
 void InitialFaces(const Medium& medium, const CellModel& cell, std::vector<float>& faces)
@@ -279,28 +53,22 @@ void InitialFaces(const Medium& medium, const CellModel& cell, std::vector<float
 }
 
 /// The relaxation of one medium: Jacobi sweeps, or GMRES with the sweep as its operator.
-template <int Channels>
 class Relaxation
 {
 public:
   Relaxation(const Medium& medium, const SolverSettings& settings,
-    const FlatSolver::ProgressCallback& progress)
+    const FlatSolver::ProgressCallback& progress, const SweepOperatorFactory& factory)
     : TheMedium(medium)
     , Settings(settings)
     , Progress(progress)
     , Tables(settings.FrameBufferSize, medium.GetSpacing(), medium.GetExtent())
     , Phase(Tables)
     , Cell(Tables, &Phase)
-    , Voxels(static_cast<vtkIdType>(medium.GetNumberOfVoxels()))
-    // Batches bound the time between progress reports and abort checks.
-    , Batch(std::max<vtkIdType>(1, 262144 / Tables.GetNumberOfPixels()))
+    , Voxels(medium.GetNumberOfVoxels())
   {
     this->Phase.Prepare(medium.Anisotropy);
-    for (const CubePixel& pixel : this->Tables.GetPixels())
-    {
-      this->Walks.push_back(MakePixelWalk(pixel, medium.GetExtent()));
-    }
-    this->Outputs.Allocate(medium.GetNumberOfVoxels(), Channels);
+    const SweepContext context = { medium, this->Tables, this->Phase, this->Cell };
+    this->Operator = factory ? factory(context) : MakeCpuSweep(context);
   }
 
   /// Run to convergence; false when aborted.
@@ -310,29 +78,34 @@ public:
     std::vector<float> faces;
     InitialFaces(this->TheMedium, this->Cell, faces);
     this->Emission = faces;
-    const bool finished = this->UseKrylov() ? this->Gmres(faces) : this->Jacobi(faces);
+    this->Operator->LoadFaces(faces);
+    const bool finished = this->UseKrylov() ? this->Gmres(faces) : this->Jacobi();
     if (!finished)
     {
       return false;
     }
-    result.Channels = Channels;
-    result.Faces = std::move(this->Outputs.Faces);
-    result.Radiosity = std::move(this->Outputs.Radiosity);
-    result.IncidentRadiation = std::move(this->Outputs.IncidentRadiation);
-    result.AbsorbedPowerDensity = std::move(this->Outputs.AbsorbedPowerDensity);
+    const int channels = this->TheMedium.GetNumberOfChannels();
+    SweepOutputs outputs;
+    this->Operator->StoreOutputs(outputs);
+    result.Channels = channels;
+    result.Device = this->Operator->GetDeviceDescription();
+    result.Faces = std::move(outputs.Faces);
+    result.Radiosity = std::move(outputs.Radiosity);
+    result.IncidentRadiation = std::move(outputs.IncidentRadiation);
+    result.AbsorbedPowerDensity = std::move(outputs.AbsorbedPowerDensity);
     result.Steps = std::move(this->Steps);
     result.Iterations = static_cast<int>(result.Steps.size());
     result.Residual = this->Residual;
     result.Converged = this->Residual < this->Settings.ConvergenceTolerance;
     result.Accelerated = this->UseKrylov();
-    result.EmittedPower.assign(Channels, 0.0);
-    result.AbsorbedPower.assign(Channels, 0.0);
-    result.EscapedPower.assign(Channels, 0.0);
-    for (std::size_t n = 0; n < this->Outputs.Emitted.size(); ++n)
+    result.EmittedPower.assign(channels, 0.0);
+    result.AbsorbedPower.assign(channels, 0.0);
+    result.EscapedPower.assign(channels, 0.0);
+    for (std::size_t n = 0; n < outputs.Emitted.size(); ++n)
     {
-      result.EmittedPower[n % Channels] += this->Outputs.Emitted[n];
-      result.AbsorbedPower[n % Channels] += this->Outputs.Absorbed[n];
-      result.EscapedPower[n % Channels] += this->Outputs.Escaped[n];
+      result.EmittedPower[n % channels] += outputs.Emitted[n];
+      result.AbsorbedPower[n % channels] += outputs.Absorbed[n];
+      result.EscapedPower[n % channels] += outputs.Escaped[n];
     }
     result.Seconds = std::chrono::duration<double>(Clock::now() - start).count();
     return true;
@@ -354,35 +127,30 @@ private:
   }
 
   /**
-   * One gather of every receiver from @p faces into Outputs (Outputs.Faces = Q e + K faces).
-   * Returns false when aborted; @p maxUpdate is the largest relative change of a face.
+   * One gather of every receiver from the loaded faces (the operator's output faces are then
+   * Q e + K faces). Returns false when aborted; @p maxUpdate is the largest relative change of a
+   * face.
    */
-  bool Sweep(const float* faces, double& maxUpdate)
+  bool Sweep(double& maxUpdate)
   {
     const Clock::time_point sweepStart = Clock::now();
-    SweepFunctor<Channels> functor(
-      this->TheMedium, this->Tables, this->Cell, this->Walks, faces, this->Outputs);
-    double steps = 0.0;
-    maxUpdate = 0.0;
     const int done = static_cast<int>(this->Steps.size());
-    for (vtkIdType begin = 0; begin < this->Voxels; begin += this->Batch)
+    const auto progress = [&](double fraction)
     {
-      const vtkIdType end = std::min(this->Voxels, begin + this->Batch);
-      vtkSMPTools::For(begin, end, functor);
-      steps += functor.SweepSteps;
-      maxUpdate = std::max(maxUpdate, functor.SweepMaxUpdate);
-      const double fraction =
-        (done + static_cast<double>(end) / this->Voxels) / this->ExpectedSweeps;
-      if (this->Progress && !this->Progress(std::min(0.99, fraction)))
-      {
-        return false;
-      }
+      return !this->Progress ||
+        this->Progress(std::min(0.99, (done + fraction) / this->ExpectedSweeps));
+    };
+    SweepTally tally;
+    if (!this->Operator->Sweep(progress, tally))
+    {
+      return false;
     }
+    maxUpdate = tally.MaxUpdate;
     RelaxationStep row;
     row.Step = done + 1;
-    row.Elements = static_cast<std::size_t>(this->Voxels);
-    row.Rays = static_cast<std::size_t>(this->Voxels) * this->Tables.GetNumberOfPixels();
-    row.VoxelSteps = steps;
+    row.Elements = this->Voxels;
+    row.Rays = this->Voxels * this->Tables.GetNumberOfPixels();
+    row.VoxelSteps = tally.VoxelSteps;
     row.Seconds = std::chrono::duration<double>(Clock::now() - sweepStart).count();
     row.MaxUpdate = maxUpdate;
     this->Steps.push_back(row);
@@ -406,22 +174,24 @@ private:
     }
   }
 
-  bool Jacobi(std::vector<float>& faces)
+  /// Jacobi sweeps from the loaded faces; the operator keeps the faces between them.
+  bool Jacobi()
   {
     double previous = INFINITY;
     while (static_cast<int>(this->Steps.size()) < this->Settings.MaximumIterations)
     {
-      if (!this->Sweep(faces.data(), this->Residual))
+      if (!this->Sweep(this->Residual))
       {
         return false;
       }
-      faces = this->Outputs.Faces;
       this->EstimateSweeps(previous, this->Residual);
       previous = this->Residual;
-      if (this->Residual < this->Settings.ConvergenceTolerance)
+      if (this->Residual < this->Settings.ConvergenceTolerance ||
+        static_cast<int>(this->Steps.size()) >= this->Settings.MaximumIterations)
       {
         break;
       }
+      this->Operator->ChainFaces();
     }
     return true;
   }
@@ -439,6 +209,7 @@ private:
     const int m = std::max(1, this->Settings.KrylovDimension);
     std::vector<std::vector<double>> basis(m + 1, std::vector<double>(size));
     std::vector<float> argument(size);
+    std::vector<float> swept(size);
     double innerTolerance = 0.1 * this->Settings.ConvergenceTolerance;
     double previous = INFINITY;
     int stagnantCycles = 0;
@@ -446,7 +217,8 @@ private:
     {
       // The Jacobi sweep from x: S = Q e + K x. Its change S - x is the residual b - (I - K) x.
       std::copy(x.begin(), x.end(), argument.begin());
-      if (!this->Sweep(argument.data(), this->Residual))
+      this->Operator->LoadFaces(argument);
+      if (!this->Sweep(this->Residual))
       {
         return false;
       }
@@ -462,13 +234,14 @@ private:
       previous = this->Residual;
       if (stagnantCycles >= 2)
       {
-        faces = this->Outputs.Faces;
-        return this->Jacobi(faces);
+        this->Operator->ChainFaces();
+        return this->Jacobi();
       }
+      this->Operator->StoreFaces(swept);
       std::vector<double>& r = basis[0];
       for (std::size_t n = 0; n < size; ++n)
       {
-        r[n] = this->Outputs.Faces[n] - x[n];
+        r[n] = swept[n] - x[n];
       }
       const double beta = Norm(r);
       if (!(beta > 0.0))
@@ -485,7 +258,7 @@ private:
         // w = (I - K) v_j
         std::copy(basis[j].begin(), basis[j].end(), argument.begin());
         std::vector<double>& w = basis[j + 1];
-        if (!this->ApplyK(argument, w))
+        if (!this->ApplyK(argument, swept, w))
         {
           return false;
         }
@@ -542,17 +315,19 @@ private:
     }
   }
 
-  /// out = K v: a sweep of v less its emission part Q e.
-  bool ApplyK(const std::vector<float>& v, std::vector<double>& out)
+  /// out = K v: a sweep of v less its emission part Q e (@p swept receives the sweep).
+  bool ApplyK(const std::vector<float>& v, std::vector<float>& swept, std::vector<double>& out)
   {
     double ignored = 0.0;
-    if (!this->Sweep(v.data(), ignored))
+    this->Operator->LoadFaces(v);
+    if (!this->Sweep(ignored))
     {
       return false;
     }
+    this->Operator->StoreFaces(swept);
     for (std::size_t n = 0; n < out.size(); ++n)
     {
-      out[n] = static_cast<double>(this->Outputs.Faces[n]) - this->Emission[n];
+      out[n] = static_cast<double>(swept[n]) - this->Emission[n];
     }
     return true;
   }
@@ -588,10 +363,8 @@ private:
   const CubeTables Tables;
   PhaseTables Phase;
   const CellModel Cell;
-  std::vector<PixelWalk> Walks;
-  const vtkIdType Voxels;
-  const vtkIdType Batch;
-  SweepOutputs Outputs;
+  const std::size_t Voxels;
+  std::unique_ptr<SweepOperator> Operator;
   std::vector<float> Emission; ///< Q e per face, for ApplyK
   std::vector<RelaxationStep> Steps;
   double Residual = INFINITY;
@@ -605,7 +378,8 @@ FlatSolver::FlatSolver(const Medium& medium, const SolverSettings& settings)
 {
 }
 
-bool FlatSolver::Solve(SolverResult& result, const ProgressCallback& progress) const
+bool FlatSolver::Solve(
+  SolverResult& result, const ProgressCallback& progress, const SweepOperatorFactory& backend) const
 {
   bool finished = false;
   SolverResult computed;
@@ -613,16 +387,7 @@ bool FlatSolver::Solve(SolverResult& result, const ProgressCallback& progress) c
   const vtkSMPTools::Config threads(this->Settings.NumberOfThreads, "STDThread", false);
   vtkSMPTools::LocalScope(threads,
     [&]()
-    {
-      if (this->TheMedium.GetNumberOfChannels() == 3)
-      {
-        finished = Relaxation<3>(this->TheMedium, this->Settings, progress).Run(computed);
-      }
-      else
-      {
-        finished = Relaxation<1>(this->TheMedium, this->Settings, progress).Run(computed);
-      }
-    });
+    { finished = Relaxation(this->TheMedium, this->Settings, progress, backend).Run(computed); });
   if (finished)
   {
     result = std::move(computed);

@@ -9,6 +9,7 @@
 #define globalcube_FlatSolver_h
 
 #include "Medium.h"
+#include "SweepOperator.h"
 
 #include <cstddef>
 #include <functional>
@@ -54,6 +55,7 @@ struct RelaxationStep
 struct SolverResult
 {
   int Channels = 1;
+  std::string Device; ///< where the sweeps ran (SweepOperator::GetDeviceDescription)
   /// Per voxel, face and channel: Faces[(voxel * 6 + face) * Channels + channel].
   std::vector<float> Faces;
   /// Per voxel and channel: mean outgoing radiance S, incident radiation G, absorbed power density.
@@ -80,8 +82,12 @@ public:
 
   FlatSolver(const Medium& medium, const SolverSettings& settings);
 
-  /// Run to convergence. Returns false (and leaves @p result untouched) when aborted.
-  bool Solve(SolverResult& result, const ProgressCallback& progress = ProgressCallback()) const;
+  /**
+   * Run to convergence on @p backend (default: the CPU). Returns false (and leaves @p result
+   * untouched) when aborted; a backend that cannot run the medium throws std::runtime_error.
+   */
+  bool Solve(SolverResult& result, const ProgressCallback& progress = ProgressCallback(),
+    const SweepOperatorFactory& backend = SweepOperatorFactory()) const;
 
   /// Bytes the solver will allocate for this medium and these settings (checked before a run).
   static std::size_t EstimateMemory(const Medium& medium, const SolverSettings& settings);

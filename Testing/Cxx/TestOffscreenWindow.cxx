@@ -4,10 +4,10 @@
 
 #include <vtkActor.h>
 #include <vtkImageData.h>
-#include <vtkPointData.h>
-#include <vtkProperty.h>
 #include <vtkNew.h>
+#include <vtkPointData.h>
 #include <vtkPolyDataMapper.h>
+#include <vtkProperty.h>
 #include <vtkRenderer.h>
 #include <vtkSmartPointer.h>
 #include <vtkSphereSource.h>

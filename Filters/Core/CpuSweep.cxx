@@ -1,0 +1,290 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "CpuSweep.h"
+
+#include "CellModel.h"
+#include "CubeTables.h"
+#include "Medium.h"
+#include "VoxelTraversal.h"
+
+#include <vtkSMPThreadLocal.h>
+#include <vtkSMPTools.h>
+
+#include <algorithm>
+#include <cmath>
+
+namespace globalcube
+{
+
+namespace
+{
+/// Optical thickness (sigma_t times the smallest voxel edge) from which a voxel's faces are shaded
+/// separately (1 - P_u is then above 2%).
+constexpr float ThickOpticalSize = 0.05f;
+
+/// One Jacobi sweep over a range of receivers: gather every pixel, then update the voxel.
+template <int Channels>
+class SweepFunctor
+{
+public:
+  SweepFunctor(const Medium& medium, const CubeTables& tables, const CellModel& cell,
+    const std::vector<PixelWalk>& walks, const float* previous, SweepOutputs& outputs)
+    : TheMedium(medium)
+    , Tables(tables)
+    , Cell(cell)
+    , Walks(walks)
+    , Previous(previous)
+    , Outputs(outputs)
+  {
+    const std::array<double, 3>& h = medium.GetSpacing();
+    this->ThinSize = static_cast<float>(std::min(h[0], std::min(h[1], h[2])));
+  }
+
+  /// Which channels of a voxel are optically thick enough for its faces to be shaded separately.
+  struct ThickChannels
+  {
+    bool Channel[Channels];
+    bool Any;
+  };
+  void Initialize()
+  {
+    const std::size_t values =
+      static_cast<std::size_t>(this->Tables.GetNumberOfPixels()) * Channels;
+    this->Radiance.Local().assign(values, 0.0f);
+    this->FaceRadiance.Local().assign(3 * values, 0.0f);
+    this->Transmittance.Local().assign(values, 0.0f);
+    this->MaxUpdate.Local() = 0.0;
+    this->Steps.Local() = 0.0;
+  }
+
+  void operator()(vtkIdType begin, vtkIdType end)
+  {
+    std::vector<float>& radiance = this->Radiance.Local();
+    std::vector<float>& faceRadiance = this->FaceRadiance.Local();
+    std::vector<float>& transmittance = this->Transmittance.Local();
+    double& maxUpdate = this->MaxUpdate.Local();
+    double& steps = this->Steps.Local();
+    const std::array<int, 3>& extent = this->TheMedium.GetExtent();
+    const int pixels = this->Tables.GetNumberOfPixels();
+    const double volume = this->TheMedium.GetVoxelVolume();
+    RayResult<Channels> ray;
+    CellUpdate update;
+    for (vtkIdType p = begin; p < end; ++p)
+    {
+      const std::array<int, 3> ijk = { static_cast<int>(p % extent[0]),
+        static_cast<int>((p / extent[0]) % extent[1]),
+        static_cast<int>(p / (static_cast<vtkIdType>(extent[0]) * extent[1])) };
+      long raySteps = 0;
+      const ThickChannels thick = this->Thickness(p);
+      for (int k = 0; k < pixels; ++k)
+      {
+        CompositeRay<Channels>(this->Tables, k, this->Walks[k], ijk, extent,
+          static_cast<std::size_t>(p), this->TheMedium.Extinction.data(), this->Previous, ray);
+        raySteps += ray.Steps;
+        for (int c = 0; c < Channels; ++c)
+        {
+          radiance[k * Channels + c] = ray.Radiance[c];
+          transmittance[k * Channels + c] = ray.Transmittance[c];
+        }
+        this->ShadeFaces(k, ijk, p, thick, ray, faceRadiance.data() + 3 * k * Channels, raySteps);
+      }
+      steps += static_cast<double>(raySteps);
+      for (int c = 0; c < Channels; ++c)
+      {
+        const std::size_t n = static_cast<std::size_t>(p) * Channels + c;
+        const CellMaterial material = { this->TheMedium.Extinction[n], this->TheMedium.Albedo[n],
+          this->TheMedium.Emission[n], this->TheMedium.Anisotropy[n] };
+        const float* previousFaces = this->Previous + p * FaceCount * Channels + c;
+        CellModel::Gather gather;
+        gather.Radiance = radiance.data() + c;
+        gather.FaceRadiance = faceRadiance.data() + c;
+        gather.BoundaryTransmittance = transmittance.data() + c;
+        gather.PreviousFaces = previousFaces;
+        gather.Stride = Channels;
+        this->Cell.Update(material, gather, update);
+        for (int f = 0; f < FaceCount; ++f)
+        {
+          const float value = static_cast<float>(update.Faces[f]);
+          const float old = previousFaces[f * Channels];
+          if (value > 0.0f)
+          {
+            maxUpdate = std::max(maxUpdate, std::fabs(static_cast<double>(value) - old) / value);
+          }
+          this->Outputs.Faces[(p * FaceCount + f) * Channels + c] = value;
+        }
+        this->Outputs.Radiosity[n] = static_cast<float>(update.MeanRadiance);
+        this->Outputs.IncidentRadiation[n] = static_cast<float>(update.IncidentRadiation);
+        this->Outputs.AbsorbedPowerDensity[n] = static_cast<float>(update.AbsorbedPower / volume);
+        this->Outputs.Emitted[n] = update.EmittedPower;
+        this->Outputs.Absorbed[n] = update.AbsorbedPower;
+        this->Outputs.Escaped[n] = update.EscapedPower;
+      }
+    }
+  }
+
+  void Reduce()
+  {
+    this->SweepMaxUpdate = 0.0;
+    this->SweepSteps = 0.0;
+    // Thread-local values outlive one vtkSMPTools::For: take them and reset them for the next
+    // batch.
+    for (double& value : this->MaxUpdate)
+    {
+      this->SweepMaxUpdate = std::max(this->SweepMaxUpdate, value);
+      value = 0.0;
+    }
+    for (double& value : this->Steps)
+    {
+      this->SweepSteps += value;
+      value = 0.0;
+    }
+  }
+
+  double SweepMaxUpdate = 0.0;
+  double SweepSteps = 0.0;
+
+private:
+  /**
+   * The light entering each face of the receiver that faces pixel k. The face the pixel's ray
+   * leaves by sees what the ray gathered. Another face facing the pixel first sees its neighbour:
+   * the light reaching it is what arrives at that neighbour's centre along the pixel (the
+   * neighbour's own ray), through the neighbour's half chord, which shows the neighbour's face that
+   * touches the receiver. A face on the grid's boundary receives nothing (vacuum). Only optically
+   * thick receivers need this (ThickVoxel): a thin voxel collides light in its volume, where the
+   * centre ray is the right sample, and the model weights the faces by 1 - P_u, which vanishes
+   * there.
+   */
+  void ShadeFaces(int k, const std::array<int, 3>& ijk, vtkIdType p, const ThickChannels& thick,
+    const RayResult<Channels>& ray, float* faceRadiance, long& steps) const
+  {
+    const CubePixel& pixel = this->Tables.GetPixel(k);
+    const std::array<int, 3>& extent = this->TheMedium.GetExtent();
+    const std::ptrdiff_t stride[3] = { 1, extent[0],
+      static_cast<std::ptrdiff_t>(extent[0]) * extent[1] };
+    for (int a = 0; a < 3; ++a)
+    {
+      float* slot = faceRadiance + a * Channels;
+      const int side = pixel.Direction[a] > 0.0 ? 1 : -1;
+      if (!thick.Any || (pixel.ExitMask & (1u << a)) || pixel.FaceShare[a] == 0.0)
+      {
+        std::copy(ray.Radiance, ray.Radiance + Channels, slot);
+        continue;
+      }
+      std::array<int, 3> neighbour = ijk;
+      neighbour[a] += side;
+      if (neighbour[a] < 0 || neighbour[a] >= extent[a])
+      {
+        std::fill(slot, slot + Channels, 0.0f);
+        continue;
+      }
+      const std::ptrdiff_t n = p + side * stride[a];
+      RayResult<Channels> beyond;
+      CompositeRay<Channels>(this->Tables, k, this->Walks[k], neighbour, extent,
+        static_cast<std::size_t>(n), this->TheMedium.Extinction.data(), this->Previous, beyond);
+      steps += beyond.Steps;
+      const float* sigma = this->TheMedium.Extinction.data() + n * Channels;
+      const float* shown = this->Previous + (n * FaceCount + pixel.SourceFace[a]) * Channels;
+      const float halfChord = static_cast<float>(this->Tables.GetReceiverExit(k));
+      for (int c = 0; c < Channels; ++c)
+      {
+        const float through = std::exp(-sigma[c] * halfChord);
+        slot[c] = thick.Channel[c] ? shown[c] * (1.0f - through) + through * beyond.Radiance[c]
+                                   : ray.Radiance[c];
+      }
+    }
+  }
+
+  ThickChannels Thickness(vtkIdType p) const
+  {
+    ThickChannels thick{};
+    for (int c = 0; c < Channels; ++c)
+    {
+      thick.Channel[c] =
+        this->TheMedium.Extinction[p * Channels + c] * this->ThinSize >= ThickOpticalSize;
+      thick.Any = thick.Any || thick.Channel[c];
+    }
+    return thick;
+  }
+
+  const Medium& TheMedium;
+  const CubeTables& Tables;
+  const CellModel& Cell;
+  const std::vector<PixelWalk>& Walks;
+  const float* Previous;
+  SweepOutputs& Outputs;
+  float ThinSize = 0.0f; ///< the smallest voxel edge
+  vtkSMPThreadLocal<std::vector<float>> Radiance;
+  vtkSMPThreadLocal<std::vector<float>> FaceRadiance;
+  vtkSMPThreadLocal<std::vector<float>> Transmittance;
+  vtkSMPThreadLocal<double> MaxUpdate;
+  vtkSMPThreadLocal<double> Steps;
+};
+
+/// The CPU backend: receivers in batches of vtkSMPTools::For, each writing only its own outputs,
+/// so that the results are the same for any number of threads.
+template <int Channels>
+class CpuSweep : public SweepOperator
+{
+public:
+  explicit CpuSweep(const SweepContext& context)
+    : Context(context)
+    , Voxels(static_cast<vtkIdType>(context.TheMedium.GetNumberOfVoxels()))
+    // Batches bound the time between progress reports and abort checks.
+    , Batch(std::max<vtkIdType>(1, 262144 / context.Tables.GetNumberOfPixels()))
+  {
+    for (const CubePixel& pixel : context.Tables.GetPixels())
+    {
+      this->Walks.push_back(MakePixelWalk(pixel, context.TheMedium.GetExtent()));
+    }
+    this->Outputs.Allocate(context.TheMedium.GetNumberOfVoxels(), Channels);
+  }
+
+  void LoadFaces(const std::vector<float>& faces) override { this->Input = faces; }
+
+  bool Sweep(const std::function<bool(double)>& progress, SweepTally& tally) override
+  {
+    SweepFunctor<Channels> functor(this->Context.TheMedium, this->Context.Tables,
+      this->Context.Cell, this->Walks, this->Input.data(), this->Outputs);
+    tally = SweepTally();
+    for (vtkIdType begin = 0; begin < this->Voxels; begin += this->Batch)
+    {
+      const vtkIdType end = std::min(this->Voxels, begin + this->Batch);
+      vtkSMPTools::For(begin, end, functor);
+      tally.VoxelSteps += functor.SweepSteps;
+      tally.MaxUpdate = std::max(tally.MaxUpdate, functor.SweepMaxUpdate);
+      if (progress && !progress(static_cast<double>(end) / this->Voxels))
+      {
+        return false;
+      }
+    }
+    return true;
+  }
+
+  void ChainFaces() override { this->Input = this->Outputs.Faces; }
+  void StoreFaces(std::vector<float>& faces) override { faces = this->Outputs.Faces; }
+  void StoreOutputs(SweepOutputs& outputs) override { outputs = this->Outputs; }
+  std::string GetDeviceDescription() const override
+  {
+    return "CPU, " + std::to_string(vtkSMPTools::GetEstimatedNumberOfThreads()) + " threads (" +
+      vtkSMPTools::GetBackend() + ")";
+  }
+
+private:
+  const SweepContext Context;
+  const vtkIdType Voxels;
+  const vtkIdType Batch;
+  std::vector<PixelWalk> Walks;
+  std::vector<float> Input;
+  SweepOutputs Outputs;
+};
+} // namespace
+
+std::unique_ptr<SweepOperator> MakeCpuSweep(const SweepContext& context)
+{
+  if (context.TheMedium.GetNumberOfChannels() == 3)
+  {
+    return std::unique_ptr<SweepOperator>(new CpuSweep<3>(context));
+  }
+  return std::unique_ptr<SweepOperator>(new CpuSweep<1>(context));
+}
+
+} // namespace globalcube

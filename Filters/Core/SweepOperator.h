@@ -1,0 +1,96 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @file SweepOperator.h
+ * One relaxation sweep of the global cube, S' = Q e + K S: every receiver gathers the current face
+ * values into its six R x R frusta and its cell model updates its faces. The relaxation (Jacobi
+ * or GMRES, FlatSolver.cxx) drives an operator through this interface; the CPU backend
+ * (CpuSweep.h) and the OpenGL backend (vtkGlobalCubeProjector) implement it with the same
+ * discretisation. An operator keeps its faces where it computes them: the Jacobi relaxation
+ * loads them once and reads the outputs once.
+ */
+#ifndef globalcube_SweepOperator_h
+#define globalcube_SweepOperator_h
+
+#include <cstddef>
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace globalcube
+{
+class CellModel;
+class CubeTables;
+class Medium;
+class PhaseTables;
+
+/// Per voxel and channel results of one sweep (index voxel * channels + channel; faces
+/// (voxel * 6 + face) * channels + channel).
+struct SweepOutputs
+{
+  std::vector<float> Faces;
+  std::vector<float> Radiosity;
+  std::vector<float> IncidentRadiation;
+  std::vector<float> AbsorbedPowerDensity;
+  std::vector<double> Emitted;
+  std::vector<double> Absorbed;
+  std::vector<double> Escaped;
+
+  void Allocate(std::size_t voxels, int channels)
+  {
+    const std::size_t values = voxels * channels;
+    this->Faces.assign(values * 6, 0.0f);
+    this->Radiosity.assign(values, 0.0f);
+    this->IncidentRadiation.assign(values, 0.0f);
+    this->AbsorbedPowerDensity.assign(values, 0.0f);
+    this->Emitted.assign(values, 0.0);
+    this->Absorbed.assign(values, 0.0);
+    this->Escaped.assign(values, 0.0);
+  }
+};
+
+/// What a sweep measured.
+struct SweepTally
+{
+  double MaxUpdate = 0.0;  ///< largest relative change of a face value
+  double VoxelSteps = 0.0; ///< voxels composited along all rays
+};
+
+/// What every operator is built from: the medium and the tables of the discretisation.
+struct SweepContext
+{
+  const Medium& TheMedium;
+  const CubeTables& Tables;
+  const PhaseTables& Phase;
+  const CellModel& Cell;
+};
+
+class SweepOperator
+{
+public:
+  virtual ~SweepOperator() = default;
+
+  /// The faces the next sweep gathers from.
+  virtual void LoadFaces(const std::vector<float>& faces) = 0;
+  /**
+   * Gather every receiver from the loaded faces. @p progress is called between batches with the
+   * fraction of this sweep done; when it returns false the sweep stops and returns false.
+   */
+  virtual bool Sweep(const std::function<bool(double)>& progress, SweepTally& tally) = 0;
+  /// The faces of the last sweep become the faces the next sweep gathers from.
+  virtual void ChainFaces() = 0;
+  /// The faces the last sweep computed.
+  virtual void StoreFaces(std::vector<float>& faces) = 0;
+  /// Everything the last sweep computed.
+  virtual void StoreOutputs(SweepOutputs& outputs) = 0;
+  /// The device the sweeps run on, for the run summary.
+  virtual std::string GetDeviceDescription() const = 0;
+};
+
+/// Builds the operator of a run; throws std::runtime_error with a user-facing message when the
+/// backend cannot run this medium.
+using SweepOperatorFactory = std::function<std::unique_ptr<SweepOperator>(const SweepContext&)>;
+
+} // namespace globalcube
+
+#endif
