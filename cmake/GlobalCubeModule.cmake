@@ -32,13 +32,31 @@ foreach (_gc_name IN LISTS _gc_filters)
   list(APPEND _gc_headers "${_gc_root}/Filters/${_gc_name}.h")
 endforeach ()
 # The OpenGL layer: the headless context and the OpenGL backend.
-foreach (_gc_name IN ITEMS vtkGlobalCubeOffscreenWindow)
+foreach (_gc_name IN ITEMS vtkGlobalCubeOffscreenWindow vtkGlobalCubeProjector)
   list(APPEND _gc_sources "${_gc_root}/Rendering/${_gc_name}.cxx")
   list(APPEND _gc_headers "${_gc_root}/Rendering/${_gc_name}.h")
 endforeach ()
 foreach (_gc_name IN ITEMS vtkGlobalCubeInputConversion vtkGlobalCubeSummary)
   list(APPEND _gc_sources "${_gc_root}/Filters/${_gc_name}.cxx")
   list(APPEND _gc_private_headers "${_gc_root}/Filters/${_gc_name}.h")
+endforeach ()
+
+# The OpenGL backend's fragment shaders, embedded as C strings.
+include("${VTK_DIR}/vtkEncodeString.cmake")
+foreach (_gc_shader IN ITEMS Common Projection Reduction Maximum RayMarch)
+  set(_gc_shader_file "${_gc_root}/Rendering/Shaders/${_gc_shader}FS.glsl")
+  set(_gc_shader_name "vtkGlobalCube${_gc_shader}FS")
+  if (_gc_shader STREQUAL "Common")
+    set(_gc_shader_file "${_gc_root}/Rendering/Shaders/GlobalCubeCommon.glsl")
+    set(_gc_shader_name "vtkGlobalCubeCommonShader")
+  endif ()
+  vtk_encode_string(
+    INPUT         "${_gc_shader_file}"
+    NAME          "${_gc_shader_name}"
+    HEADER_OUTPUT _gc_shader_header
+    SOURCE_OUTPUT _gc_shader_source)
+  list(APPEND _gc_sources "${_gc_shader_source}")
+  list(APPEND _gc_private_headers "${_gc_shader_header}")
 endforeach ()
 
 vtk_module_add_module(GlobalCube::GlobalCube

@@ -90,6 +90,17 @@ void PhaseTables::Prepare(const std::vector<float>& anisotropy)
   }
 }
 
+std::vector<double> PhaseTables::GetLevel(int index) const
+{
+  if (index == 0)
+  {
+    return std::vector<double>(
+      static_cast<std::size_t>(this->Tables.GetNumberOfPixels()) * FaceCount, 1.0);
+  }
+  const auto found = this->Levels.find(index);
+  return found != this->Levels.end() ? found->second : this->BuildLevel(index * LevelSpacing);
+}
+
 std::array<double, FaceCount> PhaseTables::Lookup(double g, int k) const
 {
   std::array<double, FaceCount> weights;

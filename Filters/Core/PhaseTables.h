@@ -36,6 +36,13 @@ public:
    */
   std::array<double, FaceCount> Lookup(double g, int k) const;
 
+  /**
+   * The face weights of level @p index (asymmetry index x LevelSpacing) for every pixel,
+   * [k * FaceCount + f]: the table Lookup interpolates (all 1 for index 0). Built here when
+   * Prepare did not need it.
+   */
+  std::vector<double> GetLevel(int index) const;
+
   /// The Henyey-Greenstein phase function (per steradian) at scattering cosine mu.
   static double HenyeyGreenstein(double g, double mu);
 

@@ -12,7 +12,9 @@ set(_gc_filter_tests
   TestRadiosityFilter
   TestHardCases)
 set(_gc_rendering_tests
-  TestOffscreenWindow)
+  TestOffscreenWindow
+  TestOpenGLSweep
+  TestOpenGLBackend)
 
 foreach (_gc_test IN LISTS _gc_unit_tests _gc_physics_tests _gc_filter_tests _gc_rendering_tests)
   add_executable(${_gc_test} ${_gc_test}.cxx)

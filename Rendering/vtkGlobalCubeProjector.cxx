@@ -1,0 +1,736 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "vtkGlobalCubeProjector.h"
+
+#include "CellModel.h"
+#include "CubeTables.h"
+#include "Medium.h"
+#include "PhaseTables.h"
+#include "SweepOperator.h"
+#include "vtkGlobalCubeOffscreenWindow.h"
+
+#include "vtkGlobalCubeCommonShader.h"
+#include "vtkGlobalCubeMaximumFS.h"
+#include "vtkGlobalCubeProjectionFS.h"
+#include "vtkGlobalCubeRayMarchFS.h"
+#include "vtkGlobalCubeReductionFS.h"
+
+#include "vtkObjectFactory.h"
+#include "vtkOpenGLFramebufferObject.h"
+#include "vtkOpenGLQuadHelper.h"
+#include "vtkOpenGLShaderCache.h"
+#include "vtkOpenGLState.h"
+#include "vtkShaderProgram.h"
+#include "vtkTextureObject.h"
+#include "vtk_glew.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <stdexcept>
+#include <vector>
+
+vtkStandardNewMacro(vtkGlobalCubeProjector);
+
+namespace
+{
+using globalcube::FaceCount;
+
+/// Draw buffers of the projection pass (radiance, three face slots, transmittance).
+constexpr int AtlasTargets = 5;
+/// Texture units one pass binds at most (the reduction pass).
+constexpr int TexturesPerPass = 10;
+/// Layers of the pixel-table texture (see Shaders/GlobalCubeCommon.glsl).
+constexpr int PixelLayers = 7;
+
+/// The fragment shader of a pass: VTK's declarations, the channel count, the shared code.
+std::string PassSource(const char* pass, int channels)
+{
+  return std::string("//VTK::System::Dec\n#define CHANNELS ") + std::to_string(channels) + "\n" +
+    vtkGlobalCubeCommonShader + pass;
+}
+
+int GetInteger(GLenum name)
+{
+  GLint value = 0;
+  glGetIntegerv(name, &value);
+  return value;
+}
+
+/// A float texture of @p components (1..4) per texel, nearest sampling (the passes use texelFetch).
+vtkSmartPointer<vtkTextureObject> NewFloatTexture(vtkOpenGLRenderWindow* window, int components)
+{
+  static const unsigned int internalFormats[4] = { GL_R32F, GL_RG32F, GL_RGB32F, GL_RGBA32F };
+  static const unsigned int formats[4] = { GL_RED, GL_RG, GL_RGB, GL_RGBA };
+  auto texture = vtkSmartPointer<vtkTextureObject>::New();
+  texture->SetContext(window);
+  texture->SetInternalFormat(internalFormats[components - 1]);
+  texture->SetFormat(formats[components - 1]);
+  texture->SetMinificationFilter(vtkTextureObject::Nearest);
+  texture->SetMagnificationFilter(vtkTextureObject::Nearest);
+  texture->SetWrapS(vtkTextureObject::ClampToEdge);
+  texture->SetWrapT(vtkTextureObject::ClampToEdge);
+  texture->SetWrapR(vtkTextureObject::ClampToEdge);
+  return texture;
+}
+
+void Upload3D(vtkTextureObject* texture, int width, int height, int depth, int components,
+  const std::vector<float>& values)
+{
+  if (!texture->Create3DFromRaw(width, height, depth, components, VTK_FLOAT,
+        const_cast<float*>(values.empty() ? nullptr : values.data())))
+  {
+    throw std::runtime_error("the OpenGL context refused a float 3D texture of " +
+      std::to_string(width) + " x " + std::to_string(height) + " x " + std::to_string(depth));
+  }
+}
+
+/// Read a whole texture back (one level, float components).
+void Download(vtkTextureObject* texture, std::vector<float>& values)
+{
+  values.resize(static_cast<std::size_t>(texture->GetWidth()) * texture->GetHeight() *
+    std::max(1u, texture->GetDepth()) * texture->GetComponents());
+  texture->Activate();
+  glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  glGetTexImage(texture->GetTarget(), 0,
+    texture->GetFormat(VTK_FLOAT, texture->GetComponents(), false), GL_FLOAT, values.data());
+  texture->Deactivate();
+}
+
+/**
+ * Route fragment outputs 0..n-1 to colour attachments 0..n-1 of the bound draw framebuffer.
+ * (vtkOpenGLFramebufferObject::ActivateDrawBuffers goes through vtkOpenGLState's cache, which
+ * in VTK 9.2 leaves all but the first buffer at GL_NONE here.)
+ */
+void DrawBuffers(int n)
+{
+  std::array<GLenum, 8> buffers;
+  for (int i = 0; i < n; ++i)
+  {
+    buffers[i] = GL_COLOR_ATTACHMENT0 + i;
+  }
+  glDrawBuffers(n, buffers.data());
+}
+
+/**
+ * Attach layer @p layer of the 3D texture @p texture as colour attachment @p index of the bound
+ * draw framebuffer. (vtkOpenGLFramebufferObject::AddColorAttachment's zslice does not reach
+ * 3D textures in VTK 9.2: it attaches them as 2D.)
+ */
+void AttachLayer(unsigned int index, vtkTextureObject* texture, unsigned int layer)
+{
+  glFramebufferTexture3D(GL_DRAW_FRAMEBUFFER, GL_COLOR_ATTACHMENT0 + index, GL_TEXTURE_3D,
+    texture->GetHandle(), 0, layer);
+}
+
+/// A fragment-shader pass over a full-viewport quad.
+class Pass
+{
+public:
+  Pass(vtkOpenGLRenderWindow* window, const std::string& source)
+    : Window(window)
+    , Quad(window, nullptr, source.c_str(), "")
+  {
+    if (!this->Quad.Program || !this->Quad.Program->GetCompiled())
+    {
+      throw std::runtime_error("a global cube shader does not compile on this context: " +
+        std::string(this->Quad.Program ? this->Quad.Program->GetError() : "no program"));
+    }
+  }
+
+  vtkShaderProgram* Use()
+  {
+    this->Window->GetShaderCache()->ReadyShaderProgram(this->Quad.Program);
+    return this->Quad.Program;
+  }
+
+  /// Bind @p texture to a unit and the sampler @p name to it (released by Draw).
+  void Bind(const char* name, vtkTextureObject* texture)
+  {
+    texture->Activate();
+    this->Quad.Program->SetUniformi(name, texture->GetTextureUnit());
+    this->Bound.push_back(texture);
+  }
+
+  void Draw()
+  {
+    this->Quad.Render();
+    for (vtkTextureObject* texture : this->Bound)
+    {
+      texture->Deactivate();
+    }
+    this->Bound.clear();
+  }
+
+private:
+  vtkOpenGLRenderWindow* Window;
+  vtkOpenGLQuadHelper Quad;
+  std::vector<vtkTextureObject*> Bound;
+};
+
+/// The faces of one sweep's input or output: faces 0..3 and 4..5, channel c at z + c nz.
+struct FaceTextures
+{
+  vtkSmartPointer<vtkTextureObject> Low;
+  vtkSmartPointer<vtkTextureObject> High;
+};
+
+class GpuSweep : public globalcube::SweepOperator
+{
+public:
+  GpuSweep(vtkGlobalCubeOffscreenWindow* window, const globalcube::SweepContext& context,
+    std::size_t atlasBytes)
+    : Window(window)
+    , Context(context)
+    , Extent(context.TheMedium.GetExtent())
+    , Channels(context.TheMedium.GetNumberOfChannels())
+    , Resolution(context.Tables.GetResolution())
+    , TileWidth(3 * Resolution)
+    , TileHeight(2 * Resolution)
+    , Projection(window, PassSource(vtkGlobalCubeProjectionFS, Channels))
+    , Reduction(window, PassSource(vtkGlobalCubeReductionFS, Channels))
+    , Maximum(window, PassSource(vtkGlobalCubeMaximumFS, Channels))
+  {
+    this->Window->MakeCurrent();
+    this->PlanBatches(atlasBytes);
+    this->UploadTables();
+    this->UploadMedium();
+    for (FaceTextures* faces : { &this->Input, &this->Output })
+    {
+      faces->Low = NewFloatTexture(window, 4);
+      faces->High = NewFloatTexture(window, 2);
+      Upload3D(faces->Low, this->Extent[0], this->Extent[1], this->Layers(), 4, {});
+      Upload3D(faces->High, this->Extent[0], this->Extent[1], this->Layers(), 2, {});
+    }
+    for (auto* texture : { &this->Outputs, &this->Tally })
+    {
+      *texture = NewFloatTexture(window, 4);
+      Upload3D(*texture, this->Extent[0], this->Extent[1], this->Layers(), 4, {});
+    }
+    this->Maxima = NewFloatTexture(window, 4);
+    this->Maxima->Allocate2D(this->Layers(), 1, 4, VTK_FLOAT);
+    for (auto& texture : this->Atlas)
+    {
+      texture = NewFloatTexture(window, 4);
+      if (!texture->Allocate2D(this->AtlasWidth, this->AtlasHeight, 4, VTK_FLOAT))
+      {
+        throw std::runtime_error("the OpenGL context refused the receiver atlas");
+      }
+    }
+    this->AtlasBuffer->SetContext(window);
+    this->TargetBuffer->SetContext(window);
+    this->MaximaBuffer->SetContext(window);
+  }
+
+  void LoadFaces(const std::vector<float>& faces) override
+  {
+    this->Window->MakeCurrent();
+    const std::size_t voxels = this->Context.TheMedium.GetNumberOfVoxels();
+    std::vector<float> low(voxels * this->Channels * 4);
+    std::vector<float> high(voxels * this->Channels * 2);
+    for (std::size_t n = 0; n < voxels; ++n)
+    {
+      for (int c = 0; c < this->Channels; ++c)
+      {
+        const std::size_t texel = this->Texel(n, c);
+        for (int f = 0; f < FaceCount; ++f)
+        {
+          const float value = faces[(n * FaceCount + f) * this->Channels + c];
+          (f < 4 ? low[texel * 4 + f] : high[texel * 2 + f - 4]) = value;
+        }
+      }
+    }
+    Upload3D(this->Input.Low, this->Extent[0], this->Extent[1], this->Layers(), 4, low);
+    Upload3D(this->Input.High, this->Extent[0], this->Extent[1], this->Layers(), 2, high);
+  }
+
+  bool Sweep(const std::function<bool(double)>& progress, globalcube::SweepTally& tally) override
+  {
+    this->Window->MakeCurrent();
+    vtkOpenGLState* state = this->Window->GetState();
+    vtkOpenGLState::ScopedglEnableDisable blend(state, GL_BLEND);
+    vtkOpenGLState::ScopedglEnableDisable depth(state, GL_DEPTH_TEST);
+    vtkOpenGLState::ScopedglEnableDisable scissor(state, GL_SCISSOR_TEST);
+    vtkOpenGLState::ScopedglViewport viewport(state);
+    state->vtkglDisable(GL_BLEND);
+    state->vtkglDisable(GL_DEPTH_TEST);
+    state->vtkglDisable(GL_SCISSOR_TEST);
+    state->PushFramebufferBindings();
+
+    const std::size_t voxels = this->Context.TheMedium.GetNumberOfVoxels();
+    const std::size_t slice = static_cast<std::size_t>(this->Extent[0]) * this->Extent[1];
+    bool finished = true;
+    for (std::size_t begin = 0; begin < voxels && finished;)
+    {
+      const std::size_t sliceEnd = (begin / slice + 1) * slice;
+      const std::size_t end = std::min(sliceEnd, begin + this->BatchCapacity);
+      this->Project(begin, end);
+      this->Reduce(begin, end);
+      glFinish(); // honest progress: the batch is done, not only queued
+      begin = end;
+      finished = !progress || progress(static_cast<double>(end) / voxels);
+    }
+    if (finished)
+    {
+      this->Converge(tally);
+    }
+    state->PopFramebufferBindings();
+    return finished;
+  }
+
+  void ChainFaces() override { std::swap(this->Input, this->Output); }
+
+  void StoreFaces(std::vector<float>& faces) override
+  {
+    this->Window->MakeCurrent();
+    std::vector<float> low;
+    std::vector<float> high;
+    Download(this->Output.Low, low);
+    Download(this->Output.High, high);
+    const std::size_t voxels = this->Context.TheMedium.GetNumberOfVoxels();
+    faces.resize(voxels * FaceCount * this->Channels);
+    for (std::size_t n = 0; n < voxels; ++n)
+    {
+      for (int c = 0; c < this->Channels; ++c)
+      {
+        const std::size_t texel = this->Texel(n, c);
+        for (int f = 0; f < FaceCount; ++f)
+        {
+          faces[(n * FaceCount + f) * this->Channels + c] =
+            f < 4 ? low[texel * 4 + f] : high[texel * 2 + f - 4];
+        }
+      }
+    }
+  }
+
+  void StoreOutputs(globalcube::SweepOutputs& outputs) override
+  {
+    this->StoreFaces(outputs.Faces);
+    std::vector<float> values;
+    std::vector<float> tally;
+    Download(this->Outputs, values);
+    Download(this->Tally, tally);
+    const std::size_t voxels = this->Context.TheMedium.GetNumberOfVoxels();
+    const std::size_t count = voxels * this->Channels;
+    outputs.Radiosity.resize(count);
+    outputs.IncidentRadiation.resize(count);
+    outputs.AbsorbedPowerDensity.resize(count);
+    outputs.Emitted.resize(count);
+    outputs.Absorbed.resize(count);
+    outputs.Escaped.resize(count);
+    const double volume = this->Context.TheMedium.GetVoxelVolume();
+    for (std::size_t n = 0; n < voxels; ++n)
+    {
+      for (int c = 0; c < this->Channels; ++c)
+      {
+        const std::size_t texel = this->Texel(n, c);
+        const std::size_t m = n * this->Channels + c;
+        outputs.Radiosity[m] = values[4 * texel];
+        outputs.IncidentRadiation[m] = values[4 * texel + 1];
+        outputs.Emitted[m] = values[4 * texel + 2];
+        outputs.Absorbed[m] = values[4 * texel + 3];
+        outputs.AbsorbedPowerDensity[m] = static_cast<float>(values[4 * texel + 3] / volume);
+        outputs.Escaped[m] = tally[4 * texel];
+      }
+    }
+  }
+
+  std::string GetDeviceDescription() const override
+  {
+    return std::string("OpenGL: ") + this->Window->GetRendererDescription();
+  }
+
+private:
+  int Layers() const { return this->Extent[2] * this->Channels; }
+
+  /// The texel of voxel n, channel c, in the per-voxel 3D textures.
+  std::size_t Texel(std::size_t n, int c) const
+  {
+    const std::size_t slice = static_cast<std::size_t>(this->Extent[0]) * this->Extent[1];
+    return n + static_cast<std::size_t>(c) * slice * this->Extent[2];
+  }
+
+  void PlanBatches(std::size_t atlasBytes)
+  {
+    const int maximum = GetInteger(GL_MAX_TEXTURE_SIZE);
+    const std::size_t tileTexels = static_cast<std::size_t>(this->TileWidth) * this->TileHeight;
+    const std::size_t texelBytes = AtlasTargets * 4 * sizeof(float);
+    const std::size_t slice = static_cast<std::size_t>(this->Extent[0]) * this->Extent[1];
+    const int columnsMax = maximum / this->TileWidth;
+    const int rowsMax = maximum / this->TileHeight;
+    std::size_t capacity = std::min<std::size_t>({ atlasBytes / (tileTexels * texelBytes), slice,
+      static_cast<std::size_t>(columnsMax) * rowsMax });
+    if (capacity < 1)
+    {
+      throw std::runtime_error("FrameBufferSize " + std::to_string(this->Resolution) +
+        " needs a global cube of " + std::to_string(tileTexels * texelBytes / 1048576) +
+        " MiB, more than the atlas memory or the texture size limit (" + std::to_string(maximum) +
+        ") of this OpenGL context");
+    }
+    // A near-square atlas of whole tiles.
+    const int columns = std::max(1,
+      std::min(columnsMax,
+        static_cast<int>(
+          std::ceil(std::sqrt(capacity * double(this->TileHeight) / this->TileWidth)))));
+    const int rows = static_cast<int>((capacity + columns - 1) / columns);
+    this->TilesPerRow = columns;
+    this->BatchCapacity = capacity;
+    this->AtlasWidth = columns * this->TileWidth;
+    this->AtlasHeight = rows * this->TileHeight;
+  }
+
+  void UploadTables()
+  {
+    const globalcube::CubeTables& tables = this->Context.Tables;
+    const int pixels = tables.GetNumberOfPixels();
+    std::vector<float> table(static_cast<std::size_t>(pixels) * 4 * PixelLayers, 0.0f);
+    int longest = 1;
+    for (int k = 0; k < pixels; ++k)
+    {
+      longest = std::max(longest, tables.GetTemplateLength(k));
+    }
+    std::vector<float> templates(static_cast<std::size_t>(pixels) * 2 * longest, 0.0f);
+    for (int k = 0; k < pixels; ++k)
+    {
+      const globalcube::CubePixel& pixel = tables.GetPixel(k);
+      const auto put = [&](int layer, double x, double y, double z, double w)
+      {
+        float* texel = table.data() + (static_cast<std::size_t>(layer) * pixels + k) * 4;
+        texel[0] = static_cast<float>(x);
+        texel[1] = static_cast<float>(y);
+        texel[2] = static_cast<float>(z);
+        texel[3] = static_cast<float>(w);
+      };
+      put(0, pixel.Direction[0], pixel.Direction[1], pixel.Direction[2], pixel.SolidAngle);
+      put(1, pixel.ProjectedArea, pixel.MeanChord, tables.GetReceiverExit(k),
+        tables.GetTemplateLength(k));
+      put(2, pixel.ChordNode[0], pixel.ChordNode[1], pixel.ChordNode[2], pixel.ExitMask);
+      put(3, pixel.ChordWeight[0], pixel.ChordWeight[1], pixel.ChordWeight[2], 0.0);
+      put(4, pixel.FaceShare[0], pixel.FaceShare[1], pixel.FaceShare[2], 0.0);
+      put(5, pixel.ReceivingFace[0], pixel.ReceivingFace[1], pixel.ReceivingFace[2], 0.0);
+      put(6, pixel.SourceFace[0], pixel.SourceFace[1], pixel.SourceFace[2], 0.0);
+      const globalcube::TraversalStep* steps = tables.GetTemplate(k);
+      for (int s = 0; s < tables.GetTemplateLength(k); ++s)
+      {
+        float* texel = templates.data() + (static_cast<std::size_t>(s) * pixels + k) * 2;
+        texel[0] = steps[s].Chord;
+        texel[1] = static_cast<float>(steps[s].AxisMask);
+      }
+    }
+    this->PixelTable = NewFloatTexture(this->Window, 4);
+    Upload3D(this->PixelTable, this->TileWidth, this->TileHeight, PixelLayers, 4, table);
+    this->Templates = NewFloatTexture(this->Window, 2);
+    Upload3D(this->Templates, this->TileWidth, this->TileHeight, longest, 2, templates);
+
+    // Henyey-Greenstein levels around every asymmetry present (the shader interpolates between
+    // the two levels around g; one more on each side absorbs float rounding of g / spacing).
+    const std::vector<float>& anisotropy = this->Context.TheMedium.Anisotropy;
+    const auto range = std::minmax_element(anisotropy.begin(), anisotropy.end());
+    const double spacing = globalcube::PhaseTables::LevelSpacing;
+    const int limit = static_cast<int>(std::lround(1.0 / spacing));
+    this->PhaseFirstLevel =
+      std::max(-limit, static_cast<int>(std::floor(*range.first / spacing)) - 1);
+    const int last = std::min(limit, static_cast<int>(std::floor(*range.second / spacing)) + 2);
+    const int levels = last - this->PhaseFirstLevel + 1;
+    this->PhaseLevels = levels;
+    std::vector<float> phase(static_cast<std::size_t>(pixels) * 8 * levels, 0.0f);
+    for (int l = 0; l < levels; ++l)
+    {
+      const int index = this->PhaseFirstLevel + l;
+      if (index == 0 || (*range.first == 0.0f && *range.second == 0.0f))
+      {
+        continue; // the shader uses 1 for level 0; an isotropic scene reads no level
+      }
+      const std::vector<double> level = this->Context.Phase.GetLevel(index);
+      for (int k = 0; k < pixels; ++k)
+      {
+        for (int f = 0; f < FaceCount; ++f)
+        {
+          const std::size_t layer = 2 * l + f / 4;
+          phase[(layer * pixels + k) * 4 + f % 4] = static_cast<float>(level[k * FaceCount + f]);
+        }
+      }
+    }
+    this->Phase = NewFloatTexture(this->Window, 4);
+    Upload3D(this->Phase, this->TileWidth, this->TileHeight, 2 * levels, 4, phase);
+  }
+
+  void UploadMedium()
+  {
+    const globalcube::Medium& medium = this->Context.TheMedium;
+    const std::size_t voxels = medium.GetNumberOfVoxels();
+    std::vector<float> material(voxels * this->Channels * 4);
+    for (std::size_t n = 0; n < voxels; ++n)
+    {
+      for (int c = 0; c < this->Channels; ++c)
+      {
+        const std::size_t m = n * this->Channels + c;
+        float* texel = material.data() + this->Texel(n, c) * 4;
+        texel[0] = medium.Extinction[m];
+        texel[1] = medium.Albedo[m];
+        texel[2] = medium.Emission[m];
+        texel[3] = medium.Anisotropy[m];
+      }
+    }
+    this->Material = NewFloatTexture(this->Window, 4);
+    Upload3D(this->Material, this->Extent[0], this->Extent[1], this->Layers(), 4, material);
+    this->Extinction = NewFloatTexture(this->Window, this->Channels);
+    Upload3D(this->Extinction, this->Extent[0], this->Extent[1], this->Extent[2], this->Channels,
+      medium.Extinction);
+  }
+
+  void SetCommonUniforms(vtkShaderProgram* program, std::size_t begin, std::size_t end)
+  {
+    program->SetUniformi("extentX", this->Extent[0]);
+    program->SetUniformi("extentY", this->Extent[1]);
+    program->SetUniformi("extentZ", this->Extent[2]);
+    program->SetUniformi("tileWidth", this->TileWidth);
+    program->SetUniformi("tileHeight", this->TileHeight);
+    program->SetUniformi("tilesPerRow", this->TilesPerRow);
+    program->SetUniformi("batchStart", static_cast<int>(begin));
+    program->SetUniformi("batchCount", static_cast<int>(end - begin));
+  }
+
+  /// Gather the global cubes of receivers [begin, end) into the atlas.
+  void Project(std::size_t begin, std::size_t end)
+  {
+    vtkShaderProgram* program = this->Projection.Use();
+    this->SetCommonUniforms(program, begin, end);
+    const std::array<double, 3>& h = this->Context.TheMedium.GetSpacing();
+    program->SetUniformf("thinSize", static_cast<float>(std::min({ h[0], h[1], h[2] })));
+    this->Projection.Bind("pixelTexture", this->PixelTable);
+    this->Projection.Bind("facesLowTexture", this->Input.Low);
+    this->Projection.Bind("facesHighTexture", this->Input.High);
+    this->Projection.Bind("extinctionTexture", this->Extinction);
+    this->Projection.Bind("templateTexture", this->Templates);
+    this->AtlasBuffer->Bind();
+    for (int t = 0; t < AtlasTargets; ++t)
+    {
+      this->AtlasBuffer->AddColorAttachment(t, this->Atlas[t]);
+    }
+    DrawBuffers(AtlasTargets);
+    const int count = static_cast<int>(end - begin);
+    const int rows = (count + this->TilesPerRow - 1) / this->TilesPerRow;
+    this->Window->GetState()->vtkglViewport(
+      0, 0, std::min(count, this->TilesPerRow) * this->TileWidth, rows * this->TileHeight);
+    this->Projection.Draw();
+  }
+
+  /// Update receivers [begin, end) (one z slice) from the atlas, channel by channel.
+  void Reduce(std::size_t begin, std::size_t end)
+  {
+    const std::size_t slice = static_cast<std::size_t>(this->Extent[0]) * this->Extent[1];
+    const int k = static_cast<int>(begin / slice);
+    const int firstRow = static_cast<int>((begin % slice) / this->Extent[0]);
+    const int lastRow = static_cast<int>(((end - 1) % slice) / this->Extent[0]);
+    this->TargetBuffer->Bind();
+    for (int c = 0; c < this->Channels; ++c)
+    {
+      vtkShaderProgram* program = this->Reduction.Use();
+      this->SetCommonUniforms(program, begin, end);
+      program->SetUniformi("channel", c);
+      program->SetUniformi("slice", k);
+      program->SetUniformf(
+        "voxelVolume", static_cast<float>(this->Context.TheMedium.GetVoxelVolume()));
+      program->SetUniformi("phaseFirstLevel", this->PhaseFirstLevel);
+      program->SetUniformi("phaseLevels", this->PhaseLevels);
+      program->SetUniformf(
+        "phaseLevelSpacing", static_cast<float>(globalcube::PhaseTables::LevelSpacing));
+      static const char* const atlasNames[AtlasTargets] = { "radianceAtlas", "faceAtlas0",
+        "faceAtlas1", "faceAtlas2", "transmittanceAtlas" };
+      for (int t = 0; t < AtlasTargets; ++t)
+      {
+        this->Reduction.Bind(atlasNames[t], this->Atlas[t]);
+      }
+      this->Reduction.Bind("pixelTexture", this->PixelTable);
+      this->Reduction.Bind("facesLowTexture", this->Input.Low);
+      this->Reduction.Bind("facesHighTexture", this->Input.High);
+      this->Reduction.Bind("materialTexture", this->Material);
+      this->Reduction.Bind("phaseTexture", this->Phase);
+      const unsigned int layer = static_cast<unsigned int>(k + c * this->Extent[2]);
+      AttachLayer(0, this->Output.Low, layer);
+      AttachLayer(1, this->Output.High, layer);
+      AttachLayer(2, this->Outputs, layer);
+      AttachLayer(3, this->Tally, layer);
+      DrawBuffers(4);
+      this->Window->GetState()->vtkglViewport(0, firstRow, this->Extent[0], lastRow - firstRow + 1);
+      this->Reduction.Draw();
+    }
+  }
+
+  /// The largest relative update and the voxel steps of the sweep, from a few read-back texels.
+  void Converge(globalcube::SweepTally& tally)
+  {
+    vtkShaderProgram* program = this->Maximum.Use();
+    program->SetUniformi("extentX", this->Extent[0]);
+    program->SetUniformi("extentY", this->Extent[1]);
+    this->Maximum.Bind("tallyTexture", this->Tally);
+    this->MaximaBuffer->Bind();
+    this->MaximaBuffer->AddColorAttachment(0, this->Maxima);
+    DrawBuffers(1);
+    this->Window->GetState()->vtkglViewport(0, 0, this->Layers(), 1);
+    this->Maximum.Draw();
+    std::vector<float> maxima;
+    Download(this->Maxima, maxima);
+    tally = globalcube::SweepTally();
+    for (int layer = 0; layer < this->Layers(); ++layer)
+    {
+      tally.MaxUpdate = std::max<double>(tally.MaxUpdate, maxima[4 * layer]);
+      if (layer < this->Extent[2])
+      {
+        tally.VoxelSteps += maxima[4 * layer + 1]; // every channel walks the same rays
+      }
+    }
+  }
+
+  vtkGlobalCubeOffscreenWindow* Window;
+  const globalcube::SweepContext Context;
+  const std::array<int, 3> Extent;
+  const int Channels;
+  const int Resolution;
+  const int TileWidth;
+  const int TileHeight;
+  Pass Projection;
+  Pass Reduction;
+  Pass Maximum;
+  int TilesPerRow = 1;
+  std::size_t BatchCapacity = 1;
+  int AtlasWidth = 1;
+  int AtlasHeight = 1;
+  int PhaseFirstLevel = 0;
+  int PhaseLevels = 1;
+  vtkSmartPointer<vtkTextureObject> PixelTable;
+  vtkSmartPointer<vtkTextureObject> Templates;
+  vtkSmartPointer<vtkTextureObject> Phase;
+  vtkSmartPointer<vtkTextureObject> Material;
+  vtkSmartPointer<vtkTextureObject> Extinction;
+  FaceTextures Input;
+  FaceTextures Output;
+  vtkSmartPointer<vtkTextureObject> Outputs;
+  vtkSmartPointer<vtkTextureObject> Tally;
+  vtkSmartPointer<vtkTextureObject> Maxima;
+  std::array<vtkSmartPointer<vtkTextureObject>, AtlasTargets> Atlas;
+  vtkNew<vtkOpenGLFramebufferObject> AtlasBuffer;
+  /// Attachments changed per slice and channel with AttachLayer (VTK does not track them).
+  vtkNew<vtkOpenGLFramebufferObject> TargetBuffer;
+  vtkNew<vtkOpenGLFramebufferObject> MaximaBuffer;
+};
+} // namespace
+
+vtkGlobalCubeProjector::vtkGlobalCubeProjector() = default;
+
+vtkGlobalCubeProjector::~vtkGlobalCubeProjector() = default;
+
+void vtkGlobalCubeProjector::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "Device: " << this->Device << "\n";
+  os << indent << "AtlasMemory: " << this->AtlasMemory << " MiB\n";
+  os << indent << "Context: " << this->GetDeviceDescription() << "\n";
+}
+
+std::string vtkGlobalCubeProjector::GetDeviceDescription() const
+{
+  return this->Window ? this->Window->GetRendererDescription() : "";
+}
+
+std::string vtkGlobalCubeProjector::CheckSupport(
+  const std::array<int, 3>& extent, int channels, int resolution)
+{
+  if (this->Window && this->Window->GetDevice() != this->Device)
+  {
+    this->Window = nullptr;
+  }
+  if (!this->Window)
+  {
+    std::string error;
+    this->Window.TakeReference(
+      vtkGlobalCubeOffscreenWindow::NewHeadless(this->Device, 1, 1, &error));
+    if (!this->Window)
+    {
+      return "no headless OpenGL context: " + error;
+    }
+  }
+  this->Window->MakeCurrent();
+  const int maximum3D = GetInteger(GL_MAX_3D_TEXTURE_SIZE);
+  const int maximum2D = GetInteger(GL_MAX_TEXTURE_SIZE);
+  if (GetInteger(GL_MAX_DRAW_BUFFERS) < AtlasTargets ||
+    GetInteger(GL_MAX_COLOR_ATTACHMENTS) < AtlasTargets)
+  {
+    return "the OpenGL context has fewer than 5 draw buffers";
+  }
+  if (GetInteger(GL_MAX_TEXTURE_IMAGE_UNITS) < TexturesPerPass)
+  {
+    return "the OpenGL context has fewer than 10 texture units";
+  }
+  const int longest = extent[0] + extent[1] + extent[2];
+  if (std::max({ extent[0], extent[1], extent[2] * channels, longest }) > maximum3D ||
+    3 * resolution > maximum2D)
+  {
+    return "the grid (" + std::to_string(extent[0]) + " x " + std::to_string(extent[1]) + " x " +
+      std::to_string(extent[2]) + ", " + std::to_string(channels) +
+      " channels) or FrameBufferSize exceeds this OpenGL context's texture limits (3D " +
+      std::to_string(maximum3D) + ", 2D " + std::to_string(maximum2D) + ")";
+  }
+  return "";
+}
+
+std::unique_ptr<globalcube::SweepOperator> vtkGlobalCubeProjector::CreateSweep(
+  const globalcube::SweepContext& context)
+{
+  const std::string unsupported = this->CheckSupport(context.TheMedium.GetExtent(),
+    context.TheMedium.GetNumberOfChannels(), context.Tables.GetResolution());
+  if (!unsupported.empty())
+  {
+    throw std::runtime_error(unsupported);
+  }
+  return std::unique_ptr<globalcube::SweepOperator>(
+    new GpuSweep(this->Window, context, static_cast<std::size_t>(this->AtlasMemory) << 20));
+}
+
+double vtkGlobalCubeProjector::MeasureRayMarchLimit(int size, int steps)
+{
+  if (!this->CheckSupport({ size, size, size }, 1, 1).empty())
+  {
+    return 0.0;
+  }
+  this->Window->MakeCurrent();
+  constexpr int target = 1024;
+  std::vector<float> volume(static_cast<std::size_t>(size) * size * size);
+  for (std::size_t n = 0; n < volume.size(); ++n)
+  {
+    volume[n] = 0.001f * static_cast<float>(n % 97);
+  }
+  auto texture = NewFloatTexture(this->Window, 1);
+  Upload3D(texture, size, size, size, 1, volume);
+  auto output = NewFloatTexture(this->Window, 4);
+  output->Allocate2D(target, target, 4, VTK_FLOAT);
+  vtkNew<vtkOpenGLFramebufferObject> buffer;
+  buffer->SetContext(this->Window);
+  Pass march(this->Window, PassSource(vtkGlobalCubeRayMarchFS, 1));
+
+  vtkOpenGLState* state = this->Window->GetState();
+  vtkOpenGLState::ScopedglEnableDisable blend(state, GL_BLEND);
+  vtkOpenGLState::ScopedglViewport viewport(state);
+  state->vtkglDisable(GL_BLEND);
+  state->PushFramebufferBindings();
+  buffer->Bind();
+  buffer->AddColorAttachment(0, output);
+  buffer->ActivateDrawBuffers(1);
+  state->vtkglViewport(0, 0, target, target);
+  const auto run = [&]()
+  {
+    vtkShaderProgram* program = march.Use();
+    program->SetUniformi("steps", steps);
+    program->SetUniformi("size", size);
+    march.Bind("volumeTexture", texture);
+    march.Draw();
+    glFinish();
+  };
+  run(); // compile and warm up
+  const auto start = std::chrono::steady_clock::now();
+  run();
+  const double seconds =
+    std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  state->PopFramebufferBindings();
+  return static_cast<double>(target) * target * steps / seconds;
+}

@@ -1,0 +1,71 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// The OpenGL backend against the CPU backend: the same discretisation, so the same answer to
+// float round-off (issue: max relative difference of G within 1e-4 over voxels with G above 1e-3
+// of its maximum), headless on the software renderer.
+#include "TestHelpers.h"
+
+#include "vtkGlobalCubeProjector.h"
+
+#include <vtkNew.h>
+
+#include <algorithm>
+#include <cstdlib>
+
+using namespace globalcube;
+
+namespace
+{
+/// Solve @p medium on both backends (Jacobi, tight tolerance so that the iteration error is far
+/// below the comparison) and return the largest relative difference of G over the bright voxels.
+double CompareBackends(const Medium& medium, int frameBufferSize, SolverResult& gpu)
+{
+  SolverSettings settings;
+  settings.FrameBufferSize = frameBufferSize;
+  settings.ConvergenceTolerance = 1e-6;
+  settings.Acceleration = SolverSettings::AccelerationType::Jacobi;
+  SolverResult cpu;
+  EXPECT_TRUE(FlatSolver(medium, settings).Solve(cpu));
+  vtkNew<vtkGlobalCubeProjector> projector;
+  projector->SetDevice(1); // software: the same everywhere
+  const std::string unsupported =
+    projector->CheckSupport(medium.GetExtent(), medium.GetNumberOfChannels(), frameBufferSize);
+  EXPECT_EQ(unsupported, "");
+  EXPECT_TRUE(FlatSolver(medium, settings)
+                .Solve(gpu, FlatSolver::ProgressCallback(),
+                  [&](const SweepContext& context) { return projector->CreateSweep(context); }));
+  EXPECT_NE(gpu.Device.find("OpenGL"), std::string::npos) << gpu.Device;
+  EXPECT_EQ(cpu.Iterations, gpu.Iterations);
+  const std::vector<float>& a = cpu.IncidentRadiation;
+  const std::vector<float>& b = gpu.IncidentRadiation;
+  EXPECT_EQ(a.size(), b.size());
+  const float largest = *std::max_element(a.begin(), a.end());
+  double worst = 0.0;
+  for (std::size_t n = 0; n < a.size() && n < b.size(); ++n)
+  {
+    EXPECT_TRUE(std::isfinite(b[n]));
+    if (a[n] > 1e-3f * largest)
+    {
+      worst = std::max(worst, std::fabs(static_cast<double>(b[n]) - a[n]) / a[n]);
+    }
+  }
+  for (int c = 0; c < medium.GetNumberOfChannels(); ++c)
+  {
+    EXPECT_NEAR(gpu.EmittedPower[c], cpu.EmittedPower[c], 1e-5 * cpu.EmittedPower[c]);
+    EXPECT_NEAR(gpu.EscapedPower[c], cpu.EscapedPower[c], 1e-4 * cpu.EmittedPower[c]);
+  }
+  return worst;
+}
+} // namespace
+
+TEST(OpenGLBackend, HazeBlockMatchesCpu)
+{
+  ASSERT_EQ(std::getenv("DISPLAY"), nullptr) << "run this test headless (DISPLAY unset)";
+  const Medium medium = ToMedium(SceneLibrary::Make("haze-block", 8));
+  for (int r : { 8, 16 })
+  {
+    SolverResult gpu;
+    const double worst = CompareBackends(medium, r, gpu);
+    std::printf("haze-block 8^3 R=%d: max relative difference of G %.2e\n", r, worst);
+    EXPECT_LT(worst, 1e-4) << "R = " << r;
+  }
+}
