@@ -8,7 +8,10 @@
 #include "FlatSolver.h"
 #include "Medium.h"
 #include "SceneLibrary.h"
+#include "vtkGlobalCubeOffscreenWindow.h"
+#include "vtkGlobalCubeProjector.h"
 
+#include <vtkNew.h>
 #include <vtkSMPTools.h>
 
 #include <cstdio>
@@ -46,22 +49,106 @@ std::vector<int> ParseSizes(const std::string& text)
   return sizes;
 }
 
-int BenchFlat(const Options& options)
+/// Seconds, rays and voxel steps per relaxation step of one solve.
+struct SweepRate
 {
-  const std::vector<int> sizes = ParseSizes(options.String("--sizes", "32,64"));
+  double Seconds = 0.0;
+  double Rays = 0.0;
+  double VoxelSteps = 0.0;
+};
+
+SweepRate MeasureSweeps(const Medium& medium, const SolverSettings& settings,
+  const SweepOperatorFactory& backend = SweepOperatorFactory())
+{
+  SolverResult result;
+  FlatSolver(medium, settings).Solve(result, FlatSolver::ProgressCallback(), backend);
+  SweepRate rate;
+  for (const RelaxationStep& step : result.Steps)
+  {
+    rate.Seconds += step.Seconds;
+    rate.Rays += static_cast<double>(step.Rays);
+    rate.VoxelSteps += step.VoxelSteps;
+  }
+  const double count = static_cast<double>(result.Steps.size());
+  rate.Seconds /= count;
+  rate.Rays /= count;
+  rate.VoxelSteps /= count;
+  return rate;
+}
+
+/// Settings that run exactly --steps sweeps at --framebuffer with --threads.
+SolverSettings BenchSettings(const Options& options)
+{
   SolverSettings settings;
   settings.FrameBufferSize = static_cast<int>(options.Integer("--framebuffer", 16));
   settings.MaximumIterations = static_cast<int>(options.Integer("--steps", 2));
   settings.NumberOfThreads = static_cast<int>(options.Integer("--threads", 0));
-  settings.ConvergenceTolerance = 1e-30; // run exactly --steps sweeps
+  settings.ConvergenceTolerance = 1e-30;
+  settings.Acceleration = SolverSettings::AccelerationType::Jacobi;
   if (settings.FrameBufferSize < 1 || settings.MaximumIterations < 1 ||
     settings.NumberOfThreads < 0)
   {
     throw UsageError("--framebuffer and --steps must be >= 1, --threads >= 0");
   }
-  int threads = settings.NumberOfThreads;
+  return settings;
+}
+
+int CpuThreads(int requested)
+{
+  int threads = requested;
   vtkSMPTools::LocalScope(vtkSMPTools::Config(threads, "STDThread", false),
     [&threads]() { threads = vtkSMPTools::GetEstimatedNumberOfThreads(); });
+  return threads;
+}
+
+/**
+ * `bench backends`: seconds per relaxation step and voxel steps per second of the CPU and the
+ * OpenGL backend on haze-block, and the context's raw ray-march limit measured in the same run.
+ */
+int BenchBackends(const Options& options)
+{
+  const std::vector<int> sizes = ParseSizes(options.String("--sizes", "32,64"));
+  const SolverSettings settings = BenchSettings(options);
+  vtkNew<vtkGlobalCubeProjector> projector;
+  projector->SetDevice(ParseDevice(options.String("--device", "auto")));
+  const std::string unsupported = projector->CheckSupport({ 64, 64, 64 }, 1, settings.FrameBufferSize);
+  if (!unsupported.empty())
+  {
+    throw std::runtime_error(unsupported);
+  }
+  const double raw = projector->MeasureRayMarchLimit(64, 256);
+  std::printf("bench backends: haze-block, R = %d, %d relaxation step(s) per size and backend\n",
+    settings.FrameBufferSize, settings.MaximumIterations);
+  std::printf("CPU: %d thread(s); OpenGL: %s\n", CpuThreads(settings.NumberOfThreads),
+    projector->GetDeviceDescription().c_str());
+  std::printf("raw ray-march limit of the context (64^3 float texture, 256 steps per fragment): "
+              "%.4g voxel steps/s\n",
+    raw);
+  std::printf("%6s %8s %12s %14s %14s %12s %12s %10s\n", "size", "backend", "rays/step",
+    "s/step", "voxel steps/s", "of raw", "vs CPU", "peak MiB");
+  for (int size : sizes)
+  {
+    const Medium medium = ToMedium(SceneLibrary::Make("haze-block", size));
+    const SweepRate cpu = MeasureSweeps(medium, settings);
+    const SweepRate gpu = MeasureSweeps(medium, settings,
+      [&](const SweepContext& context) { return projector->CreateSweep(context); });
+    for (const auto& row : { std::make_pair("cpu", cpu), std::make_pair("opengl", gpu) })
+    {
+      const double rate = row.second.VoxelSteps / row.second.Seconds;
+      std::printf("%6d %8s %12.4g %14.3f %14.4g %11.1f%% %11.2fx %10.1f\n", size, row.first,
+        row.second.Rays, row.second.Seconds, rate, 100.0 * rate / raw,
+        cpu.Seconds / row.second.Seconds, PeakMemoryMiB());
+    }
+    std::fflush(stdout);
+  }
+  return 0;
+}
+
+int BenchFlat(const Options& options)
+{
+  const std::vector<int> sizes = ParseSizes(options.String("--sizes", "32,64"));
+  const SolverSettings settings = BenchSettings(options);
+  const int threads = CpuThreads(settings.NumberOfThreads);
   std::printf("bench flat: haze-block, R = %d, %d relaxation step(s) per size, CPU backend, "
               "%d thread(s)\n",
     settings.FrameBufferSize, settings.MaximumIterations, threads);
@@ -70,22 +157,10 @@ int BenchFlat(const Options& options)
   for (int size : sizes)
   {
     const Medium medium = ToMedium(SceneLibrary::Make("haze-block", size));
-    const FlatSolver solver(medium, settings);
-    SolverResult result;
-    solver.Solve(result);
-    double seconds = 0.0;
-    double rays = 0.0;
-    double voxelSteps = 0.0;
-    for (const RelaxationStep& step : result.Steps)
-    {
-      seconds += step.Seconds;
-      rays += static_cast<double>(step.Rays);
-      voxelSteps += step.VoxelSteps;
-    }
-    const double count = static_cast<double>(result.Steps.size());
+    const SweepRate rate = MeasureSweeps(medium, settings);
     std::printf("%6d %10zu %12.4g %14.3f %12.4g %14.4g %14.1f %12.1f\n", size,
-      medium.GetNumberOfVoxels(), rays / count, seconds / count, rays / seconds,
-      voxelSteps / seconds, voxelSteps / rays, PeakMemoryMiB());
+      medium.GetNumberOfVoxels(), rate.Rays, rate.Seconds, rate.Rays / rate.Seconds,
+      rate.VoxelSteps / rate.Seconds, rate.VoxelSteps / rate.Rays, PeakMemoryMiB());
     std::fflush(stdout);
   }
   return 0;
@@ -96,15 +171,20 @@ int Bench(const std::vector<std::string>& args)
 {
   if (args.empty())
   {
-    throw UsageError("expected a benchmark name: flat");
+    throw UsageError("expected a benchmark name: flat, backends");
   }
   const Options options(std::vector<std::string>(args.begin() + 1, args.end()),
-    { { "--sizes", true }, { "--framebuffer", true }, { "--steps", true }, { "--threads", true } });
+    { { "--sizes", true }, { "--framebuffer", true }, { "--steps", true }, { "--threads", true },
+      { "--device", true } });
   if (args[0] == "flat")
   {
     return BenchFlat(options);
   }
-  throw UsageError("unknown benchmark '" + args[0] + "' (known: flat)");
+  if (args[0] == "backends")
+  {
+    return BenchBackends(options);
+  }
+  throw UsageError("unknown benchmark '" + args[0] + "' (known: flat, backends)");
 }
 
 } // namespace cli

@@ -1,4 +1,5 @@
 // SPDX-License-Identifier: BSD-3-Clause
+#include "vtkGlobalCubeOffscreenWindow.h"
 #include "CommandLine.h"
 
 #include <vtkAbstractArray.h>
@@ -357,6 +358,23 @@ void WriteText(const std::string& path, const std::string& text)
     std::remove(temporary.c_str());
     throw UsageError("cannot write '" + path + "'");
   }
+}
+
+int ParseDevice(const std::string& name)
+{
+  if (name == "auto")
+  {
+    return vtkGlobalCubeOffscreenWindow::AUTO;
+  }
+  if (name == "software")
+  {
+    return vtkGlobalCubeOffscreenWindow::SOFTWARE;
+  }
+  if (name == "gpu")
+  {
+    return vtkGlobalCubeOffscreenWindow::GPU;
+  }
+  throw UsageError("--device must be auto, software or gpu, not '" + name + "'");
 }
 
 double PeakMemoryMiB()

@@ -75,6 +75,9 @@ void AttachProgressBar(vtkAlgorithm* algorithm, const std::string& label);
 std::string SummaryJson(vtkDataObject* data, vtkTable* convergence);
 void WriteText(const std::string& path, const std::string& text);
 
+/// vtkGlobalCubeOffscreenWindow::DeviceType of "auto", "software" or "gpu" (else UsageError).
+int ParseDevice(const std::string& name);
+
 /// Peak resident memory of this process, in MiB.
 double PeakMemoryMiB();
 

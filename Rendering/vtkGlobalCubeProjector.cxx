@@ -167,7 +167,8 @@ private:
   std::vector<vtkTextureObject*> Bound;
 };
 
-/// The faces of one sweep's input or output: faces 0..3 and 4..5, channel c at z + c nz.
+/// The faces of one sweep's input or output, channel c at z + c nz: faces 0..3 in Low; faces 4
+/// and 5 in High, with the extinction beside them (the projection reads both in one fetch).
 struct FaceTextures
 {
   vtkSmartPointer<vtkTextureObject> Low;
@@ -197,9 +198,9 @@ public:
     for (FaceTextures* faces : { &this->Input, &this->Output })
     {
       faces->Low = NewFloatTexture(window, 4);
-      faces->High = NewFloatTexture(window, 2);
+      faces->High = NewFloatTexture(window, 4);
       Upload3D(faces->Low, this->Extent[0], this->Extent[1], this->Layers(), 4, {});
-      Upload3D(faces->High, this->Extent[0], this->Extent[1], this->Layers(), 2, {});
+      Upload3D(faces->High, this->Extent[0], this->Extent[1], this->Layers(), 4, {});
     }
     for (auto* texture : { &this->Outputs, &this->Tally })
     {
@@ -226,7 +227,7 @@ public:
     this->Window->MakeCurrent();
     const std::size_t voxels = this->Context.TheMedium.GetNumberOfVoxels();
     std::vector<float> low(voxels * this->Channels * 4);
-    std::vector<float> high(voxels * this->Channels * 2);
+    std::vector<float> high(voxels * this->Channels * 4);
     for (std::size_t n = 0; n < voxels; ++n)
     {
       for (int c = 0; c < this->Channels; ++c)
@@ -235,12 +236,13 @@ public:
         for (int f = 0; f < FaceCount; ++f)
         {
           const float value = faces[(n * FaceCount + f) * this->Channels + c];
-          (f < 4 ? low[texel * 4 + f] : high[texel * 2 + f - 4]) = value;
+          (f < 4 ? low[texel * 4 + f] : high[texel * 4 + f - 4]) = value;
         }
+        high[texel * 4 + 2] = this->Context.TheMedium.Extinction[n * this->Channels + c];
       }
     }
     Upload3D(this->Input.Low, this->Extent[0], this->Extent[1], this->Layers(), 4, low);
-    Upload3D(this->Input.High, this->Extent[0], this->Extent[1], this->Layers(), 2, high);
+    Upload3D(this->Input.High, this->Extent[0], this->Extent[1], this->Layers(), 4, high);
   }
 
   bool Sweep(const std::function<bool(double)>& progress, globalcube::SweepTally& tally) override
@@ -296,7 +298,7 @@ public:
         for (int f = 0; f < FaceCount; ++f)
         {
           faces[(n * FaceCount + f) * this->Channels + c] =
-            f < 4 ? low[texel * 4 + f] : high[texel * 2 + f - 4];
+            f < 4 ? low[texel * 4 + f] : high[texel * 4 + f - 4];
         }
       }
     }
@@ -473,9 +475,6 @@ private:
     }
     this->Material = NewFloatTexture(this->Window, 4);
     Upload3D(this->Material, this->Extent[0], this->Extent[1], this->Layers(), 4, material);
-    this->Extinction = NewFloatTexture(this->Window, this->Channels);
-    Upload3D(this->Extinction, this->Extent[0], this->Extent[1], this->Extent[2], this->Channels,
-      medium.Extinction);
   }
 
   void SetCommonUniforms(vtkShaderProgram* program, std::size_t begin, std::size_t end)
@@ -500,7 +499,6 @@ private:
     this->Projection.Bind("pixelTexture", this->PixelTable);
     this->Projection.Bind("facesLowTexture", this->Input.Low);
     this->Projection.Bind("facesHighTexture", this->Input.High);
-    this->Projection.Bind("extinctionTexture", this->Extinction);
     this->Projection.Bind("templateTexture", this->Templates);
     this->AtlasBuffer->Bind();
     for (int t = 0; t < AtlasTargets; ++t)
@@ -602,7 +600,6 @@ private:
   vtkSmartPointer<vtkTextureObject> Templates;
   vtkSmartPointer<vtkTextureObject> Phase;
   vtkSmartPointer<vtkTextureObject> Material;
-  vtkSmartPointer<vtkTextureObject> Extinction;
   FaceTextures Input;
   FaceTextures Output;
   vtkSmartPointer<vtkTextureObject> Outputs;

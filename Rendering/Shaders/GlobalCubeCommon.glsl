@@ -8,7 +8,8 @@
 //   layer 2: chord nodes xyz, exit mask               half chord, template length
 //   layer 3: chord weights xyz               layer 4: face shares xyz
 //   layer 5: receiving faces xyz             layer 6: source faces xyz
-// Face values: facesLow holds faces 0..3, facesHigh faces 4 and 5, of channel c at z + c * nz.
+// Face values: facesLow holds faces 0..3, facesHigh faces 4 and 5 and the extinction (z), of
+// channel c at z + c * nz.
 
 // vtkOpenGLQuadHelper's vertex shader passes texture coordinates; the passes address texels by
 // gl_FragCoord, and KeepQuadInputs() consumes them so that the attribute stays in the program.

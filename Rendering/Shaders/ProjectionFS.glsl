@@ -5,9 +5,8 @@
 // back; for an optically thick receiver the faces that face the pixel but do not see the ray are
 // shaded with the neighbour's ray (CpuSweep.cxx, ShadeFaces). Outputs per pixel and channel:
 // 0: gathered radiance (w: voxel steps), 1..3: the light entering receiving-face slot a,
-// 4: transmittance to the grid boundary.
+// 4: transmittance to the grid boundary. Extinction comes with the faces (facesHigh.z).
 
-uniform sampler3D extinctionTexture;
 uniform sampler3D templateTexture;
 uniform float thinSize;
 
@@ -20,7 +19,21 @@ struct Ray
   int Steps;
 };
 
-Ray Composite(ivec3 start, ivec2 pixel, ivec3 travel, vec3 faceShare, ivec3 sourceFace, int length)
+/**
+ * What voxel q shows in channel c through the faces the ray enters it by: each face weighted by
+ * its share of the projected area (eq. 30). @p low and @p high select those faces out of the
+ * face textures' components (no dynamic vector indexing, which llvmpipe spills to memory).
+ */
+float Shown(ivec3 q, int c, vec4 low, vec2 high, out float sigma)
+{
+  ivec3 texel = ivec3(q.xy, q.z + c * extentZ);
+  vec4 facesHigh = texelFetch(facesHighTexture, texel, 0);
+  sigma = facesHigh.z;
+  return dot(texelFetch(facesLowTexture, texel, 0), low) + dot(facesHigh.xy, high);
+}
+
+Ray Composite(ivec3 start, ivec2 pixel, ivec3 travel, vec3 faceShare, vec4 selectLow,
+  vec2 selectHigh, int length)
 {
   Ray ray;
   for (int c = 0; c < CHANNELS; ++c)
@@ -42,17 +55,17 @@ Ray Composite(ivec3 start, ivec2 pixel, ivec3 travel, vec3 faceShare, ivec3 sour
       break;
     }
     ++ray.Steps;
-    // The faces the ray enters by, weighted by their projected areas (eq. 30).
+    // The faces the ray enters by (several through an edge or corner), by projected area.
     vec3 share = vec3(bits) * faceShare;
-    float total = share.x + share.y + share.z;
-    share = total > 0.0 ? share / total : vec3(0.0);
-    vec4 sigma = texelFetch(extinctionTexture, q, 0);
+    share /= share.x + share.y + share.z;
+    vec4 low = vec4(share.xx, share.yy) * selectLow;
+    vec2 high = share.zz * selectHigh;
     bool blocked = true;
     for (int c = 0; c < CHANNELS; ++c)
     {
-      float transmittance = ExpNegative(sigma[c] * step.x);
-      float shown = share.x * FaceValue(q, c, sourceFace.x) +
-        share.y * FaceValue(q, c, sourceFace.y) + share.z * FaceValue(q, c, sourceFace.z);
+      float sigma;
+      float shown = Shown(q, c, low, high, sigma);
+      float transmittance = ExpNegative(sigma * step.x);
       ray.Radiance[c] += ray.Transmittance[c] * (1.0 - transmittance) * shown;
       ray.Transmittance[c] *= transmittance;
       blocked = blocked && ray.Transmittance[c] == 0.0;
@@ -74,13 +87,64 @@ vec4 Pack(float values[CHANNELS], float w)
 #endif
 }
 
+/// Per-pixel values every ray of the pixel uses.
+struct PixelRay
+{
+  ivec2 Pixel;
+  ivec3 Travel;
+  vec3 Direction;
+  vec3 FaceShare;
+  vec4 SelectLow; ///< which of faces 0..3 look back along the pixel
+  vec2 SelectHigh; ///< which of faces 4, 5 look back along the pixel
+  int ExitMask;
+  int Length;
+  float HalfChord;
+};
+
+/**
+ * The light entering the receiver's face that faces the pixel across axis @p a (CpuSweep.cxx,
+ * ShadeFaces): what the ray gathered where the face sees it, else what reaches it past its
+ * neighbour along the neighbour's own ray, nothing from beyond the grid.
+ */
+vec4 ShadeFace(int a, ivec3 ijk, PixelRay p, Ray ray, bool thick[CHANNELS], bool anyThick,
+  inout int steps)
+{
+  float values[CHANNELS];
+  bool seesRay = !anyThick || (p.ExitMask & (1 << a)) != 0 || p.FaceShare[a] == 0.0;
+  ivec3 neighbour = ijk;
+  neighbour[a] += p.Direction[a] > 0.0 ? 1 : -1;
+  ivec3 extent = Extent();
+  if (seesRay || neighbour[a] < 0 || neighbour[a] >= extent[a])
+  {
+    for (int c = 0; c < CHANNELS; ++c)
+    {
+      values[c] = seesRay ? ray.Radiance[c] : 0.0;
+    }
+    return Pack(values, 0.0);
+  }
+  Ray beyond =
+    Composite(neighbour, p.Pixel, p.Travel, p.FaceShare, p.SelectLow, p.SelectHigh, p.Length);
+  steps += beyond.Steps;
+  // The neighbour shows its face that touches the receiver: the one looking back along axis a.
+  vec4 low = a < 2 ? vec4(a == 0 ? p.SelectLow.xy : vec2(0.0), a == 1 ? p.SelectLow.zw : vec2(0.0))
+                   : vec4(0.0);
+  vec2 high = a == 2 ? p.SelectHigh : vec2(0.0);
+  for (int c = 0; c < CHANNELS; ++c)
+  {
+    float sigma;
+    float shown = Shown(neighbour, c, low, high, sigma);
+    float through = ExpNegative(sigma * p.HalfChord);
+    values[c] = thick[c] ? shown * (1.0 - through) + through * beyond.Radiance[c] : ray.Radiance[c];
+  }
+  return Pack(values, 0.0);
+}
+
 void main()
 {
   KeepQuadInputs();
   ivec2 fragment = ivec2(gl_FragCoord.xy);
   ivec2 tileSize = ivec2(tileWidth, tileHeight);
   ivec2 tile = fragment / tileSize;
-  ivec2 pixel = fragment - tile * tileSize;
   int receiver = tile.y * tilesPerRow + tile.x;
   if (receiver >= batchCount)
   {
@@ -90,74 +154,34 @@ void main()
   int n = batchStart + receiver;
   ivec3 ijk = ivec3(n % extent.x, (n / extent.x) % extent.y, n / (extent.x * extent.y));
 
-  vec4 direction = PixelTable(pixel, 0);
-  vec4 lengths = PixelTable(pixel, 1);
-  int exitMask = int(PixelTable(pixel, 2).w);
-  vec3 faceShare = PixelTable(pixel, 4).xyz;
-  ivec3 sourceFace = ivec3(PixelTable(pixel, 6).xyz);
-  ivec3 travel = ivec3(sign(direction.xyz));
-  int length = int(lengths.w);
-  float halfChord = lengths.z;
+  PixelRay p;
+  p.Pixel = fragment - tile * tileSize;
+  vec4 direction = PixelTable(p.Pixel, 0);
+  vec4 lengths = PixelTable(p.Pixel, 1);
+  p.Direction = direction.xyz;
+  p.Travel = ivec3(sign(direction.xyz));
+  p.ExitMask = int(PixelTable(p.Pixel, 2).w);
+  p.FaceShare = PixelTable(p.Pixel, 4).xyz;
+  ivec3 sourceFace = ivec3(PixelTable(p.Pixel, 6).xyz);
+  p.SelectLow = vec4(equal(ivec4(sourceFace.xx, sourceFace.yy), ivec4(0, 1, 2, 3)));
+  p.SelectHigh = vec2(equal(sourceFace.zz, ivec2(4, 5)));
+  p.Length = int(lengths.w);
+  p.HalfChord = lengths.z;
 
-  Ray ray = Composite(ijk, pixel, travel, faceShare, sourceFace, length);
+  Ray ray = Composite(ijk, p.Pixel, p.Travel, p.FaceShare, p.SelectLow, p.SelectHigh, p.Length);
   int steps = ray.Steps;
 
-  vec4 sigma = texelFetch(extinctionTexture, ijk, 0);
   bool thick[CHANNELS];
   bool anyThick = false;
   for (int c = 0; c < CHANNELS; ++c)
   {
-    thick[c] = sigma[c] * thinSize >= 0.05;
+    float sigma = texelFetch(facesHighTexture, ivec3(ijk.xy, ijk.z + c * extent.z), 0).z;
+    thick[c] = sigma * thinSize >= 0.05;
     anyThick = anyThick || thick[c];
   }
-  float slot[3 * CHANNELS];
-  for (int a = 0; a < 3; ++a)
-  {
-    bool seesRay = !anyThick || (exitMask & (1 << a)) != 0 || faceShare[a] == 0.0;
-    ivec3 neighbour = ijk;
-    neighbour[a] += direction[a] > 0.0 ? 1 : -1;
-    bool outside = neighbour[a] < 0 || neighbour[a] >= extent[a];
-    if (seesRay || outside)
-    {
-      for (int c = 0; c < CHANNELS; ++c)
-      {
-        slot[a * CHANNELS + c] = seesRay ? ray.Radiance[c] : 0.0;
-      }
-      continue;
-    }
-    Ray beyond = Composite(neighbour, pixel, travel, faceShare, sourceFace, length);
-    steps += beyond.Steps;
-    vec4 sigmaBeyond = texelFetch(extinctionTexture, neighbour, 0);
-    for (int c = 0; c < CHANNELS; ++c)
-    {
-      float through = ExpNegative(sigmaBeyond[c] * halfChord);
-      float shown = FaceValue(neighbour, c, sourceFace[a]);
-      slot[a * CHANNELS + c] =
-        thick[c] ? shown * (1.0 - through) + through * beyond.Radiance[c] : ray.Radiance[c];
-    }
-  }
-
+  gl_FragData[1] = ShadeFace(0, ijk, p, ray, thick, anyThick, steps);
+  gl_FragData[2] = ShadeFace(1, ijk, p, ray, thick, anyThick, steps);
+  gl_FragData[3] = ShadeFace(2, ijk, p, ray, thick, anyThick, steps);
   gl_FragData[0] = Pack(ray.Radiance, float(steps));
-  for (int a = 0; a < 3; ++a)
-  {
-    float values[CHANNELS];
-    for (int c = 0; c < CHANNELS; ++c)
-    {
-      values[c] = slot[a * CHANNELS + c];
-    }
-    // gl_FragData needs constant indices for VTK's output substitution.
-    if (a == 0)
-    {
-      gl_FragData[1] = Pack(values, 0.0);
-    }
-    else if (a == 1)
-    {
-      gl_FragData[2] = Pack(values, 0.0);
-    }
-    else
-    {
-      gl_FragData[3] = Pack(values, 0.0);
-    }
-  }
   gl_FragData[4] = Pack(ray.Transmittance, 0.0);
 }

@@ -4,7 +4,7 @@
 // shares, collision weights of the voxel's chord distribution, the Henyey-Greenstein face
 // weights -- and updates the receiver's six faces with the cell model, exactly as
 // CellModel::Update does on the CPU (see CellModel.h for the model).
-// Outputs: 0: faces 0..3, 1: faces 4, 5, 2: radiosity, G, emitted power, absorbed power,
+// Outputs: 0: faces 0..3, 1: faces 4, 5 and the extinction, 2: radiosity, G, emitted power, absorbed power,
 // 3: escaped power, relative update, voxel steps.
 
 uniform sampler2D radianceAtlas;
@@ -224,7 +224,7 @@ void main()
   float emittedPower = opaque ? emitted * emittingPower : FourPi * sigma * emission * voxelVolume;
 
   gl_FragData[0] = vec4(faces[0], faces[1], faces[2], faces[3]);
-  gl_FragData[1] = vec4(faces[4], faces[5], 0.0, 0.0);
+  gl_FragData[1] = vec4(faces[4], faces[5], sigma, 0.0);
   gl_FragData[2] = vec4(meanRadiance, centreIncident + centreOwnShare * meanRadiance,
     emittedPower, emittedPower + collided - leaving);
   gl_FragData[3] = vec4(escaped, update, steps, 0.0);
