@@ -9,6 +9,7 @@
 #include "vtkGlobalCubeOffscreenWindow.h"
 
 #include "vtkGlobalCubeCommonShader.h"
+#include "vtkGlobalCubeExpandFS.h"
 #include "vtkGlobalCubeMaximumFS.h"
 #include "vtkGlobalCubeProjectionFS.h"
 #include "vtkGlobalCubeRayMarchFS.h"
@@ -25,6 +26,8 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstdint>
+#include <cstring>
 #include <cmath>
 #include <stdexcept>
 #include <vector>
@@ -45,8 +48,10 @@ constexpr int PixelLayers = 7;
 /// The fragment shader of a pass: VTK's declarations, the channel count, the shared code.
 std::string PassSource(const char* pass, int channels)
 {
-  return std::string("//VTK::System::Dec\n#define CHANNELS ") + std::to_string(channels) + "\n" +
-    vtkGlobalCubeCommonShader + pass;
+  // Bit casts (template steps) are core in GLSL 3.30; VTK declares 1.50 on a 3.2 context.
+  return std::string("//VTK::System::Dec\n#extension GL_ARB_shader_bit_encoding : require\n"
+                     "#define CHANNELS ") +
+    std::to_string(channels) + "\n" + vtkGlobalCubeCommonShader + pass;
 }
 
 int GetInteger(GLenum name)
@@ -112,14 +117,26 @@ void DrawBuffers(int n)
 }
 
 /**
- * Attach layer @p layer of the 3D texture @p texture as colour attachment @p index of the bound
- * draw framebuffer. (vtkOpenGLFramebufferObject::AddColorAttachment's zslice does not reach
- * 3D textures in VTK 9.2: it attaches them as 2D.)
+ * Make layer @p layer of the 3D textures @p targets the colour attachments 0, 1, ... of the bound
+ * draw framebuffer, detach the rest (a texture the pass samples must not stay attached), and route
+ * the fragment outputs to them. (vtkOpenGLFramebufferObject::AddColorAttachment does not reach
+ * a 3D texture's layers in VTK 9.2.)
  */
-void AttachLayer(unsigned int index, vtkTextureObject* texture, unsigned int layer)
+void AttachLayers(std::initializer_list<vtkTextureObject*> targets, unsigned int layer)
 {
-  glFramebufferTexture3D(GL_DRAW_FRAMEBUFFER, GL_COLOR_ATTACHMENT0 + index, GL_TEXTURE_3D,
-    texture->GetHandle(), 0, layer);
+  constexpr int attachments = 4;
+  int index = 0;
+  for (vtkTextureObject* texture : targets)
+  {
+    glFramebufferTexture3D(GL_DRAW_FRAMEBUFFER, GL_COLOR_ATTACHMENT0 + index++, GL_TEXTURE_3D,
+      texture->GetHandle(), 0, layer);
+  }
+  for (int unused = index; unused < attachments; ++unused)
+  {
+    glFramebufferTexture3D(
+      GL_DRAW_FRAMEBUFFER, GL_COLOR_ATTACHMENT0 + unused, GL_TEXTURE_3D, 0, 0, 0);
+  }
+  DrawBuffers(index);
 }
 
 /// A fragment-shader pass over a full-viewport quad.
@@ -190,6 +207,7 @@ public:
     , Projection(window, PassSource(vtkGlobalCubeProjectionFS, Channels))
     , Reduction(window, PassSource(vtkGlobalCubeReductionFS, Channels))
     , Maximum(window, PassSource(vtkGlobalCubeMaximumFS, Channels))
+    , Expansion(window, PassSource(vtkGlobalCubeExpandFS, Channels))
   {
     this->Window->MakeCurrent();
     this->PlanBatches(atlasBytes);
@@ -207,6 +225,8 @@ public:
       *texture = NewFloatTexture(window, 4);
       Upload3D(*texture, this->Extent[0], this->Extent[1], this->Layers(), 4, {});
     }
+    this->Octants = NewFloatTexture(window, 4);
+    Upload3D(this->Octants, 8 * this->Extent[0], this->Extent[1], this->Layers(), 4, {});
     this->Maxima = NewFloatTexture(window, 4);
     this->Maxima->Allocate2D(this->Layers(), 1, 4, VTK_FLOAT);
     for (auto& texture : this->Atlas)
@@ -243,6 +263,7 @@ public:
     }
     Upload3D(this->Input.Low, this->Extent[0], this->Extent[1], this->Layers(), 4, low);
     Upload3D(this->Input.High, this->Extent[0], this->Extent[1], this->Layers(), 4, high);
+    this->OctantsCurrent = false;
   }
 
   bool Sweep(const std::function<bool(double)>& progress, globalcube::SweepTally& tally) override
@@ -257,6 +278,11 @@ public:
     state->vtkglDisable(GL_DEPTH_TEST);
     state->vtkglDisable(GL_SCISSOR_TEST);
     state->PushFramebufferBindings();
+    if (!this->OctantsCurrent)
+    {
+      this->Expand();
+      this->OctantsCurrent = true;
+    }
 
     const std::size_t voxels = this->Context.TheMedium.GetNumberOfVoxels();
     const std::size_t slice = static_cast<std::size_t>(this->Extent[0]) * this->Extent[1];
@@ -279,7 +305,11 @@ public:
     return finished;
   }
 
-  void ChainFaces() override { std::swap(this->Input, this->Output); }
+  void ChainFaces() override
+  {
+    std::swap(this->Input, this->Output);
+    this->OctantsCurrent = false;
+  }
 
   void StoreFaces(std::vector<float>& faces) override
   {
@@ -390,7 +420,7 @@ private:
     {
       longest = std::max(longest, tables.GetTemplateLength(k));
     }
-    std::vector<float> templates(static_cast<std::size_t>(pixels) * 2 * longest, 0.0f);
+    std::vector<float> templates(static_cast<std::size_t>(pixels) * longest, 0.0f);
     for (int k = 0; k < pixels; ++k)
     {
       const globalcube::CubePixel& pixel = tables.GetPixel(k);
@@ -413,15 +443,18 @@ private:
       const globalcube::TraversalStep* steps = tables.GetTemplate(k);
       for (int s = 0; s < tables.GetTemplateLength(k); ++s)
       {
-        float* texel = templates.data() + (static_cast<std::size_t>(s) * pixels + k) * 2;
-        texel[0] = steps[s].Chord;
-        texel[1] = static_cast<float>(steps[s].AxisMask);
+        // The crossed axes replace the chord's three lowest mantissa bits (a relative change
+        // below 1e-6): one float per step.
+        std::uint32_t bits;
+        std::memcpy(&bits, &steps[s].Chord, sizeof(bits));
+        bits = (bits & ~7u) | steps[s].AxisMask;
+        std::memcpy(&templates[static_cast<std::size_t>(s) * pixels + k], &bits, sizeof(bits));
       }
     }
     this->PixelTable = NewFloatTexture(this->Window, 4);
     Upload3D(this->PixelTable, this->TileWidth, this->TileHeight, PixelLayers, 4, table);
-    this->Templates = NewFloatTexture(this->Window, 2);
-    Upload3D(this->Templates, this->TileWidth, this->TileHeight, longest, 2, templates);
+    this->Templates = NewFloatTexture(this->Window, 1);
+    Upload3D(this->Templates, this->TileWidth, this->TileHeight, longest, 1, templates);
 
     // Henyey-Greenstein levels around every asymmetry present (the shader interpolates between
     // the two levels around g; one more on each side absorbs float rounding of g / spacing).
@@ -497,8 +530,7 @@ private:
     const std::array<double, 3>& h = this->Context.TheMedium.GetSpacing();
     program->SetUniformf("thinSize", static_cast<float>(std::min({ h[0], h[1], h[2] })));
     this->Projection.Bind("pixelTexture", this->PixelTable);
-    this->Projection.Bind("facesLowTexture", this->Input.Low);
-    this->Projection.Bind("facesHighTexture", this->Input.High);
+    this->Projection.Bind("octantTexture", this->Octants);
     this->Projection.Bind("templateTexture", this->Templates);
     this->AtlasBuffer->Bind();
     for (int t = 0; t < AtlasTargets; ++t)
@@ -511,6 +543,22 @@ private:
     this->Window->GetState()->vtkglViewport(
       0, 0, std::min(count, this->TilesPerRow) * this->TileWidth, rows * this->TileHeight);
     this->Projection.Draw();
+  }
+
+  /// The faces each octant sees (ExpandFS.glsl), from the input faces, layer by layer.
+  void Expand()
+  {
+    this->TargetBuffer->Bind();
+    for (int layer = 0; layer < this->Layers(); ++layer)
+    {
+      vtkShaderProgram* program = this->Expansion.Use();
+      program->SetUniformi("layer", layer);
+      this->Expansion.Bind("facesLowTexture", this->Input.Low);
+      this->Expansion.Bind("facesHighTexture", this->Input.High);
+      AttachLayers({ this->Octants }, layer);
+      this->Window->GetState()->vtkglViewport(0, 0, 8 * this->Extent[0], this->Extent[1]);
+      this->Expansion.Draw();
+    }
   }
 
   /// Update receivers [begin, end) (one z slice) from the atlas, channel by channel.
@@ -545,11 +593,7 @@ private:
       this->Reduction.Bind("materialTexture", this->Material);
       this->Reduction.Bind("phaseTexture", this->Phase);
       const unsigned int layer = static_cast<unsigned int>(k + c * this->Extent[2]);
-      AttachLayer(0, this->Output.Low, layer);
-      AttachLayer(1, this->Output.High, layer);
-      AttachLayer(2, this->Outputs, layer);
-      AttachLayer(3, this->Tally, layer);
-      DrawBuffers(4);
+      AttachLayers({ this->Output.Low, this->Output.High, this->Outputs, this->Tally }, layer);
       this->Window->GetState()->vtkglViewport(0, firstRow, this->Extent[0], lastRow - firstRow + 1);
       this->Reduction.Draw();
     }
@@ -590,6 +634,8 @@ private:
   Pass Projection;
   Pass Reduction;
   Pass Maximum;
+  Pass Expansion;
+  bool OctantsCurrent = false;
   int TilesPerRow = 1;
   std::size_t BatchCapacity = 1;
   int AtlasWidth = 1;
@@ -604,6 +650,7 @@ private:
   FaceTextures Output;
   vtkSmartPointer<vtkTextureObject> Outputs;
   vtkSmartPointer<vtkTextureObject> Tally;
+  vtkSmartPointer<vtkTextureObject> Octants;
   vtkSmartPointer<vtkTextureObject> Maxima;
   std::array<vtkSmartPointer<vtkTextureObject>, AtlasTargets> Atlas;
   vtkNew<vtkOpenGLFramebufferObject> AtlasBuffer;
@@ -659,8 +706,12 @@ std::string vtkGlobalCubeProjector::CheckSupport(
   {
     return "the OpenGL context has fewer than 10 texture units";
   }
+  if (!GLEW_ARB_shader_bit_encoding && !GLEW_VERSION_3_3)
+  {
+    return "the OpenGL context lacks GL_ARB_shader_bit_encoding";
+  }
   const int longest = extent[0] + extent[1] + extent[2];
-  if (std::max({ extent[0], extent[1], extent[2] * channels, longest }) > maximum3D ||
+  if (std::max({ 8 * extent[0], extent[1], extent[2] * channels, longest }) > maximum3D ||
     3 * resolution > maximum2D)
   {
     return "the grid (" + std::to_string(extent[0]) + " x " + std::to_string(extent[1]) + " x " +

@@ -43,7 +43,7 @@ endforeach ()
 
 # The OpenGL backend's fragment shaders, embedded as C strings.
 include("${VTK_DIR}/vtkEncodeString.cmake")
-foreach (_gc_shader IN ITEMS Common Projection Reduction Maximum RayMarch)
+foreach (_gc_shader IN ITEMS Common Expand Projection Reduction Maximum RayMarch)
   set(_gc_shader_file "${_gc_root}/Rendering/Shaders/${_gc_shader}FS.glsl")
   set(_gc_shader_name "vtkGlobalCube${_gc_shader}FS")
   if (_gc_shader STREQUAL "Common")

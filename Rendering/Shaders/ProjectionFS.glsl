@@ -5,9 +5,10 @@
 // back; for an optically thick receiver the faces that face the pixel but do not see the ray are
 // shaded with the neighbour's ray (CpuSweep.cxx, ShadeFaces). Outputs per pixel and channel:
 // 0: gathered radiance (w: voxel steps), 1..3: the light entering receiving-face slot a,
-// 4: transmittance to the grid boundary. Extinction comes with the faces (facesHigh.z).
+// 4: transmittance to the grid boundary.
 
-uniform sampler3D templateTexture;
+uniform sampler3D octantTexture;  // see ExpandFS.glsl
+uniform sampler3D templateTexture; // R32F: chord bits with the crossed axes in the low 3 bits
 uniform float thinSize;
 
 //VTK::Output::Dec
@@ -19,21 +20,13 @@ struct Ray
   int Steps;
 };
 
-/**
- * What voxel q shows in channel c through the faces the ray enters it by: each face weighted by
- * its share of the projected area (eq. 30). @p low and @p high select those faces out of the
- * face textures' components (no dynamic vector indexing, which llvmpipe spills to memory).
- */
-float Shown(ivec3 q, int c, vec4 low, vec2 high, out float sigma)
+/// The octant texel of voxel q in channel c: the faces looking back along each axis and sigma.
+vec4 Seen(ivec3 q, int c, int octant)
 {
-  ivec3 texel = ivec3(q.xy, q.z + c * extentZ);
-  vec4 facesHigh = texelFetch(facesHighTexture, texel, 0);
-  sigma = facesHigh.z;
-  return dot(texelFetch(facesLowTexture, texel, 0), low) + dot(facesHigh.xy, high);
+  return texelFetch(octantTexture, ivec3(8 * q.x + octant, q.y, q.z + c * extentZ), 0);
 }
 
-Ray Composite(ivec3 start, ivec2 pixel, ivec3 travel, vec3 faceShare, vec4 selectLow,
-  vec2 selectHigh, int length)
+Ray Composite(ivec3 start, ivec2 pixel, ivec3 travel, vec3 faceShare, int octant, int length)
 {
   Ray ray;
   for (int c = 0; c < CHANNELS; ++c)
@@ -46,9 +39,10 @@ Ray Composite(ivec3 start, ivec2 pixel, ivec3 travel, vec3 faceShare, vec4 selec
   ivec3 q = start;
   for (int s = 0; s < length; ++s)
   {
-    vec2 step = texelFetch(templateTexture, ivec3(pixel, s), 0).xy;
-    int mask = int(step.y);
-    ivec3 bits = ivec3(mask & 1, (mask >> 1) & 1, (mask >> 2) & 1);
+    // A template step: the chord, with the axes crossed in the low three bits.
+    uint encoded = floatBitsToUint(texelFetch(templateTexture, ivec3(pixel, s), 0).x);
+    float chord = uintBitsToFloat(encoded & ~7u);
+    ivec3 bits = ivec3(uvec3(encoded) >> uvec3(0u, 1u, 2u)) & 1;
     q += bits * travel;
     if (any(lessThan(q, ivec3(0))) || any(greaterThanEqual(q, extent)))
     {
@@ -58,15 +52,12 @@ Ray Composite(ivec3 start, ivec2 pixel, ivec3 travel, vec3 faceShare, vec4 selec
     // The faces the ray enters by (several through an edge or corner), by projected area.
     vec3 share = vec3(bits) * faceShare;
     share /= share.x + share.y + share.z;
-    vec4 low = vec4(share.xx, share.yy) * selectLow;
-    vec2 high = share.zz * selectHigh;
     bool blocked = true;
     for (int c = 0; c < CHANNELS; ++c)
     {
-      float sigma;
-      float shown = Shown(q, c, low, high, sigma);
-      float transmittance = ExpNegative(sigma * step.x);
-      ray.Radiance[c] += ray.Transmittance[c] * (1.0 - transmittance) * shown;
+      vec4 seen = Seen(q, c, octant);
+      float transmittance = ExpNegative(seen.w * chord);
+      ray.Radiance[c] += ray.Transmittance[c] * (1.0 - transmittance) * dot(seen.xyz, share);
       ray.Transmittance[c] *= transmittance;
       blocked = blocked && ray.Transmittance[c] == 0.0;
     }
@@ -94,8 +85,7 @@ struct PixelRay
   ivec3 Travel;
   vec3 Direction;
   vec3 FaceShare;
-  vec4 SelectLow; ///< which of faces 0..3 look back along the pixel
-  vec2 SelectHigh; ///< which of faces 4, 5 look back along the pixel
+  int Octant;
   int ExitMask;
   int Length;
   float HalfChord;
@@ -122,19 +112,14 @@ vec4 ShadeFace(int a, ivec3 ijk, PixelRay p, Ray ray, bool thick[CHANNELS], bool
     }
     return Pack(values, 0.0);
   }
-  Ray beyond =
-    Composite(neighbour, p.Pixel, p.Travel, p.FaceShare, p.SelectLow, p.SelectHigh, p.Length);
+  Ray beyond = Composite(neighbour, p.Pixel, p.Travel, p.FaceShare, p.Octant, p.Length);
   steps += beyond.Steps;
-  // The neighbour shows its face that touches the receiver: the one looking back along axis a.
-  vec4 low = a < 2 ? vec4(a == 0 ? p.SelectLow.xy : vec2(0.0), a == 1 ? p.SelectLow.zw : vec2(0.0))
-                   : vec4(0.0);
-  vec2 high = a == 2 ? p.SelectHigh : vec2(0.0);
   for (int c = 0; c < CHANNELS; ++c)
   {
-    float sigma;
-    float shown = Shown(neighbour, c, low, high, sigma);
-    float through = ExpNegative(sigma * p.HalfChord);
-    values[c] = thick[c] ? shown * (1.0 - through) + through * beyond.Radiance[c] : ray.Radiance[c];
+    // The neighbour shows its face that touches the receiver: the one looking back along a.
+    vec4 seen = Seen(neighbour, c, p.Octant);
+    float through = ExpNegative(seen.w * p.HalfChord);
+    values[c] = thick[c] ? seen[a] * (1.0 - through) + through * beyond.Radiance[c] : ray.Radiance[c];
   }
   return Pack(values, 0.0);
 }
@@ -163,19 +148,18 @@ void main()
   p.ExitMask = int(PixelTable(p.Pixel, 2).w);
   p.FaceShare = PixelTable(p.Pixel, 4).xyz;
   ivec3 sourceFace = ivec3(PixelTable(p.Pixel, 6).xyz);
-  p.SelectLow = vec4(equal(ivec4(sourceFace.xx, sourceFace.yy), ivec4(0, 1, 2, 3)));
-  p.SelectHigh = vec2(equal(sourceFace.zz, ivec2(4, 5)));
+  p.Octant = (sourceFace.x & 1) | ((sourceFace.y & 1) << 1) | ((sourceFace.z & 1) << 2);
   p.Length = int(lengths.w);
   p.HalfChord = lengths.z;
 
-  Ray ray = Composite(ijk, p.Pixel, p.Travel, p.FaceShare, p.SelectLow, p.SelectHigh, p.Length);
+  Ray ray = Composite(ijk, p.Pixel, p.Travel, p.FaceShare, p.Octant, p.Length);
   int steps = ray.Steps;
 
   bool thick[CHANNELS];
   bool anyThick = false;
   for (int c = 0; c < CHANNELS; ++c)
   {
-    float sigma = texelFetch(facesHighTexture, ivec3(ijk.xy, ijk.z + c * extent.z), 0).z;
+    float sigma = Seen(ijk, c, 0).w;
     thick[c] = sigma * thinSize >= 0.05;
     anyThick = anyThick || thick[c];
   }
