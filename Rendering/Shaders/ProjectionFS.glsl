@@ -83,7 +83,6 @@ struct PixelRay
 {
   ivec2 Pixel;
   ivec3 Travel;
-  vec3 Direction;
   vec3 FaceShare;
   int Octant;
   int ExitMask;
@@ -93,33 +92,32 @@ struct PixelRay
 
 /**
  * The light entering the receiver's face that faces the pixel across axis @p a (CpuSweep.cxx,
- * ShadeFaces): what the ray gathered where the face sees it, else what reaches it past its
- * neighbour along the neighbour's own ray, nothing from beyond the grid.
+ * ShadeFaces) when that face does not see the pixel's ray: what reaches it past its neighbour
+ * along the neighbour's own ray, through the neighbour's half chord, which shows the neighbour's
+ * face that touches the receiver; nothing from beyond the grid.
  */
-vec4 ShadeFace(int a, ivec3 ijk, PixelRay p, Ray ray, bool thick[CHANNELS], bool anyThick,
-  inout int steps)
+vec4 ShadeFace(int a, ivec3 ijk, PixelRay p, Ray ray, bool thick[CHANNELS], inout int steps)
 {
   float values[CHANNELS];
-  bool seesRay = !anyThick || (p.ExitMask & (1 << a)) != 0 || p.FaceShare[a] == 0.0;
-  ivec3 neighbour = ijk;
-  neighbour[a] += p.Direction[a] > 0.0 ? 1 : -1;
-  ivec3 extent = Extent();
-  if (seesRay || neighbour[a] < 0 || neighbour[a] >= extent[a])
+  ivec3 step = ivec3(equal(ivec3(a), ivec3(0, 1, 2))) * p.Travel;
+  ivec3 neighbour = ijk + step;
+  if (any(lessThan(neighbour, ivec3(0))) || any(greaterThanEqual(neighbour, Extent())))
   {
     for (int c = 0; c < CHANNELS; ++c)
     {
-      values[c] = seesRay ? ray.Radiance[c] : 0.0;
+      values[c] = 0.0;
     }
     return Pack(values, 0.0);
   }
   Ray beyond = Composite(neighbour, p.Pixel, p.Travel, p.FaceShare, p.Octant, p.Length);
   steps += beyond.Steps;
+  vec3 touching = vec3(equal(ivec3(a), ivec3(0, 1, 2)));
   for (int c = 0; c < CHANNELS; ++c)
   {
-    // The neighbour shows its face that touches the receiver: the one looking back along a.
     vec4 seen = Seen(neighbour, c, p.Octant);
     float through = ExpNegative(seen.w * p.HalfChord);
-    values[c] = thick[c] ? seen[a] * (1.0 - through) + through * beyond.Radiance[c] : ray.Radiance[c];
+    values[c] = thick[c] ? dot(seen.xyz, touching) * (1.0 - through) + through * beyond.Radiance[c]
+                         : ray.Radiance[c];
   }
   return Pack(values, 0.0);
 }
@@ -143,7 +141,6 @@ void main()
   p.Pixel = fragment - tile * tileSize;
   vec4 direction = PixelTable(p.Pixel, 0);
   vec4 lengths = PixelTable(p.Pixel, 1);
-  p.Direction = direction.xyz;
   p.Travel = ivec3(sign(direction.xyz));
   p.ExitMask = int(PixelTable(p.Pixel, 2).w);
   p.FaceShare = PixelTable(p.Pixel, 4).xyz;
@@ -163,9 +160,29 @@ void main()
     thick[c] = sigma * thinSize >= 0.05;
     anyThick = anyThick || thick[c];
   }
-  gl_FragData[1] = ShadeFace(0, ijk, p, ray, thick, anyThick, steps);
-  gl_FragData[2] = ShadeFace(1, ijk, p, ray, thick, anyThick, steps);
-  gl_FragData[3] = ShadeFace(2, ijk, p, ray, thick, anyThick, steps);
+  // Every face facing the pixel sees the ray unless the receiver is thick and the face is not
+  // one the ray leaves by. The two other axes of the exit face are visited by one loop, so that
+  // the rays of neighbouring pixels (one SIMD group) march together.
+  vec4 slots[3];
+  slots[0] = slots[1] = slots[2] = Pack(ray.Radiance, 0.0);
+  if (anyThick)
+  {
+    int exitAxis = (p.ExitMask & 1) != 0 ? 0 : ((p.ExitMask & 2) != 0 ? 1 : 2);
+    for (int i = 1; i <= 2; ++i)
+    {
+      int a = (exitAxis + i) % 3;
+      if ((p.ExitMask & (1 << a)) == 0 && p.FaceShare[a] != 0.0)
+      {
+        vec4 shaded = ShadeFace(a, ijk, p, ray, thick, steps);
+        slots[0] = a == 0 ? shaded : slots[0];
+        slots[1] = a == 1 ? shaded : slots[1];
+        slots[2] = a == 2 ? shaded : slots[2];
+      }
+    }
+  }
+  gl_FragData[1] = slots[0];
+  gl_FragData[2] = slots[1];
+  gl_FragData[3] = slots[2];
   gl_FragData[0] = Pack(ray.Radiance, float(steps));
   gl_FragData[4] = Pack(ray.Transmittance, 0.0);
 }
