@@ -111,7 +111,8 @@ int BenchBackends(const Options& options)
   const SolverSettings settings = BenchSettings(options);
   vtkNew<vtkGlobalCubeProjector> projector;
   projector->SetDevice(ParseDevice(options.String("--device", "auto")));
-  const std::string unsupported = projector->CheckSupport({ 64, 64, 64 }, 1, settings.FrameBufferSize);
+  const std::string unsupported =
+    projector->CheckSupport({ 64, 64, 64 }, 1, settings.FrameBufferSize);
   if (!unsupported.empty())
   {
     throw std::runtime_error(unsupported);
@@ -124,8 +125,8 @@ int BenchBackends(const Options& options)
   std::printf("raw ray-march limit of the context (64^3 float texture, 256 steps per fragment): "
               "%.4g voxel steps/s\n",
     raw);
-  std::printf("%6s %8s %12s %14s %14s %12s %12s %10s\n", "size", "backend", "rays/step",
-    "s/step", "voxel steps/s", "of raw", "vs CPU", "peak MiB");
+  std::printf("%6s %8s %12s %14s %14s %12s %12s %10s\n", "size", "backend", "rays/step", "s/step",
+    "voxel steps/s", "of raw", "vs CPU", "peak MiB");
   for (int size : sizes)
   {
     const Medium medium = ToMedium(SceneLibrary::Make("haze-block", size));

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
-#include "vtkGlobalCubeOffscreenWindow.h"
 #include "CommandLine.h"
+
+#include "vtkGlobalCubeOffscreenWindow.h"
 
 #include <vtkAbstractArray.h>
 #include <vtkAlgorithm.h>

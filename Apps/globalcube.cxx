@@ -30,13 +30,16 @@ namespace
 {
 const char* const Usage = R"(usage:
   globalcube scene NAME -o OUT.vti [--size N] [--PARAMETER VALUE ...]
-  globalcube solve IN.vti -o OUT.vti [--backend auto|opengl|cpu] [--framebuffer R]
+  globalcube solve IN.vti -o OUT.vti [--backend auto|opengl|cpu]
+                   [--device auto|software|gpu] [--framebuffer R]
                    [--tolerance T] [--max-iterations N] [--albedo A]
                    [--opacity-unit-distance D] [--threads N] [--memory-limit MIB]
                    [--acceleration auto|jacobi|krylov] [--json SUMMARY.json]
   globalcube montecarlo IN.vti -o OUT.vti --histories N [--seed S] [--batches B]
                    [--albedo A] [--opacity-unit-distance D] [--threads N] [--json SUMMARY.json]
   globalcube bench flat [--sizes 32,64] [--framebuffer R] [--steps N] [--threads N]
+  globalcube bench backends [--sizes 32,64] [--framebuffer R] [--steps N] [--threads N]
+                   [--device auto|software|gpu]
   globalcube scenes        list the scenes and their parameters
 )";
 
@@ -147,7 +150,7 @@ int Solve(const std::vector<std::string>& args)
     { { "-o", true }, { "--backend", true }, { "--framebuffer", true }, { "--tolerance", true },
       { "--max-iterations", true }, { "--albedo", true }, { "--opacity-unit-distance", true },
       { "--threads", true }, { "--memory-limit", true }, { "--json", true },
-      { "--acceleration", true } });
+      { "--acceleration", true }, { "--device", true } });
   const std::string input = RequireOneInput(options, "input .vti file");
   const std::string output = RequireOutput(options);
   vtkNew<vtkGlobalCubeRadiosity> filter;
@@ -180,6 +183,7 @@ int Solve(const std::vector<std::string>& args)
   {
     throw UsageError("--backend must be auto, opengl or cpu, not '" + backend + "'");
   }
+  filter->SetDevice(ParseDevice(options.String("--device", "auto")));
   const long long framebuffer = options.Integer("--framebuffer", filter->GetFrameBufferSize());
   if (framebuffer < 1 || framebuffer > 1024)
   {

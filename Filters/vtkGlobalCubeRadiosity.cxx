@@ -6,6 +6,8 @@
 
 #include "CubeTables.h"
 #include "FlatSolver.h"
+#include "vtkGlobalCubeOffscreenWindow.h"
+#include "vtkGlobalCubeProjector.h"
 
 #include <vtkCellData.h>
 #include <vtkDataSetAttributes.h>
@@ -28,6 +30,7 @@
 #include <algorithm>
 #include <cmath>
 #include <sstream>
+#include <stdexcept>
 
 vtkStandardNewMacro(vtkGlobalCubeRadiosity);
 
@@ -128,11 +131,6 @@ int vtkGlobalCubeRadiosity::RequestData(
   {
     return 0;
   }
-  if (this->Backend == OPENGL)
-  {
-    vtkErrorMacro(<< "the OpenGL backend is not available in this build; use Backend CPU or Auto");
-    return 0;
-  }
 
   globalcube::SolverSettings settings;
   settings.FrameBufferSize = this->FrameBufferSize;
@@ -161,17 +159,66 @@ int vtkGlobalCubeRadiosity::RequestData(
     return 0;
   }
 
+  // The backend: OpenGL where asked for or where Auto finds a GPU.
+  std::string backendNote;
+  globalcube::SweepOperatorFactory openGL;
+  if (this->Backend != CPU)
+  {
+    if (!this->Projector)
+    {
+      this->Projector = vtkSmartPointer<vtkGlobalCubeProjector>::New();
+    }
+    this->Projector->SetDevice(this->Device);
+    const std::string unsupported = this->Projector->CheckSupport(
+      medium.GetExtent(), medium.GetNumberOfChannels(), this->FrameBufferSize);
+    if (!unsupported.empty() && this->Backend == OPENGL)
+    {
+      vtkErrorMacro(<< "Backend OpenGL: " << unsupported);
+      return 0;
+    }
+    if (!unsupported.empty())
+    {
+      vtkWarningMacro(<< "Backend Auto runs the CPU backend: " << unsupported);
+      backendNote = "Auto: " + unsupported;
+    }
+    else if (this->Backend == AUTO && !this->Projector->IsHardware())
+    {
+      backendNote = "Auto: the only OpenGL context is Mesa's software renderer, slower than the "
+                    "CPU backend on the same cores";
+    }
+    else
+    {
+      vtkGlobalCubeProjector* projector = this->Projector;
+      openGL = [projector](const globalcube::SweepContext& context)
+      { return projector->CreateSweep(context); };
+    }
+  }
+
   globalcube::SolverResult result;
   const globalcube::FlatSolver solver(medium, settings);
-  const bool finished = solver.Solve(result,
-    [this](double fraction)
+  const auto progress = [this](double fraction)
+  {
+    this->UpdateProgress(fraction);
+    // GetAbortExecute, not CheckAbort: CheckAbort makes the executive clear the output, and an
+    // aborted run must keep the previous one.
+    return !this->GetAbortExecute();
+  };
+  bool finished = false;
+  try
+  {
+    finished = solver.Solve(result, progress, openGL);
+  }
+  catch (const std::runtime_error& failure)
+  {
+    if (this->Backend == OPENGL)
     {
-      this->UpdateProgress(fraction);
-      // GetAbortExecute, not CheckAbort: CheckAbort makes the
-      // executive clear the output, and an aborted run must keep
-      // the previous one.
-      return !this->GetAbortExecute();
-    });
+      vtkErrorMacro(<< "Backend OpenGL: " << failure.what());
+      return 0;
+    }
+    vtkWarningMacro(<< "Backend Auto runs the CPU backend: " << failure.what());
+    backendNote = std::string("Auto: ") + failure.what();
+    finished = solver.Solve(result, progress);
+  }
   if (!finished)
   {
     output->ShallowCopy(this->Previous->Image);
@@ -200,8 +247,14 @@ int vtkGlobalCubeRadiosity::RequestData(
   vtkGlobalCubeAddVoxelArray(attributes, "AbsorbedPower", result.AbsorbedPowerDensity, channels);
 
   vtkGlobalCubeSummary summary;
-  summary.Backend = "CPU";
-  summary.Device = vtkGlobalCubeSummary::DescribeCPU(this->NumberOfThreads);
+  const bool ranOpenGL = result.Device.rfind("OpenGL", 0) == 0;
+  summary.Backend = ranOpenGL ? "OpenGL" : "CPU";
+  if (!backendNote.empty())
+  {
+    summary.Backend += " (" + backendNote + ")";
+  }
+  summary.Device =
+    ranOpenGL ? result.Device : vtkGlobalCubeSummary::DescribeCPU(this->NumberOfThreads);
   summary.Effects = vtkGlobalCubeSummary::DescribeEffects(medium, result.Accelerated);
   summary.FrameBufferSize = this->FrameBufferSize;
   summary.SetFromResult(result);
@@ -224,6 +277,8 @@ void vtkGlobalCubeRadiosity::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "MaximumIterations: " << this->MaximumIterations << "\n";
   os << indent << "Backend: "
      << (this->Backend == AUTO ? "Auto" : (this->Backend == OPENGL ? "OpenGL" : "CPU")) << "\n";
+  os << indent << "Device: "
+     << (this->Device == SOFTWARE ? "Software" : (this->Device == GPU ? "GPU" : "Auto")) << "\n";
   os << indent << "MemoryLimit: " << this->MemoryLimit << "\n";
   os << indent << "Acceleration: "
      << (this->Acceleration == JACOBI ? "Jacobi"

@@ -29,10 +29,12 @@
 #include "vtkGlobalCubeModule.h" // For export macro
 #include "vtkGlobalCubeVolumeAlgorithm.h"
 
-#include <memory> // For std::unique_ptr
+#include "vtkSmartPointer.h" // For the OpenGL backend
+#include <memory>            // For std::unique_ptr
 
 class vtkMultiBlockDataSet;
 class vtkTable;
+class vtkGlobalCubeProjector;
 
 class VTKGLOBALCUBE_EXPORT vtkGlobalCubeRadiosity : public vtkGlobalCubeVolumeAlgorithm
 {
@@ -44,7 +46,7 @@ public:
   /// Where the global cube runs.
   enum BackendType
   {
-    AUTO = 0,   ///< the OpenGL path where a context offers what it needs, else the CPU
+    AUTO = 0,   ///< OpenGL on a GPU, else the CPU (see SetBackend)
     OPENGL = 1, ///< VTK's OpenGL 3D-texture path on a headless context
     CPU = 2     ///< exact voxel traversal with vtkSMPTools threads
   };
@@ -77,14 +79,39 @@ public:
 
   ///@{
   /**
-   * The backend (AUTO, OPENGL or CPU). Default AUTO. This version has the CPU backend only: AUTO
-   * runs it, OPENGL is reported as unavailable.
+   * The backend (AUTO, OPENGL or CPU). Default AUTO. Both backends compute the same discretisation
+   * and agree to float round-off. AUTO runs OpenGL when the headless context is a GPU that offers
+   * what the shaders need; on Mesa's software renderer, which runs on the same cores as the CPU
+   * backend and measured about 4x slower there (`globalcube bench backends`), or without a
+   * usable context, it runs the CPU backend, saying why in the run summary (a warning when the
+   * OpenGL path failed). OPENGL runs on the context of Device whatever it is, and fails with an
+   * error when it cannot.
    */
   vtkSetClampMacro(Backend, int, AUTO, CPU);
   vtkGetMacro(Backend, int);
   void SetBackendToAuto() { this->SetBackend(AUTO); }
   void SetBackendToOpenGL() { this->SetBackend(OPENGL); }
   void SetBackendToCPU() { this->SetBackend(CPU); }
+  ///@}
+
+  /// The OpenGL device (vtkGlobalCubeOffscreenWindow::DeviceType).
+  enum DeviceType
+  {
+    AUTO_DEVICE = 0, ///< a GPU through EGL's device platform where there is one, else software
+    SOFTWARE = 1,    ///< Mesa's llvmpipe through EGL's surfaceless platform
+    GPU = 2          ///< a GPU through EGL's device platform (an error where there is none)
+  };
+
+  ///@{
+  /**
+   * Where the OpenGL backend's headless context comes from (AUTO_DEVICE, SOFTWARE, GPU).
+   * Default AUTO_DEVICE. No X server or DISPLAY is needed for any of them.
+   */
+  vtkSetClampMacro(Device, int, AUTO_DEVICE, GPU);
+  vtkGetMacro(Device, int);
+  void SetDeviceToAuto() { this->SetDevice(AUTO_DEVICE); }
+  void SetDeviceToSoftware() { this->SetDevice(SOFTWARE); }
+  void SetDeviceToGPU() { this->SetDevice(GPU); }
   ///@}
 
   /// How the relaxation converges.
@@ -130,6 +157,7 @@ protected:
   double ConvergenceTolerance = 1e-4;
   int MaximumIterations = 1000;
   int Backend = AUTO;
+  int Device = AUTO_DEVICE;
   int Acceleration = AUTO_ACCELERATION;
   double MemoryLimit = 0.0;
 
@@ -139,6 +167,8 @@ private:
 
   struct PreviousOutputs;
   std::unique_ptr<PreviousOutputs> Previous;
+  /// The OpenGL backend, kept between runs with its context.
+  vtkSmartPointer<vtkGlobalCubeProjector> Projector;
 };
 
 #endif

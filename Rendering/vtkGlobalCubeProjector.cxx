@@ -26,9 +26,9 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdint>
 #include <cstring>
-#include <cmath>
 #include <stdexcept>
 #include <vector>
 
@@ -675,6 +675,11 @@ void vtkGlobalCubeProjector::PrintSelf(ostream& os, vtkIndent indent)
 std::string vtkGlobalCubeProjector::GetDeviceDescription() const
 {
   return this->Window ? this->Window->GetRendererDescription() : "";
+}
+
+bool vtkGlobalCubeProjector::IsHardware() const
+{
+  return this->Window && this->Window->GetIsHardware();
 }
 
 std::string vtkGlobalCubeProjector::CheckSupport(

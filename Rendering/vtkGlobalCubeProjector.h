@@ -66,6 +66,9 @@ public:
   /// "vendor | renderer | version" of the context (empty before CheckSupport).
   std::string GetDeviceDescription() const;
 
+  /// Whether the context (made by CheckSupport) is a hardware GPU rather than a software renderer.
+  bool IsHardware() const;
+
   /**
    * The sweep operator of a run on this context (call CheckSupport first). Throws
    * std::runtime_error when the medium does not fit the device. The projector must outlive it.

@@ -24,8 +24,35 @@ foreach (_gc_test IN LISTS _gc_unit_tests _gc_physics_tests _gc_filter_tests _gc
   vtk_module_autoinit(TARGETS ${_gc_test} MODULES VTK::RenderingOpenGL2)
   target_compile_definitions(${_gc_test} PRIVATE
     GLOBALCUBE_REFERENCE_DIR="${GLOBALCUBE_REFERENCE_DIR}")
+endforeach ()
+
+# Everything that draws or computes with OpenGL runs headless: no DISPLAY, no X server.
+set(_gc_headless ENVIRONMENT_MODIFICATION "DISPLAY=unset:")
+foreach (_gc_test IN LISTS _gc_unit_tests _gc_filter_tests)
   gtest_discover_tests(${_gc_test} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
 endforeach ()
-foreach (_gc_test IN LISTS _gc_physics_tests)
-  set_property(TARGET ${_gc_test} APPEND PROPERTY LABELS physics)
+foreach (_gc_test IN LISTS _gc_rendering_tests)
+  gtest_discover_tests(${_gc_test} DISCOVERY_TIMEOUT 60
+    PROPERTIES TIMEOUT 900 LABELS opengl ${_gc_headless})
 endforeach ()
+# The physics tests run on the CPU backend, and again on the OpenGL backend (software renderer,
+# about 4x slower here: label "long", outside the default suite; `ctest -L long` runs them).
+foreach (_gc_test IN LISTS _gc_physics_tests)
+  gtest_discover_tests(${_gc_test} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900 LABELS physics)
+  gtest_discover_tests(${_gc_test} DISCOVERY_TIMEOUT 60 TEST_SUFFIX .OpenGL
+    PROPERTIES TIMEOUT 3600 LABELS "physics;opengl;long"
+    ENVIRONMENT "GLOBALCUBE_TEST_BACKEND=opengl" ${_gc_headless})
+endforeach ()
+
+# The regression image (vtkTesting): a failing run leaves the image and its difference from the
+# baseline in Testing/Temporary of the build tree.
+add_executable(TestRadiositySliceImage TestRadiositySliceImage.cxx)
+target_link_libraries(TestRadiositySliceImage PRIVATE GlobalCube::GlobalCube VTK::CommonCore
+  VTK::CommonDataModel VTK::RenderingCore VTK::RenderingOpenGL2 VTK::TestingRendering VTK::vtksys)
+vtk_module_autoinit(TARGETS TestRadiositySliceImage MODULES VTK::RenderingOpenGL2)
+add_test(NAME RegressionImage.HazeBlockRadiositySlice
+  COMMAND TestRadiositySliceImage
+    "${CMAKE_SOURCE_DIR}/Testing/Data/Baseline/HazeBlockRadiositySlice.png"
+    "${CMAKE_BINARY_DIR}/Testing/Temporary")
+set_tests_properties(RegressionImage.HazeBlockRadiositySlice PROPERTIES
+  TIMEOUT 300 LABELS "opengl;image" ${_gc_headless})

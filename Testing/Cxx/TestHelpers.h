@@ -5,10 +5,14 @@
 
 #include "FlatSolver.h"
 #include "SceneLibrary.h"
+#include "vtkGlobalCubeProjector.h"
+
+#include <vtkSmartPointer.h>
 
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdlib>
 #include <fstream>
 #include <map>
 #include <sstream>
@@ -58,13 +62,39 @@ inline std::vector<std::map<std::string, double>> ReadReference(const std::strin
   return rows;
 }
 
+/**
+ * The backend the solver tests run on: the CPU, or, with GLOBALCUBE_TEST_BACKEND=opengl in the
+ * environment (ctest runs the physics tests both ways), the OpenGL backend on the headless
+ * software renderer.
+ */
+inline SweepOperatorFactory TestBackend()
+{
+  const char* name = std::getenv("GLOBALCUBE_TEST_BACKEND");
+  if (!name || std::string(name) != "opengl")
+  {
+    return SweepOperatorFactory();
+  }
+  static vtkSmartPointer<vtkGlobalCubeProjector> projector;
+  if (!projector)
+  {
+    projector = vtkSmartPointer<vtkGlobalCubeProjector>::New();
+    projector->SetDevice(1); // software: the same on every machine
+  }
+  return [](const SweepContext& context) { return projector->CreateSweep(context); };
+}
+
 inline SolverResult Solve(const Medium& medium, int frameBufferSize, double tolerance = 1e-5)
 {
   SolverSettings settings;
   settings.FrameBufferSize = frameBufferSize;
   settings.ConvergenceTolerance = tolerance;
   SolverResult result;
-  EXPECT_TRUE(FlatSolver(medium, settings).Solve(result));
+  EXPECT_TRUE(
+    FlatSolver(medium, settings).Solve(result, FlatSolver::ProgressCallback(), TestBackend()));
+  if (TestBackend())
+  {
+    EXPECT_EQ(result.Device.rfind("OpenGL", 0), 0u) << result.Device;
+  }
   return result;
 }
 

@@ -55,17 +55,54 @@ double CompareBackends(const Medium& medium, int frameBufferSize, SolverResult& 
   }
   return worst;
 }
-} // namespace
 
-TEST(OpenGLBackend, HazeBlockMatchesCpu)
+void ExpectAgreement(const Medium& medium, const char* name)
 {
   ASSERT_EQ(std::getenv("DISPLAY"), nullptr) << "run this test headless (DISPLAY unset)";
-  const Medium medium = ToMedium(SceneLibrary::Make("haze-block", 8));
   for (int r : { 8, 16 })
   {
     SolverResult gpu;
     const double worst = CompareBackends(medium, r, gpu);
-    std::printf("haze-block 8^3 R=%d: max relative difference of G %.2e\n", r, worst);
-    EXPECT_LT(worst, 1e-4) << "R = " << r;
+    std::printf("%s R=%d: max relative difference of G %.2e\n", name, r, worst);
+    EXPECT_LT(worst, 1e-4) << name << ", R = " << r;
   }
+}
+
+/// A coloured scene with anisotropic scattering: haze-block with g = 0.6 in the haze, each
+/// channel with its own albedo and emission.
+Medium ColouredAnisotropic()
+{
+  const Medium gray = ToMedium(SceneLibrary::Make("haze-block", 8, { { "g", 0.6 } }));
+  Medium colour(gray.GetExtent(), gray.GetSpacing(), 3);
+  const double albedoScale[3] = { 1.0, 0.7, 0.3 };
+  const double emissionScale[3] = { 1.0, 0.5, 2.0 };
+  for (std::size_t n = 0; n < gray.GetNumberOfVoxels(); ++n)
+  {
+    for (int c = 0; c < 3; ++c)
+    {
+      colour.Extinction[3 * n + c] = gray.Extinction[n];
+      colour.Albedo[3 * n + c] = static_cast<float>(gray.Albedo[n] * albedoScale[c]);
+      colour.Emission[3 * n + c] = static_cast<float>(gray.Emission[n] * emissionScale[c]);
+      colour.Anisotropy[3 * n + c] = gray.Anisotropy[n];
+    }
+  }
+  return colour;
+}
+} // namespace
+
+TEST(OpenGLBackend, HazeBlockMatchesCpu)
+{
+  ExpectAgreement(ToMedium(SceneLibrary::Make("haze-block", 8)), "haze-block 8^3");
+}
+
+TEST(OpenGLBackend, WallMatchesCpu)
+{
+  ExpectAgreement(ToMedium(SceneLibrary::Make("wall", 8)), "wall 8^3");
+}
+
+TEST(OpenGLBackend, ColouredAnisotropicMatchesCpu)
+{
+  const Medium medium = ColouredAnisotropic();
+  ASSERT_NE(*std::max_element(medium.Anisotropy.begin(), medium.Anisotropy.end()), 0.0f);
+  ExpectAgreement(medium, "coloured anisotropic 8^3");
 }
