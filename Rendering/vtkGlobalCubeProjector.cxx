@@ -228,7 +228,7 @@ public:
     this->Octants = NewFloatTexture(window, 4);
     Upload3D(this->Octants, 8 * this->Extent[0], this->Extent[1], this->Layers(), 4, {});
     this->Maxima = NewFloatTexture(window, 4);
-    this->Maxima->Allocate2D(this->Layers(), 1, 4, VTK_FLOAT);
+    this->Maxima->Allocate2D(this->Extent[1], this->Layers(), 4, VTK_FLOAT);
     for (auto& texture : this->Atlas)
     {
       texture = NewFloatTexture(window, 4);
@@ -466,7 +466,6 @@ private:
       std::max(-limit, static_cast<int>(std::floor(*range.first / spacing)) - 1);
     const int last = std::min(limit, static_cast<int>(std::floor(*range.second / spacing)) + 2);
     const int levels = last - this->PhaseFirstLevel + 1;
-    this->PhaseLevels = levels;
     std::vector<float> phase(static_cast<std::size_t>(pixels) * 8 * levels, 0.0f);
     for (int l = 0; l < levels; ++l)
     {
@@ -578,7 +577,6 @@ private:
       program->SetUniformf(
         "voxelVolume", static_cast<float>(this->Context.TheMedium.GetVoxelVolume()));
       program->SetUniformi("phaseFirstLevel", this->PhaseFirstLevel);
-      program->SetUniformi("phaseLevels", this->PhaseLevels);
       program->SetUniformf(
         "phaseLevelSpacing", static_cast<float>(globalcube::PhaseTables::LevelSpacing));
       static const char* const atlasNames[AtlasTargets] = { "radianceAtlas", "faceAtlas0",
@@ -609,17 +607,18 @@ private:
     this->MaximaBuffer->Bind();
     this->MaximaBuffer->AddColorAttachment(0, this->Maxima);
     DrawBuffers(1);
-    this->Window->GetState()->vtkglViewport(0, 0, this->Layers(), 1);
+    this->Window->GetState()->vtkglViewport(0, 0, this->Extent[1], this->Layers());
     this->Maximum.Draw();
     std::vector<float> maxima;
     Download(this->Maxima, maxima);
     tally = globalcube::SweepTally();
-    for (int layer = 0; layer < this->Layers(); ++layer)
+    const std::size_t rows = static_cast<std::size_t>(this->Extent[1]);
+    for (std::size_t row = 0; row < rows * this->Layers(); ++row)
     {
-      tally.MaxUpdate = std::max<double>(tally.MaxUpdate, maxima[4 * layer]);
-      if (layer < this->Extent[2])
+      tally.MaxUpdate = std::max<double>(tally.MaxUpdate, maxima[4 * row]);
+      if (row < rows * this->Extent[2])
       {
-        tally.VoxelSteps += maxima[4 * layer + 1]; // every channel walks the same rays
+        tally.VoxelSteps += maxima[4 * row + 1]; // every channel walks the same rays
       }
     }
   }
@@ -641,7 +640,6 @@ private:
   int AtlasWidth = 1;
   int AtlasHeight = 1;
   int PhaseFirstLevel = 0;
-  int PhaseLevels = 1;
   vtkSmartPointer<vtkTextureObject> PixelTable;
   vtkSmartPointer<vtkTextureObject> Templates;
   vtkSmartPointer<vtkTextureObject> Phase;
@@ -715,7 +713,16 @@ std::string vtkGlobalCubeProjector::CheckSupport(
   {
     return "the OpenGL context lacks GL_ARB_shader_bit_encoding";
   }
+  // Mesa's llvmpipe ends a shader invocation after 65535 loop iterations in all; the reduction
+  // loops twice over the 6 R^2 pixels, a ray over at most 3 x (nx + ny + nz) template steps.
   const int longest = extent[0] + extent[1] + extent[2];
+  constexpr long long softwareLoopLimit = 65535;
+  if (!this->Window->GetIsHardware() &&
+    (12LL * resolution * resolution >= softwareLoopLimit || 3LL * longest >= softwareLoopLimit))
+  {
+    return "FrameBufferSize " + std::to_string(resolution) + " or this grid is more than Mesa's " +
+      "software renderer runs in one shader (65535 loop iterations: FrameBufferSize 73 at most)";
+  }
   if (std::max({ 8 * extent[0], extent[1], extent[2] * channels, longest }) > maximum3D ||
     3 * resolution > maximum2D)
   {

@@ -18,12 +18,55 @@ uniform int channel;
 uniform int slice;
 uniform float voxelVolume;
 uniform int phaseFirstLevel;
-uniform int phaseLevels;
 uniform float phaseLevelSpacing;
 
 //VTK::Output::Dec
 
 const float FourPi = 12.566370614359172;
+
+// Six per-face values are a vec4 (faces 0..3) and a vec2 (faces 4, 5), and the pixels are one
+// flat loop: llvmpipe stops a shader invocation after 65535 loop iterations in total, so the only
+// loop here is the one over the 6 R^2 pixels (R <= 73 there).
+struct Faces
+{
+  vec4 Low;
+  vec2 High;
+};
+
+Faces NoFaces()
+{
+  return Faces(vec4(0.0), vec2(0.0));
+}
+
+/// @p value on face @p face, zero on the others.
+Faces OnFace(int face, float value)
+{
+  return Faces(value * vec4(equal(ivec4(face), ivec4(0, 1, 2, 3))),
+    value * vec2(equal(ivec2(face), ivec2(4, 5))));
+}
+
+void Add(inout Faces sum, Faces term)
+{
+  sum.Low += term.Low;
+  sum.High += term.High;
+}
+
+float Dot(Faces a, Faces b)
+{
+  return dot(a.Low, b.Low) + dot(a.High, b.High);
+}
+
+float Sum(Faces a)
+{
+  return a.Low.x + a.Low.y + a.Low.z + a.Low.w + a.High.x + a.High.y;
+}
+
+/// (1 - exp(-sigma s)) / sigma for one chord s (s itself as sigma -> 0).
+float CollidedPerSigma(float sigma, float chord)
+{
+  float x = sigma * chord;
+  return x < 1e-8 ? chord * (1.0 - 0.5 * x) : OneMinusExpNegative(x) / sigma;
+}
 
 /// (1 - <exp(-sigma s)>) / (sigma <s>) over the voxel's chord distribution along a pixel.
 float ChordAbsorptionRatio(float sigma, vec3 nodes, vec3 weights, float meanChord)
@@ -32,33 +75,68 @@ float ChordAbsorptionRatio(float sigma, vec3 nodes, vec3 weights, float meanChor
   {
     return 0.0;
   }
-  float ratio = 0.0;
-  for (int j = 0; j < 3; ++j)
-  {
-    float x = sigma * nodes[j];
-    ratio += weights[j] * (x < 1e-8 ? nodes[j] * (1.0 - 0.5 * x) : OneMinusExpNegative(x) / sigma);
-  }
-  return ratio / meanChord;
+  return (weights.x * CollidedPerSigma(sigma, nodes.x) + weights.y * CollidedPerSigma(sigma, nodes.y) +
+           weights.z * CollidedPerSigma(sigma, nodes.z)) /
+    meanChord;
 }
 
-float PhaseLevel(int index, ivec2 pixel, int face)
+/// The Henyey-Greenstein face weights of level @p index (1 everywhere at level 0).
+Faces PhaseLevel(int index, ivec2 pixel)
 {
   if (index == 0)
   {
-    return 1.0;
+    return Faces(vec4(1.0), vec2(1.0));
   }
-  int layer = 2 * (index - phaseFirstLevel) + face / 4;
-  return texelFetch(phaseTexture, ivec3(pixel, layer), 0)[face % 4];
+  int layer = 2 * (index - phaseFirstLevel);
+  return Faces(texelFetch(phaseTexture, ivec3(pixel, layer), 0),
+    texelFetch(phaseTexture, ivec3(pixel, layer + 1), 0).xy);
 }
 
-/// The Henyey-Greenstein face weights of asymmetry g, linear between the tabulated levels.
-float PhaseWeight(float g, ivec2 pixel, int face)
+/// The face weights of asymmetry g, linear between the tabulated levels.
+Faces PhaseWeights(float g, ivec2 pixel)
 {
   float position = g / phaseLevelSpacing;
   int below = int(floor(position));
   float t = position - float(below);
-  float value = PhaseLevel(below, pixel, face);
-  return t == 0.0 ? value : (1.0 - t) * value + t * PhaseLevel(below + 1, pixel, face);
+  Faces value = PhaseLevel(below, pixel);
+  if (t == 0.0)
+  {
+    return value;
+  }
+  Faces above = PhaseLevel(below + 1, pixel);
+  return Faces(mix(value.Low, above.Low, t), mix(value.High, above.High, t));
+}
+
+/// The per-pixel tables a receiver's update reads.
+struct Pixel
+{
+  ivec2 Position;
+  float SolidAngle;
+  float ProjectedArea;
+  float HalfChord;
+  float Ratio;
+  float MeanWeight;
+  float PowerWeight;
+  vec3 Share;
+  ivec3 Receiving;
+};
+
+Pixel ReadPixel(int k, float sigma, bool opaque)
+{
+  Pixel p;
+  p.Position = ivec2(k % tileWidth, k / tileWidth);
+  vec4 direction = PixelTable(p.Position, 0);
+  vec4 lengths = PixelTable(p.Position, 1);
+  p.SolidAngle = direction.w;
+  p.ProjectedArea = lengths.x;
+  p.HalfChord = lengths.z;
+  p.Ratio = ChordAbsorptionRatio(
+    sigma, PixelTable(p.Position, 2).xyz, PixelTable(p.Position, 3).xyz, lengths.y);
+  p.MeanWeight = p.SolidAngle * (opaque ? lengths.x : voxelVolume * p.Ratio);
+  p.PowerWeight = p.SolidAngle * (opaque ? lengths.x : sigma * voxelVolume * p.Ratio);
+  p.Share = PixelTable(p.Position, 4).xyz;
+  p.Receiving = ivec3(PixelTable(p.Position, 5).xyz);
+  return p;
 }
 
 void main()
@@ -74,6 +152,7 @@ void main()
   }
   ivec2 tileSize = ivec2(tileWidth, tileHeight);
   ivec2 origin = ivec2(receiver % tilesPerRow, receiver / tilesPerRow) * tileSize;
+  int pixels = tileWidth * tileHeight;
 
   vec4 material = texelFetch(materialTexture, ivec3(ijk.xy, ijk.z + channel * extent.z), 0);
   float sigma = material.x;
@@ -82,46 +161,29 @@ void main()
   float anisotropy = material.w;
   bool opaque = isinf(sigma);
   bool anisotropic = anisotropy != 0.0;
-  float previous[6];
-  for (int f = 0; f < 6; ++f)
-  {
-    previous[f] = FaceValue(ijk, channel, f);
-  }
+  ivec3 texel = ivec3(ijk.xy, ijk.z + channel * extent.z);
+  Faces previous = Faces(
+    texelFetch(facesLowTexture, texel, 0), texelFetch(facesHighTexture, texel, 0).xy);
 
-  // The functions of sigma alone (CellModel's SigmaFunctions): face weights and P_u.
+  // The functions of sigma alone (CellModel's SigmaFunctions): face weights and P_u. The gather
+  // below needs all of them first (the anisotropic normalisation uses the face weights).
   float escapeSum = 0.0;
   float meanDenominator = 0.0;
   float centreOwnShare = 0.0;
-  float faceDenominator[6];
-  float facePower[6];
-  for (int f = 0; f < 6; ++f)
+  Faces faceDenominator = NoFaces();
+  Faces facePower = NoFaces();
+  for (int k = 0; k < pixels; ++k)
   {
-    faceDenominator[f] = 0.0;
-    facePower[f] = 0.0;
-  }
-  for (int v = 0; v < tileHeight; ++v)
-  {
-    for (int u = 0; u < tileWidth; ++u)
-    {
-      ivec2 pixel = ivec2(u, v);
-      vec4 direction = PixelTable(pixel, 0);
-      vec4 lengths = PixelTable(pixel, 1);
-      float solidAngle = direction.w;
-      float ratio = ChordAbsorptionRatio(
-        sigma, PixelTable(pixel, 2).xyz, PixelTable(pixel, 3).xyz, lengths.y);
-      float meanWeight = solidAngle * (opaque ? lengths.x : voxelVolume * ratio);
-      float powerWeight = solidAngle * (opaque ? lengths.x : sigma * voxelVolume * ratio);
-      escapeSum += solidAngle * ratio;
-      centreOwnShare += solidAngle * OneMinusExpNegative(sigma * lengths.z);
-      meanDenominator += meanWeight;
-      vec3 share = PixelTable(pixel, 4).xyz;
-      ivec3 receiving = ivec3(PixelTable(pixel, 5).xyz);
-      for (int a = 0; a < 3; ++a)
-      {
-        faceDenominator[receiving[a]] += meanWeight * share[a];
-        facePower[receiving[a]] += powerWeight * share[a];
-      }
-    }
+    Pixel p = ReadPixel(k, sigma, opaque);
+    escapeSum += p.SolidAngle * p.Ratio;
+    centreOwnShare += p.SolidAngle * OneMinusExpNegative(sigma * p.HalfChord);
+    meanDenominator += p.MeanWeight;
+    Add(faceDenominator, OnFace(p.Receiving.x, p.MeanWeight * p.Share.x));
+    Add(faceDenominator, OnFace(p.Receiving.y, p.MeanWeight * p.Share.y));
+    Add(faceDenominator, OnFace(p.Receiving.z, p.MeanWeight * p.Share.z));
+    Add(facePower, OnFace(p.Receiving.x, p.PowerWeight * p.Share.x));
+    Add(facePower, OnFace(p.Receiving.y, p.PowerWeight * p.Share.y));
+    Add(facePower, OnFace(p.Receiving.z, p.PowerWeight * p.Share.z));
   }
   float uniformEscape = escapeSum / FourPi;
 
@@ -131,63 +193,44 @@ void main()
   float escaped = 0.0;
   float centreIncident = 0.0;
   float steps = 0.0;
-  float faceNumerator[6];
-  float scatteredNumerator[6];
-  for (int f = 0; f < 6; ++f)
+  Faces faceNumerator = NoFaces();
+  Faces scatteredNumerator = NoFaces();
+  for (int k = 0; k < pixels; ++k)
   {
-    faceNumerator[f] = 0.0;
-    scatteredNumerator[f] = 0.0;
-  }
-  for (int v = 0; v < tileHeight; ++v)
-  {
-    for (int u = 0; u < tileWidth; ++u)
+    Pixel p = ReadPixel(k, sigma, opaque);
+    ivec2 atlas = origin + p.Position;
+    vec4 gathered = texelFetch(radianceAtlas, atlas, 0);
+    float radiance = gathered[channel];
+    steps += gathered.w;
+    // Light uniformly collided (P_u) is what the centre ray saw; light collided at a face is what
+    // reaches that face past its neighbour.
+    vec3 faceRadiance = uniformEscape * radiance +
+      (1.0 - uniformEscape) *
+        vec3(texelFetch(faceAtlas0, atlas, 0)[channel], texelFetch(faceAtlas1, atlas, 0)[channel],
+          texelFetch(faceAtlas2, atlas, 0)[channel]);
+    centreIncident += p.SolidAngle * ExpNegative(sigma * p.HalfChord) * radiance;
+    float entering = dot(p.Share, faceRadiance);
+    vec3 weighted = p.MeanWeight * p.Share * faceRadiance;
+    Add(faceNumerator, OnFace(p.Receiving.x, weighted.x));
+    Add(faceNumerator, OnFace(p.Receiving.y, weighted.y));
+    Add(faceNumerator, OnFace(p.Receiving.z, weighted.z));
+    // What leaves along the pixel is what the other voxels' rays see of this one (eq. 30).
+    Faces facing = OnFace(p.Receiving.x, p.Share.x);
+    Add(facing, OnFace(p.Receiving.y, p.Share.y));
+    Add(facing, OnFace(p.Receiving.z, p.Share.z));
+    float leavingRadiance = Dot(facing, previous);
+    meanNumerator += p.MeanWeight * entering;
+    collided += p.PowerWeight * entering;
+    if (anisotropic && entering != 0.0)
     {
-      ivec2 pixel = ivec2(u, v);
-      ivec2 atlas = origin + pixel;
-      vec4 direction = PixelTable(pixel, 0);
-      vec4 lengths = PixelTable(pixel, 1);
-      float solidAngle = direction.w;
-      float ratio = ChordAbsorptionRatio(
-        sigma, PixelTable(pixel, 2).xyz, PixelTable(pixel, 3).xyz, lengths.y);
-      float meanWeight = solidAngle * (opaque ? lengths.x : voxelVolume * ratio);
-      float powerWeight = solidAngle * (opaque ? lengths.x : sigma * voxelVolume * ratio);
-      vec4 gathered = texelFetch(radianceAtlas, atlas, 0);
-      float radiance = gathered[channel];
-      steps += gathered.w;
-      vec3 slots = vec3(texelFetch(faceAtlas0, atlas, 0)[channel],
-        texelFetch(faceAtlas1, atlas, 0)[channel], texelFetch(faceAtlas2, atlas, 0)[channel]);
-      centreIncident += solidAngle * ExpNegative(sigma * lengths.z) * radiance;
-      vec3 share = PixelTable(pixel, 4).xyz;
-      ivec3 receiving = ivec3(PixelTable(pixel, 5).xyz);
-      float entering = 0.0;
-      float leavingRadiance = 0.0;
-      for (int a = 0; a < 3; ++a)
-      {
-        int f = receiving[a];
-        float faceRadiance = uniformEscape * radiance + (1.0 - uniformEscape) * slots[a];
-        entering += share[a] * faceRadiance;
-        faceNumerator[f] += meanWeight * share[a] * faceRadiance;
-        leavingRadiance += share[a] * previous[f];
-      }
-      meanNumerator += meanWeight * entering;
-      collided += powerWeight * entering;
-      if (anisotropic && entering != 0.0)
-      {
-        float weights[6];
-        float total = 0.0;
-        for (int f = 0; f < 6; ++f)
-        {
-          weights[f] = PhaseWeight(anisotropy, pixel, f);
-          total += faceDenominator[f] * weights[f];
-        }
-        float normalise = meanDenominator / total;
-        for (int f = 0; f < 6; ++f)
-        {
-          scatteredNumerator[f] += meanWeight * entering * weights[f] * normalise;
-        }
-      }
-      escaped += powerWeight * leavingRadiance * texelFetch(transmittanceAtlas, atlas, 0)[channel];
+      // The phase function's share of this pixel's light per face, renormalised so that the
+      // scattered power is exactly the collided power for this voxel's own face weights.
+      Faces weights = PhaseWeights(anisotropy, p.Position);
+      float scale = p.MeanWeight * entering * meanDenominator / Dot(faceDenominator, weights);
+      scatteredNumerator.Low += scale * weights.Low;
+      scatteredNumerator.High += scale * weights.High;
     }
+    escaped += p.PowerWeight * leavingRadiance * texelFetch(transmittanceAtlas, atlas, 0)[channel];
   }
 
   float root = sqrt(max(0.0, 1.0 - albedo));
@@ -198,33 +241,30 @@ void main()
   float meanIncident = meanNumerator / meanDenominator;
   float emitted = gain * emission;
 
-  float faces[6];
-  float leaving = 0.0;
-  float meanRadiance = 0.0;
-  float emittingArea = 0.0;
-  float emittingPower = 0.0;
-  float update = 0.0;
-  for (int f = 0; f < 6; ++f)
-  {
-    float faceIncident = faceNumerator[f] / faceDenominator[f];
-    float scattered = anisotropic ? scatteredNumerator[f] / meanDenominator : meanIncident;
-    float value = emitted +
-      reflectance * (uniformEscape * scattered + (1.0 - uniformEscape) * faceIncident);
-    faces[f] = value;
-    leaving += value * facePower[f];
-    meanRadiance += value * faceDenominator[f];
-    emittingArea += faceDenominator[f];
-    emittingPower += facePower[f];
-    if (value > 0.0)
-    {
-      update = max(update, abs(value - previous[f]) / value);
-    }
-  }
-  meanRadiance /= emittingArea;
-  float emittedPower = opaque ? emitted * emittingPower : FourPi * sigma * emission * voxelVolume;
+  Faces scattered = anisotropic
+    ? Faces(scatteredNumerator.Low / meanDenominator, scatteredNumerator.High / meanDenominator)
+    : Faces(vec4(meanIncident), vec2(meanIncident));
+  Faces faces = Faces(emitted +
+      reflectance *
+        (uniformEscape * scattered.Low +
+          (1.0 - uniformEscape) * faceNumerator.Low / faceDenominator.Low),
+    emitted +
+      reflectance *
+        (uniformEscape * scattered.High +
+          (1.0 - uniformEscape) * faceNumerator.High / faceDenominator.High));
+  float leaving = Dot(faces, facePower);
+  float meanRadiance = Dot(faces, faceDenominator) / Sum(faceDenominator);
+  // The largest relative change of a face with a positive value.
+  vec4 changeLow = mix(vec4(0.0), abs(faces.Low - previous.Low) / faces.Low,
+    greaterThan(faces.Low, vec4(0.0)));
+  vec2 changeHigh = mix(vec2(0.0), abs(faces.High - previous.High) / faces.High,
+    greaterThan(faces.High, vec2(0.0)));
+  float update = max(max(max(changeLow.x, changeLow.y), max(changeLow.z, changeLow.w)),
+    max(changeHigh.x, changeHigh.y));
+  float emittedPower = opaque ? emitted * Sum(facePower) : FourPi * sigma * emission * voxelVolume;
 
-  gl_FragData[0] = vec4(faces[0], faces[1], faces[2], faces[3]);
-  gl_FragData[1] = vec4(faces[4], faces[5], sigma, 0.0);
+  gl_FragData[0] = faces.Low;
+  gl_FragData[1] = vec4(faces.High, sigma, 0.0);
   gl_FragData[2] = vec4(meanRadiance, centreIncident + centreOwnShare * meanRadiance,
     emittedPower, emittedPower + collided - leaving);
   gl_FragData[3] = vec4(escaped, update, steps, 0.0);

@@ -42,7 +42,7 @@ void ExpectClose(
   EXPECT_LT(worst, relative) << what;
 }
 
-void CompareOneSweep(const Medium& medium, int resolution)
+void CompareOneSweep(const Medium& medium, int resolution, int atlasMiB = 256)
 {
   const CubeTables tables(resolution, medium.GetSpacing(), medium.GetExtent());
   PhaseTables phase(tables);
@@ -57,6 +57,7 @@ void CompareOneSweep(const Medium& medium, int resolution)
   }
   vtkNew<vtkGlobalCubeProjector> projector;
   projector->SetDevice(1);
+  projector->SetAtlasMemory(atlasMiB);
   ASSERT_EQ(
     projector->CheckSupport(medium.GetExtent(), medium.GetNumberOfChannels(), resolution), "");
   std::unique_ptr<SweepOperator> gpu = projector->CreateSweep(context);
@@ -86,4 +87,17 @@ void CompareOneSweep(const Medium& medium, int resolution)
 TEST(OpenGLSweep, HazeBlock)
 {
   CompareOneSweep(ToMedium(SceneLibrary::Make("haze-block", 6)), 4);
+}
+
+// Batches that end inside a z slice (a small atlas): the reduction of a slice takes several draws.
+TEST(OpenGLSweep, BatchesSplitSlices)
+{
+  CompareOneSweep(ToMedium(SceneLibrary::Make("haze-block", 12)), 4, 1);
+}
+
+// R = 32: 6144 pixels per receiver. (llvmpipe stops an invocation after 65535 loop iterations
+// in all; the reduction stays below that up to R = 73.)
+TEST(OpenGLSweep, LargeFrameBuffer)
+{
+  CompareOneSweep(ToMedium(SceneLibrary::Make("isothermal-cube", 6)), 32);
 }
