@@ -78,15 +78,30 @@ vtkSmartPointer<vtkTextureObject> NewFloatTexture(vtkOpenGLRenderWindow* window,
   return texture;
 }
 
+/// Throw when the last allocation ran the device out of memory (OpenGL reports it only there).
+void ThrowIfOutOfMemory(const std::string& what)
+{
+  if (glGetError() == GL_OUT_OF_MEMORY)
+  {
+    throw std::runtime_error("the OpenGL device has no memory left for " + what);
+  }
+}
+
 void Upload3D(vtkTextureObject* texture, int width, int height, int depth, int components,
   const std::vector<float>& values)
 {
+  while (glGetError() != GL_NO_ERROR)
+  {
+    // earlier errors are not this allocation's
+  }
+  const std::string what = "a float 3D texture of " + std::to_string(width) + " x " +
+    std::to_string(height) + " x " + std::to_string(depth);
   if (!texture->Create3DFromRaw(width, height, depth, components, VTK_FLOAT,
         const_cast<float*>(values.empty() ? nullptr : values.data())))
   {
-    throw std::runtime_error("the OpenGL context refused a float 3D texture of " +
-      std::to_string(width) + " x " + std::to_string(height) + " x " + std::to_string(depth));
+    throw std::runtime_error("the OpenGL context refused " + what);
   }
+  ThrowIfOutOfMemory(what);
 }
 
 /// Read a whole texture back (one level, float components).
@@ -236,6 +251,7 @@ public:
       {
         throw std::runtime_error("the OpenGL context refused the receiver atlas");
       }
+      ThrowIfOutOfMemory("the receiver atlas (AtlasMemory)");
     }
     this->AtlasBuffer->SetContext(window);
     this->TargetBuffer->SetContext(window);

@@ -2,4 +2,5 @@
 add_test(NAME CommandLine.ErrorsAndOutputs
   COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/TestCommandLine.sh" "$<TARGET_FILE:globalcube>"
     "${CMAKE_CURRENT_BINARY_DIR}/work")
-set_tests_properties(CommandLine.ErrorsAndOutputs PROPERTIES TIMEOUT 300)
+set_tests_properties(CommandLine.ErrorsAndOutputs PROPERTIES TIMEOUT 300
+  ENVIRONMENT_MODIFICATION "DISPLAY=unset:")

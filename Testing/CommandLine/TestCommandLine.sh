@@ -27,9 +27,13 @@ expect_error() {
 "$globalcube" scene haze-block --size 6 -o scene.vti || fail "scene"
 "$globalcube" solve scene.vti -o result.vti --framebuffer 4 --json result.json 2>/dev/null || fail "solve"
 [ -s result.vti ] || fail "solve wrote no result"
-for key in '"Iterations"' '"Residual"' '"Backend": "CPU"' '"TotalEscapedPower"' '"Convergence"'; do
+for key in '"Iterations"' '"Residual"' '"Backend": "CPU' '"TotalEscapedPower"' '"Convergence"'; do
   grep -qF "$key" result.json || fail "summary lacks $key"
 done
+# The OpenGL backend on the headless software renderer: same answer, its device in the summary.
+"$globalcube" solve scene.vti -o gl.vti --framebuffer 4 --backend opengl --device software --json gl.json 2>/dev/null || fail "solve --backend opengl"
+grep -qF '"Backend": "OpenGL"' gl.json || fail "the OpenGL run's summary does not say OpenGL"
+grep -qF 'llvmpipe' gl.json || fail "the OpenGL run's summary does not name the renderer"
 "$globalcube" montecarlo scene.vti -o mc.vti --histories 2000 --seed 3 2>/dev/null || fail "montecarlo"
 [ -s mc.vti ] || fail "montecarlo wrote no result"
 
@@ -42,6 +46,7 @@ expect_error "truncated file" "cannot read 'truncated.vti'" "$globalcube" solve 
 expect_error "unknown option" "unknown option '--frame'" "$globalcube" solve scene.vti -o out.vti --frame 4
 expect_error "bad number" "needs a number" "$globalcube" solve scene.vti -o out.vti --tolerance abc
 expect_error "bad backend" "--backend must be" "$globalcube" solve scene.vti -o out.vti --backend gpu
+expect_error "bad device" "--device must be auto, software or gpu" "$globalcube" solve scene.vti -o out.vti --device cuda
 expect_error "framebuffer 0" "--framebuffer must be between 1 and 1024" "$globalcube" solve scene.vti -o out.vti --framebuffer 0
 expect_error "unknown scene" "unknown scene 'nope'" "$globalcube" scene nope -o out.vti
 expect_error "memory limit" "needs an estimated" "$globalcube" solve scene.vti -o out.vti --memory-limit 0.0001 --json summary.json
