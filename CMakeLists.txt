@@ -22,7 +22,8 @@ set(BUILD_SHARED_LIBS ON)
 find_package(MPI COMPONENTS C)
 find_package(VTK REQUIRED COMPONENTS
   CommonCore CommonDataModel CommonExecutionModel CommonSystem IOXML
-  RenderingCore RenderingOpenGL2 glew FiltersSources IOImage TestingRendering)
+  RenderingCore RenderingOpenGL2 glew FiltersSources IOImage TestingRendering
+  RenderingAnnotation RenderingFreeType)
 
 # The module is defined by the top-level vtk.module. vtk_module_build() adds the directory that holds a
 # module's vtk.module as a subdirectory, and a project cannot add its own top level to itself. A small

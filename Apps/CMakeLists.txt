@@ -1,13 +1,19 @@
 add_executable(globalcube
   globalcube.cxx
   CommandLine.cxx
-  BenchCommand.cxx)
+  BenchCommand.cxx
+  PictureCommand.cxx)
 target_link_libraries(globalcube
   PRIVATE
     GlobalCube::GlobalCube
     VTK::CommonCore
     VTK::CommonDataModel
     VTK::CommonExecutionModel
-    VTK::IOXML)
-vtk_module_autoinit(TARGETS globalcube MODULES VTK::IOXML)
+    VTK::IOXML
+    VTK::IOImage
+    VTK::RenderingCore
+    VTK::RenderingOpenGL2
+    VTK::RenderingAnnotation
+    VTK::RenderingFreeType)
+vtk_module_autoinit(TARGETS globalcube MODULES VTK::IOXML VTK::RenderingOpenGL2 VTK::RenderingFreeType)
 install(TARGETS globalcube RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}")

@@ -25,6 +25,7 @@ namespace globalcube
 namespace cli
 {
 int Bench(const std::vector<std::string>& args);
+int Picture(const std::vector<std::string>& args);
 
 namespace
 {
@@ -40,6 +41,8 @@ const char* const Usage = R"(usage:
   globalcube bench flat [--sizes 32,64] [--framebuffer R] [--steps N] [--threads N]
   globalcube bench backends [--sizes 32,64] [--framebuffer R] [--steps N] [--threads N]
                    [--device auto|software|gpu]
+  globalcube picture IN.vti ARRAY -o OUT.png [--slice K] [--decades D] [--size PIXELS]
+                   [--device auto|software|gpu]   a z slice, log colour scale, headless
   globalcube scenes        list the scenes and their parameters
 )";
 
@@ -304,6 +307,10 @@ int main(int argc, char* argv[])
     if (args[0] == "bench")
     {
       return Bench(rest);
+    }
+    if (args[0] == "picture")
+    {
+      return Picture(rest);
     }
     throw UsageError("unknown command '" + args[0] + "' (see globalcube --help)");
   }

@@ -12,7 +12,8 @@ mkdir -p "$out"
 "$globalcube" scene haze-block --size 32 -o "$out/haze-block.vti"
 "$globalcube" solve "$out/haze-block.vti" -o "$out/haze-block-radiosity.vti" --framebuffer 16 \
   --json "$out/haze-block-summary.json" "$@"
-/usr/bin/python3 "$here/scripts/slice_picture.py" "$out/haze-block-radiosity.vti" IncidentRadiation \
-  "$out/haze-block-incident-radiation.png"
+# The picture is rendered on the headless EGL window (no X server).
+"$globalcube" picture "$out/haze-block-radiosity.vti" IncidentRadiation \
+  -o "$out/haze-block-incident-radiation.png"
 echo "main job: results in $out"
 ls -l "$out"

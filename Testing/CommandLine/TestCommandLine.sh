@@ -34,6 +34,9 @@ done
 "$globalcube" solve scene.vti -o gl.vti --framebuffer 4 --backend opengl --device software --json gl.json 2>/dev/null || fail "solve --backend opengl"
 grep -qF '"Backend": "OpenGL"' gl.json || fail "the OpenGL run's summary does not say OpenGL"
 grep -qF 'llvmpipe' gl.json || fail "the OpenGL run's summary does not name the renderer"
+# A picture on the headless window.
+"$globalcube" picture result.vti IncidentRadiation -o slice.png --size 128 2>/dev/null || fail "picture"
+[ "$(head -c 4 slice.png | tail -c 3)" = "PNG" ] || fail "picture wrote no PNG"
 "$globalcube" montecarlo scene.vti -o mc.vti --histories 2000 --seed 3 2>/dev/null || fail "montecarlo"
 [ -s mc.vti ] || fail "montecarlo wrote no result"
 
@@ -48,6 +51,7 @@ expect_error "bad number" "needs a number" "$globalcube" solve scene.vti -o out.
 expect_error "bad backend" "--backend must be" "$globalcube" solve scene.vti -o out.vti --backend gpu
 expect_error "bad device" "--device must be auto, software or gpu" "$globalcube" solve scene.vti -o out.vti --device cuda
 expect_error "framebuffer 0" "--framebuffer must be between 1 and 1024" "$globalcube" solve scene.vti -o out.vti --framebuffer 0
+expect_error "picture of a missing array" "has no array 'Nope'" "$globalcube" picture result.vti Nope -o out.vti
 expect_error "unknown scene" "unknown scene 'nope'" "$globalcube" scene nope -o out.vti
 expect_error "memory limit" "needs an estimated" "$globalcube" solve scene.vti -o out.vti --memory-limit 0.0001 --json summary.json
 /usr/bin/python3 - <<'PY' || fail "could not write the bad-data files"
