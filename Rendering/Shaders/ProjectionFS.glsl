@@ -13,12 +13,70 @@ uniform float thinSize;
 
 //VTK::Output::Dec
 
+// One value per channel: a float, or a vec3 for RGB. (Loops over channels cost llvmpipe a loop
+// per voxel step: measured 25% of the pass.)
+#if CHANNELS == 3
+#define Value vec3
+#else
+#define Value float
+#endif
+
 struct Ray
 {
-  float Radiance[CHANNELS];
-  float Transmittance[CHANNELS];
+  Value Radiance;
+  Value Transmittance;
   int Steps;
 };
+
+vec3 ExpNegative(vec3 x)
+{
+  return mix(exp(-x), vec3(0.0), isinf(x));
+}
+
+#if CHANNELS == 3
+#define Flags bvec3
+#else
+#define Flags bool
+#endif
+
+bool Thick(float sigma)
+{
+  return sigma * thinSize >= 0.05;
+}
+
+bvec3 Thick(vec3 sigma)
+{
+  return greaterThanEqual(sigma * thinSize, vec3(0.05));
+}
+
+bool Any(bool flag)
+{
+  return flag;
+}
+
+bool Any(bvec3 flags)
+{
+  return any(flags);
+}
+
+bool Blocked(float transmittance)
+{
+  return transmittance == 0.0;
+}
+
+bool Blocked(vec3 transmittance)
+{
+  return all(equal(transmittance, vec3(0.0)));
+}
+
+vec4 Pack(Value values, float w)
+{
+#if CHANNELS == 3
+  return vec4(values, w);
+#else
+  return vec4(values, 0.0, 0.0, w);
+#endif
+}
 
 /// The octant texel of voxel q in channel c: the faces looking back along each axis and sigma.
 vec4 Seen(ivec3 q, int c, int octant)
@@ -26,14 +84,26 @@ vec4 Seen(ivec3 q, int c, int octant)
   return texelFetch(octantTexture, ivec3(8 * q.x + octant, q.y, q.z + c * extentZ), 0);
 }
 
+/// What voxel q shows along the faces weighted by @p weights (per channel), and its extinction.
+Value Shown(ivec3 q, int octant, vec3 weights, out Value sigma)
+{
+  vec4 seen0 = Seen(q, 0, octant);
+#if CHANNELS == 3
+  vec4 seen1 = Seen(q, 1, octant);
+  vec4 seen2 = Seen(q, 2, octant);
+  sigma = vec3(seen0.w, seen1.w, seen2.w);
+  return vec3(dot(seen0.xyz, weights), dot(seen1.xyz, weights), dot(seen2.xyz, weights));
+#else
+  sigma = seen0.w;
+  return dot(seen0.xyz, weights);
+#endif
+}
+
 Ray Composite(ivec3 start, ivec2 pixel, ivec3 travel, vec3 faceShare, int octant, int length)
 {
   Ray ray;
-  for (int c = 0; c < CHANNELS; ++c)
-  {
-    ray.Radiance[c] = 0.0;
-    ray.Transmittance[c] = 1.0;
-  }
+  ray.Radiance = Value(0.0);
+  ray.Transmittance = Value(1.0);
   ray.Steps = 0;
   ivec3 extent = Extent();
   ivec3 q = start;
@@ -52,30 +122,17 @@ Ray Composite(ivec3 start, ivec2 pixel, ivec3 travel, vec3 faceShare, int octant
     // The faces the ray enters by (several through an edge or corner), by projected area.
     vec3 share = vec3(bits) * faceShare;
     share /= share.x + share.y + share.z;
-    bool blocked = true;
-    for (int c = 0; c < CHANNELS; ++c)
-    {
-      vec4 seen = Seen(q, c, octant);
-      float transmittance = ExpNegative(seen.w * chord);
-      ray.Radiance[c] += ray.Transmittance[c] * (1.0 - transmittance) * dot(seen.xyz, share);
-      ray.Transmittance[c] *= transmittance;
-      blocked = blocked && ray.Transmittance[c] == 0.0;
-    }
-    if (blocked)
+    Value sigma;
+    Value shown = Shown(q, octant, share, sigma);
+    Value transmittance = ExpNegative(sigma * chord);
+    ray.Radiance += ray.Transmittance * (1.0 - transmittance) * shown;
+    ray.Transmittance *= transmittance;
+    if (Blocked(ray.Transmittance))
     {
       break;
     }
   }
   return ray;
-}
-
-vec4 Pack(float values[CHANNELS], float w)
-{
-#if CHANNELS == 3
-  return vec4(values[0], values[1], values[2], w);
-#else
-  return vec4(values[0], 0.0, 0.0, w);
-#endif
 }
 
 /// Per-pixel values every ray of the pixel uses.
@@ -94,32 +151,22 @@ struct PixelRay
  * The light entering the receiver's face that faces the pixel across axis @p a (CpuSweep.cxx,
  * ShadeFaces) when that face does not see the pixel's ray: what reaches it past its neighbour
  * along the neighbour's own ray, through the neighbour's half chord, which shows the neighbour's
- * face that touches the receiver; nothing from beyond the grid.
+ * face that touches the receiver; nothing from beyond the grid. Channels that are not thick
+ * keep the ray's value.
  */
-vec4 ShadeFace(int a, ivec3 ijk, PixelRay p, Ray ray, bool thick[CHANNELS], inout int steps)
+vec4 ShadeFace(int a, ivec3 ijk, PixelRay p, Ray ray, Flags thick, inout int steps)
 {
-  float values[CHANNELS];
-  ivec3 step = ivec3(equal(ivec3(a), ivec3(0, 1, 2))) * p.Travel;
-  ivec3 neighbour = ijk + step;
+  ivec3 neighbour = ijk + ivec3(equal(ivec3(a), ivec3(0, 1, 2))) * p.Travel;
   if (any(lessThan(neighbour, ivec3(0))) || any(greaterThanEqual(neighbour, Extent())))
   {
-    for (int c = 0; c < CHANNELS; ++c)
-    {
-      values[c] = 0.0;
-    }
-    return Pack(values, 0.0);
+    return Pack(Value(0.0), 0.0);
   }
   Ray beyond = Composite(neighbour, p.Pixel, p.Travel, p.FaceShare, p.Octant, p.Length);
   steps += beyond.Steps;
-  vec3 touching = vec3(equal(ivec3(a), ivec3(0, 1, 2)));
-  for (int c = 0; c < CHANNELS; ++c)
-  {
-    vec4 seen = Seen(neighbour, c, p.Octant);
-    float through = ExpNegative(seen.w * p.HalfChord);
-    values[c] = thick[c] ? dot(seen.xyz, touching) * (1.0 - through) + through * beyond.Radiance[c]
-                         : ray.Radiance[c];
-  }
-  return Pack(values, 0.0);
+  Value sigma;
+  Value shown = Shown(neighbour, p.Octant, vec3(equal(ivec3(a), ivec3(0, 1, 2))), sigma);
+  Value through = ExpNegative(sigma * p.HalfChord);
+  return Pack(mix(ray.Radiance, shown * (1.0 - through) + through * beyond.Radiance, thick), 0.0);
 }
 
 void main()
@@ -152,20 +199,17 @@ void main()
   Ray ray = Composite(ijk, p.Pixel, p.Travel, p.FaceShare, p.Octant, p.Length);
   int steps = ray.Steps;
 
-  bool thick[CHANNELS];
-  bool anyThick = false;
-  for (int c = 0; c < CHANNELS; ++c)
-  {
-    float sigma = Seen(ijk, c, 0).w;
-    thick[c] = sigma * thinSize >= 0.05;
-    anyThick = anyThick || thick[c];
-  }
+  // Channels optically thick enough for the faces to be shaded separately (1 - P_u above 2%).
+  Value sigma;
+  Shown(ijk, 0, vec3(0.0), sigma);
+  Flags thick = Thick(sigma);
+
   // Every face facing the pixel sees the ray unless the receiver is thick and the face is not
   // one the ray leaves by. The two other axes of the exit face are visited by one loop, so that
   // the rays of neighbouring pixels (one SIMD group) march together.
   vec4 slots[3];
   slots[0] = slots[1] = slots[2] = Pack(ray.Radiance, 0.0);
-  if (anyThick)
+  if (Any(thick))
   {
     int exitAxis = (p.ExitMask & 1) != 0 ? 0 : ((p.ExitMask & 2) != 0 ? 1 : 2);
     for (int i = 1; i <= 2; ++i)
@@ -180,9 +224,9 @@ void main()
       }
     }
   }
+  gl_FragData[0] = Pack(ray.Radiance, float(steps));
   gl_FragData[1] = slots[0];
   gl_FragData[2] = slots[1];
   gl_FragData[3] = slots[2];
-  gl_FragData[0] = Pack(ray.Radiance, float(steps));
   gl_FragData[4] = Pack(ray.Transmittance, 0.0);
 }
