@@ -8,12 +8,14 @@
 #include "SweepOperator.h"
 #include "vtkGlobalCubeOffscreenWindow.h"
 
-#include "vtkGlobalCubeCommonShader.h"
+#include "vtkGlobalCubeCellModel.h"
 #include "vtkGlobalCubeExpandFS.h"
+#include "vtkGlobalCubeGlobalCubeCommon.h"
 #include "vtkGlobalCubeMaximumFS.h"
 #include "vtkGlobalCubeProjectionFS.h"
 #include "vtkGlobalCubeRayMarchFS.h"
 #include "vtkGlobalCubeReductionFS.h"
+#include "vtkGlobalCubeSigmaFS.h"
 
 #include "vtkObjectFactory.h"
 #include "vtkOpenGLFramebufferObject.h"
@@ -41,17 +43,19 @@ using globalcube::FaceCount;
 /// Draw buffers of the projection pass (radiance, three face slots, transmittance).
 constexpr int AtlasTargets = 5;
 /// Texture units one pass binds at most (the reduction pass).
-constexpr int TexturesPerPass = 10;
+constexpr int TexturesPerPass = 14;
 /// Layers of the pixel-table texture (see Shaders/GlobalCubeCommon.glsl).
 constexpr int PixelLayers = 7;
 
-/// The fragment shader of a pass: VTK's declarations, the channel count, the shared code.
-std::string PassSource(const char* pass, int channels)
+/// The fragment shader of a pass: VTK's declarations, the channel count, the shared code (and
+/// the cell model's for the passes that evaluate it).
+std::string PassSource(const char* pass, int channels, bool cellModel = false)
 {
   // Bit casts (template steps) are core in GLSL 3.30; VTK declares 1.50 on a 3.2 context.
   return std::string("//VTK::System::Dec\n#extension GL_ARB_shader_bit_encoding : require\n"
                      "#define CHANNELS ") +
-    std::to_string(channels) + "\n" + vtkGlobalCubeCommonShader + pass;
+    std::to_string(channels) + "\n" + vtkGlobalCubeGlobalCubeCommon +
+    (cellModel ? vtkGlobalCubeCellModel : "") + pass;
 }
 
 int GetInteger(GLenum name)
@@ -220,7 +224,7 @@ public:
     , TileWidth(3 * Resolution)
     , TileHeight(2 * Resolution)
     , Projection(window, PassSource(vtkGlobalCubeProjectionFS, Channels))
-    , Reduction(window, PassSource(vtkGlobalCubeReductionFS, Channels))
+    , Reduction(window, PassSource(vtkGlobalCubeReductionFS, Channels, true))
     , Maximum(window, PassSource(vtkGlobalCubeMaximumFS, Channels))
     , Expansion(window, PassSource(vtkGlobalCubeExpandFS, Channels))
   {
@@ -256,6 +260,7 @@ public:
     this->AtlasBuffer->SetContext(window);
     this->TargetBuffer->SetContext(window);
     this->MaximaBuffer->SetContext(window);
+    this->TabulateSigmaFunctions();
   }
 
   void LoadFaces(const std::vector<float>& faces) override
@@ -560,6 +565,44 @@ private:
     this->Projection.Draw();
   }
 
+  /// The functions of each voxel's extinction (SigmaFS.glsl), once per run.
+  void TabulateSigmaFunctions()
+  {
+    Pass tabulation(this->Window, PassSource(vtkGlobalCubeSigmaFS, this->Channels, true));
+    for (auto& texture : this->SigmaFunctions)
+    {
+      texture = NewFloatTexture(this->Window, 4);
+      Upload3D(texture, this->Extent[0], this->Extent[1], this->Layers(), 4, {});
+    }
+    vtkOpenGLState* state = this->Window->GetState();
+    vtkOpenGLState::ScopedglEnableDisable blend(state, GL_BLEND);
+    vtkOpenGLState::ScopedglEnableDisable depth(state, GL_DEPTH_TEST);
+    vtkOpenGLState::ScopedglEnableDisable scissor(state, GL_SCISSOR_TEST);
+    vtkOpenGLState::ScopedglViewport viewport(state);
+    state->vtkglDisable(GL_BLEND);
+    state->vtkglDisable(GL_DEPTH_TEST);
+    state->vtkglDisable(GL_SCISSOR_TEST);
+    state->PushFramebufferBindings();
+    this->TargetBuffer->Bind();
+    for (int layer = 0; layer < this->Layers(); ++layer)
+    {
+      vtkShaderProgram* program = tabulation.Use();
+      program->SetUniformi("layer", layer);
+      program->SetUniformi("tileWidth", this->TileWidth);
+      program->SetUniformi("tileHeight", this->TileHeight);
+      program->SetUniformf(
+        "voxelVolume", static_cast<float>(this->Context.TheMedium.GetVoxelVolume()));
+      tabulation.Bind("pixelTexture", this->PixelTable);
+      tabulation.Bind("materialTexture", this->Material);
+      AttachLayers({ this->SigmaFunctions[0], this->SigmaFunctions[1], this->SigmaFunctions[2],
+                     this->SigmaFunctions[3] },
+        layer);
+      state->vtkglViewport(0, 0, this->Extent[0], this->Extent[1]);
+      tabulation.Draw();
+    }
+    state->PopFramebufferBindings();
+  }
+
   /// The faces each octant sees (ExpandFS.glsl), from the input faces, layer by layer.
   void Expand()
   {
@@ -606,6 +649,12 @@ private:
       this->Reduction.Bind("facesHighTexture", this->Input.High);
       this->Reduction.Bind("materialTexture", this->Material);
       this->Reduction.Bind("phaseTexture", this->Phase);
+      static const char* const sigmaNames[4] = { "sigmaTexture0", "sigmaTexture1", "sigmaTexture2",
+        "sigmaTexture3" };
+      for (int t = 0; t < 4; ++t)
+      {
+        this->Reduction.Bind(sigmaNames[t], this->SigmaFunctions[t]);
+      }
       const unsigned int layer = static_cast<unsigned int>(k + c * this->Extent[2]);
       AttachLayers({ this->Output.Low, this->Output.High, this->Outputs, this->Tally }, layer);
       this->Window->GetState()->vtkglViewport(0, firstRow, this->Extent[0], lastRow - firstRow + 1);
@@ -665,6 +714,7 @@ private:
   vtkSmartPointer<vtkTextureObject> Outputs;
   vtkSmartPointer<vtkTextureObject> Tally;
   vtkSmartPointer<vtkTextureObject> Octants;
+  std::array<vtkSmartPointer<vtkTextureObject>, 4> SigmaFunctions;
   vtkSmartPointer<vtkTextureObject> Maxima;
   std::array<vtkSmartPointer<vtkTextureObject>, AtlasTargets> Atlas;
   vtkNew<vtkOpenGLFramebufferObject> AtlasBuffer;
@@ -723,7 +773,8 @@ std::string vtkGlobalCubeProjector::CheckSupport(
   }
   if (GetInteger(GL_MAX_TEXTURE_IMAGE_UNITS) < TexturesPerPass)
   {
-    return "the OpenGL context has fewer than 10 texture units";
+    return "the OpenGL context has fewer than " + std::to_string(TexturesPerPass) +
+      " texture units";
   }
   if (!GLEW_ARB_shader_bit_encoding && !GLEW_VERSION_3_3)
   {

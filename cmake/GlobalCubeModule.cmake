@@ -43,16 +43,11 @@ endforeach ()
 
 # The OpenGL backend's fragment shaders, embedded as C strings.
 include("${VTK_DIR}/vtkEncodeString.cmake")
-foreach (_gc_shader IN ITEMS Common Expand Projection Reduction Maximum RayMarch)
-  set(_gc_shader_file "${_gc_root}/Rendering/Shaders/${_gc_shader}FS.glsl")
-  set(_gc_shader_name "vtkGlobalCube${_gc_shader}FS")
-  if (_gc_shader STREQUAL "Common")
-    set(_gc_shader_file "${_gc_root}/Rendering/Shaders/GlobalCubeCommon.glsl")
-    set(_gc_shader_name "vtkGlobalCubeCommonShader")
-  endif ()
+foreach (_gc_shader IN ITEMS GlobalCubeCommon CellModel ExpandFS ProjectionFS SigmaFS ReductionFS
+    MaximumFS RayMarchFS)
   vtk_encode_string(
-    INPUT         "${_gc_shader_file}"
-    NAME          "${_gc_shader_name}"
+    INPUT         "${_gc_root}/Rendering/Shaders/${_gc_shader}.glsl"
+    NAME          "vtkGlobalCube${_gc_shader}"
     HEADER_OUTPUT _gc_shader_header
     SOURCE_OUTPUT _gc_shader_source)
   list(APPEND _gc_sources "${_gc_shader_source}")

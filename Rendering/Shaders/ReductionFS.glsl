@@ -4,8 +4,9 @@
 // shares, collision weights of the voxel's chord distribution, the Henyey-Greenstein face
 // weights -- and updates the receiver's six faces with the cell model, exactly as
 // CellModel::Update does on the CPU (see CellModel.h for the model).
-// Outputs: 0: faces 0..3, 1: faces 4, 5 and the extinction, 2: radiosity, G, emitted power, absorbed power,
-// 3: escaped power, relative update, voxel steps.
+// Outputs: 0: faces 0..3, 1: faces 4, 5 and the extinction, 2: radiosity, G, emitted power,
+// absorbed power, 3: escaped power, relative update, voxel steps. Appended after
+// GlobalCubeCommon.glsl and CellModel.glsl.
 
 uniform sampler2D radianceAtlas;
 uniform sampler2D faceAtlas0;
@@ -14,71 +15,16 @@ uniform sampler2D faceAtlas2;
 uniform sampler2D transmittanceAtlas;
 uniform sampler3D materialTexture; // sigma_t, albedo, emission, anisotropy of channel c
 uniform sampler3D phaseTexture;    // level l: faces 0..3 at layer 2l, faces 4, 5 at 2l + 1
+uniform sampler3D sigmaTexture0;   // the functions of sigma (SigmaFS.glsl)
+uniform sampler3D sigmaTexture1;
+uniform sampler3D sigmaTexture2;
+uniform sampler3D sigmaTexture3;
 uniform int channel;
 uniform int slice;
-uniform float voxelVolume;
 uniform int phaseFirstLevel;
 uniform float phaseLevelSpacing;
 
 //VTK::Output::Dec
-
-const float FourPi = 12.566370614359172;
-
-// Six per-face values are a vec4 (faces 0..3) and a vec2 (faces 4, 5), and the pixels are one
-// flat loop: llvmpipe stops a shader invocation after 65535 loop iterations in total, so the only
-// loop here is the one over the 6 R^2 pixels (R <= 73 there).
-struct Faces
-{
-  vec4 Low;
-  vec2 High;
-};
-
-Faces NoFaces()
-{
-  return Faces(vec4(0.0), vec2(0.0));
-}
-
-/// @p value on face @p face, zero on the others.
-Faces OnFace(int face, float value)
-{
-  return Faces(value * vec4(equal(ivec4(face), ivec4(0, 1, 2, 3))),
-    value * vec2(equal(ivec2(face), ivec2(4, 5))));
-}
-
-void Add(inout Faces sum, Faces term)
-{
-  sum.Low += term.Low;
-  sum.High += term.High;
-}
-
-float Dot(Faces a, Faces b)
-{
-  return dot(a.Low, b.Low) + dot(a.High, b.High);
-}
-
-float Sum(Faces a)
-{
-  return a.Low.x + a.Low.y + a.Low.z + a.Low.w + a.High.x + a.High.y;
-}
-
-/// (1 - exp(-sigma s)) / sigma for one chord s (s itself as sigma -> 0).
-float CollidedPerSigma(float sigma, float chord)
-{
-  float x = sigma * chord;
-  return x < 1e-8 ? chord * (1.0 - 0.5 * x) : OneMinusExpNegative(x) / sigma;
-}
-
-/// (1 - <exp(-sigma s)>) / (sigma <s>) over the voxel's chord distribution along a pixel.
-float ChordAbsorptionRatio(float sigma, vec3 nodes, vec3 weights, float meanChord)
-{
-  if (isinf(sigma))
-  {
-    return 0.0;
-  }
-  return (weights.x * CollidedPerSigma(sigma, nodes.x) + weights.y * CollidedPerSigma(sigma, nodes.y) +
-           weights.z * CollidedPerSigma(sigma, nodes.z)) /
-    meanChord;
-}
 
 /// The Henyey-Greenstein face weights of level @p index (1 everywhere at level 0).
 Faces PhaseLevel(int index, ivec2 pixel)
@@ -107,38 +53,6 @@ Faces PhaseWeights(float g, ivec2 pixel)
   return Faces(mix(value.Low, above.Low, t), mix(value.High, above.High, t));
 }
 
-/// The per-pixel tables a receiver's update reads.
-struct Pixel
-{
-  ivec2 Position;
-  float SolidAngle;
-  float ProjectedArea;
-  float HalfChord;
-  float Ratio;
-  float MeanWeight;
-  float PowerWeight;
-  vec3 Share;
-  ivec3 Receiving;
-};
-
-Pixel ReadPixel(int k, float sigma, bool opaque)
-{
-  Pixel p;
-  p.Position = ivec2(k % tileWidth, k / tileWidth);
-  vec4 direction = PixelTable(p.Position, 0);
-  vec4 lengths = PixelTable(p.Position, 1);
-  p.SolidAngle = direction.w;
-  p.ProjectedArea = lengths.x;
-  p.HalfChord = lengths.z;
-  p.Ratio = ChordAbsorptionRatio(
-    sigma, PixelTable(p.Position, 2).xyz, PixelTable(p.Position, 3).xyz, lengths.y);
-  p.MeanWeight = p.SolidAngle * (opaque ? lengths.x : voxelVolume * p.Ratio);
-  p.PowerWeight = p.SolidAngle * (opaque ? lengths.x : sigma * voxelVolume * p.Ratio);
-  p.Share = PixelTable(p.Position, 4).xyz;
-  p.Receiving = ivec3(PixelTable(p.Position, 5).xyz);
-  return p;
-}
-
 void main()
 {
   KeepQuadInputs();
@@ -165,27 +79,14 @@ void main()
   Faces previous = Faces(
     texelFetch(facesLowTexture, texel, 0), texelFetch(facesHighTexture, texel, 0).xy);
 
-  // The functions of sigma alone (CellModel's SigmaFunctions): face weights and P_u. The gather
-  // below needs all of them first (the anisotropic normalisation uses the face weights).
-  float escapeSum = 0.0;
-  float meanDenominator = 0.0;
-  float centreOwnShare = 0.0;
-  Faces faceDenominator = NoFaces();
-  Faces facePower = NoFaces();
-  for (int k = 0; k < pixels; ++k)
-  {
-    Pixel p = ReadPixel(k, sigma, opaque);
-    escapeSum += p.SolidAngle * p.Ratio;
-    centreOwnShare += p.SolidAngle * OneMinusExpNegative(sigma * p.HalfChord);
-    meanDenominator += p.MeanWeight;
-    Add(faceDenominator, OnFace(p.Receiving.x, p.MeanWeight * p.Share.x));
-    Add(faceDenominator, OnFace(p.Receiving.y, p.MeanWeight * p.Share.y));
-    Add(faceDenominator, OnFace(p.Receiving.z, p.MeanWeight * p.Share.z));
-    Add(facePower, OnFace(p.Receiving.x, p.PowerWeight * p.Share.x));
-    Add(facePower, OnFace(p.Receiving.y, p.PowerWeight * p.Share.y));
-    Add(facePower, OnFace(p.Receiving.z, p.PowerWeight * p.Share.z));
-  }
-  float uniformEscape = escapeSum / FourPi;
+  // The functions of sigma alone (tabulated once per run by SigmaFS.glsl).
+  vec4 weights1 = texelFetch(sigmaTexture1, texel, 0);
+  vec4 powers1 = texelFetch(sigmaTexture3, texel, 0);
+  Faces faceDenominator = Faces(texelFetch(sigmaTexture0, texel, 0), weights1.xy);
+  Faces facePower = Faces(texelFetch(sigmaTexture2, texel, 0), powers1.xy);
+  float meanDenominator = weights1.z;
+  float uniformEscape = weights1.w;
+  float centreOwnShare = powers1.z;
 
   // The gather: collision-weighted means of the incident light, per face and overall.
   float meanNumerator = 0.0;
