@@ -31,16 +31,20 @@ set(_gc_headless ENVIRONMENT_MODIFICATION "DISPLAY=unset:")
 foreach (_gc_test IN LISTS _gc_unit_tests _gc_filter_tests)
   gtest_discover_tests(${_gc_test} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
 endforeach ()
+# The hard cases again on the OpenGL backend (software renderer).
+gtest_discover_tests(TestHardCases DISCOVERY_TIMEOUT 60 TEST_SUFFIX .OpenGL
+  PROPERTIES TIMEOUT 900 LABELS opengl ENVIRONMENT "GLOBALCUBE_TEST_BACKEND=opengl" ${_gc_headless})
 foreach (_gc_test IN LISTS _gc_rendering_tests)
   gtest_discover_tests(${_gc_test} DISCOVERY_TIMEOUT 60
     PROPERTIES TIMEOUT 900 LABELS opengl ${_gc_headless})
 endforeach ()
 # The physics tests run on the CPU backend, and again on the OpenGL backend (software renderer,
-# about 4x slower here: label "long", outside the default suite; `ctest -L long` runs them).
+# about 4x slower here: label "long" alone -- gtest_discover_tests passes one label -- outside the
+# default suite; `ctest -L long` runs them).
 foreach (_gc_test IN LISTS _gc_physics_tests)
   gtest_discover_tests(${_gc_test} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900 LABELS physics)
   gtest_discover_tests(${_gc_test} DISCOVERY_TIMEOUT 60 TEST_SUFFIX .OpenGL
-    PROPERTIES TIMEOUT 3600 LABELS "physics;opengl;long"
+    PROPERTIES TIMEOUT 3600 LABELS long
     ENVIRONMENT "GLOBALCUBE_TEST_BACKEND=opengl" ${_gc_headless})
 endforeach ()
 
