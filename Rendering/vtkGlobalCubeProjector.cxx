@@ -158,6 +158,38 @@ void AttachLayers(std::initializer_list<vtkTextureObject*> targets, unsigned int
   DrawBuffers(index);
 }
 
+/**
+ * The OpenGL state of the passes, for the lifetime of this object: no blending, depth test or
+ * scissor (the passes write float results), VTK's framebuffer bindings and viewport restored
+ * afterwards.
+ */
+class PassState
+{
+public:
+  explicit PassState(vtkOpenGLRenderWindow* window)
+    : State(window->GetState())
+    , Blend(State, GL_BLEND)
+    , Depth(State, GL_DEPTH_TEST)
+    , Scissor(State, GL_SCISSOR_TEST)
+    , Viewport(State)
+  {
+    this->State->vtkglDisable(GL_BLEND);
+    this->State->vtkglDisable(GL_DEPTH_TEST);
+    this->State->vtkglDisable(GL_SCISSOR_TEST);
+    this->State->PushFramebufferBindings();
+  }
+  ~PassState() { this->State->PopFramebufferBindings(); }
+  PassState(const PassState&) = delete;
+  PassState& operator=(const PassState&) = delete;
+
+private:
+  vtkOpenGLState* State;
+  vtkOpenGLState::ScopedglEnableDisable Blend;
+  vtkOpenGLState::ScopedglEnableDisable Depth;
+  vtkOpenGLState::ScopedglEnableDisable Scissor;
+  vtkOpenGLState::ScopedglViewport Viewport;
+};
+
 /// A fragment-shader pass over a full-viewport quad.
 class Pass
 {
@@ -290,15 +322,7 @@ public:
   bool Sweep(const std::function<bool(double)>& progress, globalcube::SweepTally& tally) override
   {
     this->Window->MakeCurrent();
-    vtkOpenGLState* state = this->Window->GetState();
-    vtkOpenGLState::ScopedglEnableDisable blend(state, GL_BLEND);
-    vtkOpenGLState::ScopedglEnableDisable depth(state, GL_DEPTH_TEST);
-    vtkOpenGLState::ScopedglEnableDisable scissor(state, GL_SCISSOR_TEST);
-    vtkOpenGLState::ScopedglViewport viewport(state);
-    state->vtkglDisable(GL_BLEND);
-    state->vtkglDisable(GL_DEPTH_TEST);
-    state->vtkglDisable(GL_SCISSOR_TEST);
-    state->PushFramebufferBindings();
+    const PassState passes(this->Window);
     if (!this->OctantsCurrent)
     {
       this->Expand();
@@ -322,7 +346,6 @@ public:
     {
       this->Converge(tally);
     }
-    state->PopFramebufferBindings();
     return finished;
   }
 
@@ -574,15 +597,7 @@ private:
       texture = NewFloatTexture(this->Window, 4);
       Upload3D(texture, this->Extent[0], this->Extent[1], this->Layers(), 4, {});
     }
-    vtkOpenGLState* state = this->Window->GetState();
-    vtkOpenGLState::ScopedglEnableDisable blend(state, GL_BLEND);
-    vtkOpenGLState::ScopedglEnableDisable depth(state, GL_DEPTH_TEST);
-    vtkOpenGLState::ScopedglEnableDisable scissor(state, GL_SCISSOR_TEST);
-    vtkOpenGLState::ScopedglViewport viewport(state);
-    state->vtkglDisable(GL_BLEND);
-    state->vtkglDisable(GL_DEPTH_TEST);
-    state->vtkglDisable(GL_SCISSOR_TEST);
-    state->PushFramebufferBindings();
+    const PassState passes(this->Window);
     this->TargetBuffer->Bind();
     for (int layer = 0; layer < this->Layers(); ++layer)
     {
@@ -597,10 +612,9 @@ private:
       AttachLayers({ this->SigmaFunctions[0], this->SigmaFunctions[1], this->SigmaFunctions[2],
                      this->SigmaFunctions[3] },
         layer);
-      state->vtkglViewport(0, 0, this->Extent[0], this->Extent[1]);
+      this->Window->GetState()->vtkglViewport(0, 0, this->Extent[0], this->Extent[1]);
       tabulation.Draw();
     }
-    state->PopFramebufferBindings();
   }
 
   /// The faces each octant sees (ExpandFS.glsl), from the input faces, layer by layer.
@@ -835,15 +849,11 @@ double vtkGlobalCubeProjector::MeasureRayMarchLimit(int size, int steps)
   buffer->SetContext(this->Window);
   Pass march(this->Window, PassSource(vtkGlobalCubeRayMarchFS, 1));
 
-  vtkOpenGLState* state = this->Window->GetState();
-  vtkOpenGLState::ScopedglEnableDisable blend(state, GL_BLEND);
-  vtkOpenGLState::ScopedglViewport viewport(state);
-  state->vtkglDisable(GL_BLEND);
-  state->PushFramebufferBindings();
+  const PassState passes(this->Window);
   buffer->Bind();
   buffer->AddColorAttachment(0, output);
   buffer->ActivateDrawBuffers(1);
-  state->vtkglViewport(0, 0, target, target);
+  this->Window->GetState()->vtkglViewport(0, 0, target, target);
   const auto run = [&]()
   {
     vtkShaderProgram* program = march.Use();
@@ -858,6 +868,5 @@ double vtkGlobalCubeProjector::MeasureRayMarchLimit(int size, int steps)
   run();
   const double seconds =
     std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  state->PopFramebufferBindings();
   return static_cast<double>(target) * target * steps / seconds;
 }
