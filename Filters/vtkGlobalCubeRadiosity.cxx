@@ -249,10 +249,7 @@ int vtkGlobalCubeRadiosity::RequestData(
   vtkGlobalCubeSummary summary;
   const bool ranOpenGL = result.Device.rfind("OpenGL", 0) == 0;
   summary.Backend = ranOpenGL ? "OpenGL" : "CPU";
-  if (!backendNote.empty())
-  {
-    summary.Backend += " (" + backendNote + ")";
-  }
+  summary.BackendChoice = backendNote;
   summary.Device =
     ranOpenGL ? result.Device : vtkGlobalCubeSummary::DescribeCPU(this->NumberOfThreads);
   summary.Effects = vtkGlobalCubeSummary::DescribeEffects(medium, result.Accelerated);

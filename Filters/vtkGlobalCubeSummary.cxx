@@ -66,6 +66,10 @@ double vtkGlobalCubeSummary::EnergyBalanceError() const
 void vtkGlobalCubeSummary::AddToFieldData(vtkFieldData* data) const
 {
   AddString(data, "Backend", this->Backend);
+  if (!this->BackendChoice.empty())
+  {
+    AddString(data, "BackendChoice", this->BackendChoice);
+  }
   AddString(data, "Device", this->Device);
   AddString(data, "Effects", this->Effects);
   AddNumbers(data, "FrameBufferSize", { static_cast<double>(this->FrameBufferSize) });

@@ -18,7 +18,8 @@ class vtkTable;
 
 struct vtkGlobalCubeSummary
 {
-  std::string Backend;
+  std::string Backend;       ///< "CPU" or "OpenGL": where the sweeps ran
+  std::string BackendChoice; ///< why (Backend Auto), empty when the backend was asked for
   std::string Device;
   std::string Effects;
   int FrameBufferSize = 0;

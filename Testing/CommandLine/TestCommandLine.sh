@@ -25,11 +25,15 @@ expect_error() {
 
 # A real run: scene, solve, summary.
 "$globalcube" scene haze-block --size 6 -o scene.vti || fail "scene"
-"$globalcube" solve scene.vti -o result.vti --framebuffer 4 --json result.json 2>/dev/null || fail "solve"
+"$globalcube" solve scene.vti -o result.vti --framebuffer 4 --backend cpu --json result.json 2>/dev/null || fail "solve"
 [ -s result.vti ] || fail "solve wrote no result"
-for key in '"Iterations"' '"Residual"' '"Backend": "CPU' '"TotalEscapedPower"' '"Convergence"'; do
+for key in '"Iterations"' '"Residual"' '"Backend": "CPU"' '"TotalEscapedPower"' '"Convergence"'; do
   grep -qF "$key" result.json || fail "summary lacks $key"
 done
+# Backend Auto: OpenGL on a GPU, else the CPU backend with the reason.
+"$globalcube" solve scene.vti -o auto.vti --framebuffer 4 --json auto.json 2>/dev/null || fail "solve (Auto)"
+grep -qF '"Backend": "OpenGL"' auto.json || grep -qF '"BackendChoice": "Auto: ' auto.json ||
+  fail "Auto ran the CPU backend without saying why"
 # The OpenGL backend on the headless software renderer: same answer, its device in the summary.
 "$globalcube" solve scene.vti -o gl.vti --framebuffer 4 --backend opengl --device software --json gl.json 2>/dev/null || fail "solve --backend opengl"
 grep -qF '"Backend": "OpenGL"' gl.json || fail "the OpenGL run's summary does not say OpenGL"
