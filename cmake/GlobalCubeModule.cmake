@@ -10,6 +10,7 @@ set(_gc_core
   Medium
   FlatSolver
   CpuSweep
+  HaarPyramid
   MonteCarlo
   SceneLibrary)
 # The VTK pipeline layer.

@@ -4,7 +4,8 @@ set(_gc_unit_tests
   TestCubeTables
   TestCellModel
   TestMedium
-  TestMonteCarlo)
+  TestMonteCarlo
+  TestHaarPyramid)
 set(_gc_physics_tests
   TestReferenceSolutions
   TestInvariants)

@@ -1,0 +1,202 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "HaarPyramid.h"
+
+#include <algorithm>
+#include <stdexcept>
+
+namespace globalcube
+{
+namespace
+{
+/// Pair weights along one axis: the widths of the two halves of a parent cell (0: no half).
+struct PairWeights
+{
+  double First;
+  double Second;
+};
+
+/// One axis step of the analysis on the 2 x 2 x 2 group @p v (index a + 2 b + 4 c), in place:
+/// position with the axis bit clear gets the weighted average, the other the difference.
+void Analyse(double* v, int axisBit, const PairWeights& w)
+{
+  for (int low = 0; low < 8; ++low)
+  {
+    if (low & axisBit)
+    {
+      continue;
+    }
+    const int high = low | axisBit;
+    if (w.Second == 0.0)
+    {
+      v[high] = 0.0;
+      continue;
+    }
+    const double average = (w.First * v[low] + w.Second * v[high]) / (w.First + w.Second);
+    v[high] = v[low] - average;
+    v[low] = average;
+  }
+}
+
+void Synthesise(double* v, int axisBit, const PairWeights& w)
+{
+  for (int low = 0; low < 8; ++low)
+  {
+    if (low & axisBit)
+    {
+      continue;
+    }
+    const int high = low | axisBit;
+    if (w.Second == 0.0)
+    {
+      v[high] = 0.0;
+      continue;
+    }
+    const double average = v[low];
+    const double difference = v[high];
+    v[low] = average + difference;
+    v[high] = average - difference * w.First / w.Second;
+  }
+}
+} // namespace
+
+int HaarPyramid::GetMaximumLevels(const std::array<int, 3>& extent)
+{
+  int levels = 0;
+  while ((1 << levels) < std::max({ extent[0], extent[1], extent[2] }))
+  {
+    ++levels;
+  }
+  return levels;
+}
+
+int HaarPyramid::GetCellWidth(int level, int axis, int index) const
+{
+  const int width = 1 << level;
+  return std::max(0, std::min(width, this->FineExtent[axis] - index * width));
+}
+
+HaarPyramid::HaarPyramid(
+  const std::vector<float>& values, const std::array<int, 3>& extent, int channels, int levels)
+  : Channels(channels)
+  , FineExtent(extent)
+{
+  if (levels < 0 || levels > GetMaximumLevels(extent))
+  {
+    throw std::invalid_argument("HierarchyLevels must be between 0 and " +
+      std::to_string(GetMaximumLevels(extent)) + " for this grid");
+  }
+  this->Extents.push_back(extent);
+  this->Lowpass.push_back(values);
+  this->Details.emplace_back();
+  for (int m = 1; m <= levels; ++m)
+  {
+    const std::array<int, 3>& fine = this->Extents.back();
+    const std::array<int, 3> coarse = { (fine[0] + 1) / 2, (fine[1] + 1) / 2, (fine[2] + 1) / 2 };
+    const std::size_t cells = static_cast<std::size_t>(coarse[0]) * coarse[1] * coarse[2];
+    std::vector<float> lowpass(cells * channels);
+    std::vector<float> details(cells * DetailTypes * channels);
+    const std::vector<float>& children = this->Lowpass.back();
+    for (int k = 0; k < coarse[2]; ++k)
+    {
+      for (int j = 0; j < coarse[1]; ++j)
+      {
+        for (int i = 0; i < coarse[0]; ++i)
+        {
+          const std::array<int, 3> cell = { i, j, k };
+          std::array<PairWeights, 3> weights;
+          for (int a = 0; a < 3; ++a)
+          {
+            weights[a] = { static_cast<double>(this->GetCellWidth(m - 1, a, 2 * cell[a])),
+              static_cast<double>(this->GetCellWidth(m - 1, a, 2 * cell[a] + 1)) };
+          }
+          const std::size_t parent = (static_cast<std::size_t>(k) * coarse[1] + j) * coarse[0] + i;
+          for (int c = 0; c < channels; ++c)
+          {
+            double v[8];
+            for (int child = 0; child < 8; ++child)
+            {
+              const int x = 2 * i + (child & 1);
+              const int y = 2 * j + ((child >> 1) & 1);
+              const int z = 2 * k + ((child >> 2) & 1);
+              const bool present = x < fine[0] && y < fine[1] && z < fine[2];
+              v[child] = present
+                ? children[((static_cast<std::size_t>(z) * fine[1] + y) * fine[0] + x) * channels +
+                    c]
+                : 0.0;
+            }
+            Analyse(v, 1, weights[0]);
+            Analyse(v, 2, weights[1]);
+            Analyse(v, 4, weights[2]);
+            lowpass[parent * channels + c] = static_cast<float>(v[0]);
+            for (int type = 1; type < 8; ++type)
+            {
+              details[(parent * DetailTypes + type - 1) * channels + c] =
+                static_cast<float>(v[type]);
+            }
+          }
+        }
+      }
+    }
+    this->Extents.push_back(coarse);
+    this->Lowpass.push_back(std::move(lowpass));
+    this->Details.push_back(std::move(details));
+  }
+}
+
+std::vector<float> HaarPyramid::Synthesize() const
+{
+  std::vector<float> current = this->Lowpass.back();
+  for (int m = this->GetNumberOfLevels(); m >= 1; --m)
+  {
+    const std::array<int, 3>& coarse = this->Extents[m];
+    const std::array<int, 3>& fine = this->Extents[m - 1];
+    std::vector<float> children(
+      static_cast<std::size_t>(fine[0]) * fine[1] * fine[2] * this->Channels);
+    const std::vector<float>& details = this->Details[m];
+    for (int k = 0; k < coarse[2]; ++k)
+    {
+      for (int j = 0; j < coarse[1]; ++j)
+      {
+        for (int i = 0; i < coarse[0]; ++i)
+        {
+          const std::array<int, 3> cell = { i, j, k };
+          std::array<PairWeights, 3> weights;
+          for (int a = 0; a < 3; ++a)
+          {
+            weights[a] = { static_cast<double>(this->GetCellWidth(m - 1, a, 2 * cell[a])),
+              static_cast<double>(this->GetCellWidth(m - 1, a, 2 * cell[a] + 1)) };
+          }
+          const std::size_t parent = (static_cast<std::size_t>(k) * coarse[1] + j) * coarse[0] + i;
+          for (int c = 0; c < this->Channels; ++c)
+          {
+            double v[8];
+            v[0] = current[parent * this->Channels + c];
+            for (int type = 1; type < 8; ++type)
+            {
+              v[type] = details[(parent * DetailTypes + type - 1) * this->Channels + c];
+            }
+            Synthesise(v, 4, weights[2]);
+            Synthesise(v, 2, weights[1]);
+            Synthesise(v, 1, weights[0]);
+            for (int child = 0; child < 8; ++child)
+            {
+              const int x = 2 * i + (child & 1);
+              const int y = 2 * j + ((child >> 1) & 1);
+              const int z = 2 * k + ((child >> 2) & 1);
+              if (x < fine[0] && y < fine[1] && z < fine[2])
+              {
+                children[((static_cast<std::size_t>(z) * fine[1] + y) * fine[0] + x) *
+                    this->Channels +
+                  c] = static_cast<float>(v[child]);
+              }
+            }
+          }
+        }
+      }
+    }
+    current = std::move(children);
+  }
+  return current;
+}
+
+} // namespace globalcube
