@@ -16,6 +16,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 
 using namespace globalcube;
 
@@ -101,6 +102,37 @@ TEST(HardCases, SourcesFromOneEMinusTwelveToOneETwelveKeepTheirRelativeAccuracy)
   // -z, of the first voxel mirrors face 5, +z, of the last.)
   EXPECT_GT(a.Faces[4], 0.0f);
   EXPECT_NEAR(a.Faces[4] * 1e24, b.Faces.back(), 1e-4 * b.Faces.back());
+}
+
+TEST(HardCases, ClosedOpaqueRoomLetsNothingEscape)
+{
+  // A light in haze inside a one-voxel opaque shell: everything emitted is absorbed inside.
+  const std::array<int, 3> extent = { 10, 10, 10 };
+  Medium room = Haze(extent, { 1, 1, 1 }, 0.0);
+  for (int k = 0; k < extent[2]; ++k)
+  {
+    for (int j = 0; j < extent[1]; ++j)
+    {
+      for (int i = 0; i < extent[0]; ++i)
+      {
+        const bool shell = i == 0 || j == 0 || k == 0 || i == extent[0] - 1 ||
+          j == extent[1] - 1 || k == extent[2] - 1;
+        if (shell)
+        {
+          room.Extinction[room.Index(i, j, k)] = INFINITY;
+          room.Albedo[room.Index(i, j, k)] = 0.5f;
+        }
+      }
+    }
+  }
+  room.Emission[room.Index(5, 5, 5)] = 1.0f;
+  const SolverResult result = test::Solve(room, 4, 1e-6);
+  ExpectSane(result, "closed room");
+  EXPECT_EQ(result.EscapedPower[0], 0.0);
+  // The balance near opaque surfaces carries the known near-field error (docs/method.md §6).
+  EXPECT_NEAR(result.AbsorbedPower[0], result.EmittedPower[0], 0.01 * result.EmittedPower[0]);
+  std::printf("closed room: absorbed / emitted = %.5f, escaped %g\n",
+    result.AbsorbedPower[0] / result.EmittedPower[0], result.EscapedPower[0]);
 }
 
 TEST(HardCases, PropertyChangeReExecutesAndNoChangeDoesNot)
