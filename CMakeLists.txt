@@ -17,13 +17,23 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_BINDIR}"
 set(CMAKE_LIBRARY_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}")
 set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}")
 set(BUILD_SHARED_LIBS ON)
+# Installed programs find the library beside them, under any prefix (the Python module: see
+# Wrapping/Python).
+set(CMAKE_INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
 
+# The system Python, which ParaView's VTK modules are built for (a python3 earlier on PATH, e.g.
+# pyenv's, does not see /usr/lib/python3/dist-packages).
+if (NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+  set(Python3_EXECUTABLE /usr/bin/python3)
+endif ()
 # ParaView 5.11's VTK (DESIGN.md §8): VTK::mpi needs MPI::MPI_C to exist.
 find_package(MPI COMPONENTS C)
 find_package(VTK REQUIRED COMPONENTS
   CommonCore CommonDataModel CommonExecutionModel CommonSystem IOXML
   RenderingCore RenderingOpenGL2 glew FiltersSources IOImage TestingRendering
-  RenderingAnnotation RenderingFreeType)
+  RenderingAnnotation RenderingFreeType Python)
+# The Python wrapping builds against the system Python that ParaView's VTK was built for.
+find_package(Python3 REQUIRED COMPONENTS Interpreter Development)
 
 # The module is defined by the top-level vtk.module. vtk_module_build() adds the directory that holds a
 # module's vtk.module as a subdirectory, and a project cannot add its own top level to itself. A small
@@ -43,6 +53,10 @@ vtk_module_build(
   MODULES           ${globalcube_modules}
   INSTALL_EXPORT    GlobalCube
   HEADERS_DESTINATION "${CMAKE_INSTALL_INCLUDEDIR}/globalcube")
+
+# Python: package `globalcube`, importable by /usr/bin/python3 with the build tree's package
+# directory on PYTHONPATH, and installed into the system's dist-packages.
+add_subdirectory(Wrapping/Python)
 
 add_subdirectory(Apps)
 

@@ -1,0 +1,22 @@
+# The Python package from the system Python, headless: the import the README shows, and the
+# examples, run as tests.
+set(_gc_python_environment
+  ENVIRONMENT "PYTHONPATH=${GLOBALCUBE_PYTHON_PACKAGE_DIR}"
+  ENVIRONMENT_MODIFICATION "DISPLAY=unset:")
+add_test(NAME Python.Import
+  COMMAND "${Python3_EXECUTABLE}" -c
+    "from globalcube import vtkGlobalCubeRadiosity, vtkGlobalCubeScene, vtkGlobalCubeOffscreenWindow; print(vtkGlobalCubeRadiosity().GetClassName())")
+set_tests_properties(Python.Import PROPERTIES
+  PASS_REGULAR_EXPRESSION "vtkGlobalCubeRadiosity" LABELS python ${_gc_python_environment})
+add_test(NAME Python.NumpySceneExample
+  COMMAND "${Python3_EXECUTABLE}" "${CMAKE_SOURCE_DIR}/examples/numpy_scene.py"
+    "${CMAKE_CURRENT_BINARY_DIR}/numpy_scene")
+set_tests_properties(Python.NumpySceneExample PROPERTIES
+  TIMEOUT 300 LABELS python ${_gc_python_environment})
+# `cmake --install` into a fresh prefix: the command runs and the package imports from there.
+set(_gc_prefix "${CMAKE_CURRENT_BINARY_DIR}/installed")
+add_test(NAME Python.InstalledPackage
+  COMMAND bash -c "rm -rf '${_gc_prefix}' && '${CMAKE_COMMAND}' --install '${CMAKE_BINARY_DIR}' --prefix '${_gc_prefix}' >/dev/null && '${_gc_prefix}/${CMAKE_INSTALL_BINDIR}/globalcube' scenes >/dev/null && PYTHONPATH='${_gc_prefix}/${GLOBALCUBE_PYTHON_DESTINATION}' '${Python3_EXECUTABLE}' -c 'from globalcube import vtkGlobalCubeRadiosity; print(vtkGlobalCubeRadiosity().GetClassName())'")
+set_tests_properties(Python.InstalledPackage PROPERTIES
+  PASS_REGULAR_EXPRESSION "vtkGlobalCubeRadiosity" TIMEOUT 120 LABELS python
+  ENVIRONMENT_MODIFICATION "DISPLAY=unset:")
