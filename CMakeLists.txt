@@ -26,8 +26,10 @@ set(CMAKE_INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
 if (NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
   set(Python3_EXECUTABLE /usr/bin/python3)
 endif ()
-# ParaView 5.11's VTK (DESIGN.md §8): VTK::mpi needs MPI::MPI_C to exist.
+# ParaView 5.11's VTK (DESIGN.md §8): VTK::mpi needs MPI::MPI_C to exist; ParaView's server
+# manager components build the plugin (no components would drag in Qt5 Svg/Help).
 find_package(MPI COMPONENTS C)
+find_package(ParaView REQUIRED COMPONENTS RemotingCore RemotingServerManager RemotingViews)
 find_package(VTK REQUIRED COMPONENTS
   CommonCore CommonDataModel CommonExecutionModel CommonSystem IOXML
   RenderingCore RenderingOpenGL2 glew FiltersSources IOImage TestingRendering
@@ -59,6 +61,18 @@ vtk_module_build(
 add_subdirectory(Wrapping/Python)
 
 add_subdirectory(Apps)
+
+# The ParaView plugin (Plugin/paraview.plugin) around the module built above.
+paraview_plugin_scan(
+  PLUGIN_FILES      "${CMAKE_SOURCE_DIR}/Plugin/paraview.plugin"
+  PROVIDES_PLUGINS  globalcube_plugins
+  ENABLE_BY_DEFAULT ON)
+paraview_plugin_build(
+  PLUGINS           ${globalcube_plugins}
+  RUNTIME_DESTINATION "${CMAKE_INSTALL_BINDIR}"
+  LIBRARY_DESTINATION "${CMAKE_INSTALL_LIBDIR}"
+  LIBRARY_SUBDIRECTORY "paraview-5.11/plugins"
+  TARGET            GlobalCube::Plugins)
 
 include(CTest)
 if (BUILD_TESTING)

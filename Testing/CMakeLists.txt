@@ -8,3 +8,4 @@ set(GLOBALCUBE_REFERENCE_DIR "${CMAKE_SOURCE_DIR}/../shared/reference"
 add_subdirectory(Cxx)
 add_subdirectory(CommandLine)
 add_subdirectory(Python)
+add_subdirectory(ParaView)

@@ -11,6 +11,8 @@ packages=(
   cmake ninja-build g++ ccache            # toolchain (ccache only speeds up rebuilds)
   paraview-dev python3-paraview           # ParaView 5.11 SDK with its VTK 9.2 and Python modules
   qtbase5-dev libopenmpi-dev              # asked for by ParaView's CMake package (Qt5, VTK::mpi)
+  libdouble-conversion-dev liblz4-dev     # asked for by ParaView's CMake package (the plugin)
+  python3-numpy                           # the Python examples
   libegl-dev libgl1-mesa-dri libglew-dev  # headless OpenGL (EGL + llvmpipe) for the rendering path
   libgtest-dev                            # GoogleTest
 )

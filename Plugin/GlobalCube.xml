@@ -1,0 +1,157 @@
+<ServerManagerConfiguration>
+  <!-- Global Cube Radiosity: vtkGlobalCubeRadiosity -->
+  <ProxyGroup name="filters">
+    <SourceProxy name="GlobalCubeRadiosity" class="vtkGlobalCubeRadiosity" label="Global Cube Radiosity">
+      <Documentation
+        long_help="Volume radiosity: the equilibrium of light in a scattering, absorbing, emitting volume, with the global cube."
+        short_help="Volume radiosity with the global cube.">
+        Around every voxel the whole volume is projected onto the six faces of a small cube
+        (FrameBufferSize x FrameBufferSize pixels each), corrected by precomputed tables, and the
+        per-face radiances are relaxed until the energy balances. Input: image data with a Source
+        (emitted radiance) and an Opacity array, optionally Albedo and Anisotropy (Henyey-Greenstein
+        g), point or cell data, 1 or 3 components. Outputs: the image with Radiosity,
+        RadiosityFaces, IncidentRadiation and AbsorbedPower (and the run summary in its field
+        data), the element hierarchy, and the convergence log.
+      </Documentation>
+      <OutputPort name="Radiosity" index="0" />
+      <OutputPort name="Hierarchy" index="1" />
+      <OutputPort name="Convergence" index="2" />
+
+      <InputProperty name="Input" command="SetInputConnection">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources" />
+          <Group name="filters" />
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkImageData" />
+        </DataTypeDomain>
+        <InputArrayDomain name="input_array" attribute_type="any" />
+        <Documentation>Image data with the Source and Opacity arrays.</Documentation>
+      </InputProperty>
+
+      <StringVectorProperty name="SourceArray" label="Source Array" command="SetInputArrayToProcess"
+        number_of_elements="5" element_types="0 0 0 0 2" default_values="0" animateable="0">
+        <ArrayListDomain name="array_list" input_domain_name="input_array">
+          <RequiredProperties>
+            <Property name="Input" function="Input" />
+          </RequiredProperties>
+        </ArrayListDomain>
+        <Documentation>Emitted radiance per voxel (>= 0; 1 or 3 components).</Documentation>
+      </StringVectorProperty>
+      <StringVectorProperty name="OpacityArray" label="Opacity Array" command="SetInputArrayToProcess"
+        number_of_elements="5" element_types="0 0 0 0 2" default_values="1" animateable="0">
+        <ArrayListDomain name="array_list" input_domain_name="input_array">
+          <RequiredProperties>
+            <Property name="Input" function="Input" />
+          </RequiredProperties>
+        </ArrayListDomain>
+        <Documentation>Fraction of light removed over OpacityUnitDistance, in [0, 1].</Documentation>
+      </StringVectorProperty>
+      <StringVectorProperty name="AlbedoArray" label="Albedo Array" command="SetInputArrayToProcess"
+        number_of_elements="5" element_types="0 0 0 0 2" default_values="2" animateable="0">
+        <ArrayListDomain name="array_list" input_domain_name="input_array" none_string="(none)">
+          <RequiredProperties>
+            <Property name="Input" function="Input" />
+          </RequiredProperties>
+        </ArrayListDomain>
+        <Documentation>Single-scattering albedo per voxel in [0, 1]; (none): the Albedo value below.</Documentation>
+      </StringVectorProperty>
+      <StringVectorProperty name="AnisotropyArray" label="Anisotropy Array" command="SetInputArrayToProcess"
+        number_of_elements="5" element_types="0 0 0 0 2" default_values="3" animateable="0">
+        <ArrayListDomain name="array_list" input_domain_name="input_array" none_string="(none)">
+          <RequiredProperties>
+            <Property name="Input" function="Input" />
+          </RequiredProperties>
+        </ArrayListDomain>
+        <Documentation>Henyey-Greenstein asymmetry g per voxel in (-1, 1); (none): isotropic.</Documentation>
+      </StringVectorProperty>
+
+      <IntVectorProperty name="FrameBufferSize" command="SetFrameBufferSize" number_of_elements="1" default_values="16">
+        <IntRangeDomain name="range" min="1" max="1024" />
+        <Documentation>Pixels per edge of each of the six faces of the global cube (R). Cost grows as R^2.</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="ConvergenceTolerance" command="SetConvergenceTolerance" number_of_elements="1" default_values="1e-4">
+        <DoubleRangeDomain name="range" min="0" max="1" />
+        <Documentation>Relaxation stops when the largest relative change of a face radiance in one step is below this.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="Albedo" command="SetAlbedo" number_of_elements="1" default_values="0.5">
+        <DoubleRangeDomain name="range" min="0" max="1" />
+        <Documentation>Single-scattering albedo where no Albedo array is selected.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="OpacityUnitDistance" command="SetOpacityUnitDistance" number_of_elements="1" default_values="0" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0" />
+        <Documentation>The distance over which Opacity is the fraction of light removed; 0: the mean voxel spacing (opacity per voxel).</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="MaximumIterations" command="SetMaximumIterations" number_of_elements="1" default_values="1000" panel_visibility="advanced">
+        <IntRangeDomain name="range" min="1" />
+        <Documentation>Relaxation steps at most; a run that stops here reports Converged = 0.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="Backend" command="SetBackend" number_of_elements="1" default_values="0" panel_visibility="advanced">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Auto" />
+          <Entry value="1" text="OpenGL" />
+          <Entry value="2" text="CPU" />
+        </EnumerationDomain>
+        <Documentation>Where the global cube runs: Auto (OpenGL on a GPU, else the CPU), OpenGL (3D textures on a headless EGL context), CPU (exact voxel traversal, all cores). Both compute the same discretisation.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="Device" command="SetDevice" number_of_elements="1" default_values="0" panel_visibility="advanced">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Auto" />
+          <Entry value="1" text="Software" />
+          <Entry value="2" text="GPU" />
+        </EnumerationDomain>
+        <Documentation>The OpenGL backend's headless context: a GPU through EGL's device platform where there is one (Auto), Mesa's software renderer, or a GPU only.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="Acceleration" command="SetAcceleration" number_of_elements="1" default_values="0" panel_visibility="advanced">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Auto" />
+          <Entry value="1" text="Jacobi" />
+          <Entry value="2" text="Krylov" />
+        </EnumerationDomain>
+        <Documentation>How the relaxation converges: Jacobi sweeps, or GMRES with the sweep as its operator (Auto: GMRES where some albedo is 0.5 or more).</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="NumberOfThreads" command="SetNumberOfThreads" number_of_elements="1" default_values="0" panel_visibility="advanced">
+        <IntRangeDomain name="range" min="0" />
+        <Documentation>CPU threads; 0: all cores.</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="MemoryLimit" command="SetMemoryLimit" number_of_elements="1" default_values="0" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0" />
+        <Documentation>MiB a run may use (checked against its estimate before anything is allocated); 0: the available physical memory.</Documentation>
+      </DoubleVectorProperty>
+      <Hints>
+        <ShowInMenu category="Global Illumination" />
+      </Hints>
+    </SourceProxy>
+  </ProxyGroup>
+
+  <!-- Global Cube Scene: vtkGlobalCubeScene -->
+  <ProxyGroup name="sources">
+    <SourceProxy name="GlobalCubeScene" class="vtkGlobalCubeScene" label="Global Cube Scene">
+      <Documentation
+        long_help="A procedural scene for the global cube (Source, Opacity, Albedo arrays)."
+        short_help="A procedural scene for the global cube.">
+        The scenes of the validation: isothermal-cube, burns-christon, scattering-cube,
+        point-source, wall and haze-block (see `globalcube scenes`), on a Size^3 grid (0: the
+        scene's default size), with the scene's default parameters.
+      </Documentation>
+      <StringVectorProperty name="SceneName" command="SetSceneName" number_of_elements="1" default_values="haze-block">
+        <StringListDomain name="list">
+          <String value="haze-block" />
+          <String value="wall" />
+          <String value="isothermal-cube" />
+          <String value="burns-christon" />
+          <String value="scattering-cube" />
+          <String value="point-source" />
+        </StringListDomain>
+        <Documentation>Which scene.</Documentation>
+      </StringVectorProperty>
+      <IntVectorProperty name="Size" command="SetSize" number_of_elements="1" default_values="16">
+        <IntRangeDomain name="range" min="0" max="1024" />
+        <Documentation>Voxels per axis (0: the scene's default).</Documentation>
+      </IntVectorProperty>
+      <Hints>
+        <ShowInMenu category="Global Illumination" />
+      </Hints>
+    </SourceProxy>
+  </ProxyGroup>
+</ServerManagerConfiguration>

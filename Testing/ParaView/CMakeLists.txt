@@ -1,0 +1,18 @@
+# The ParaView plugin in pvpython (headless: no DISPLAY, offscreen), loaded with LoadPlugin and
+# through PV_PLUGIN_PATH.
+find_program(GLOBALCUBE_PVPYTHON pvpython REQUIRED)
+set(_gc_plugin_dir "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}/paraview-5.11/plugins/GlobalCubePlugin")
+add_test(NAME ParaView.PluginMatchesVTK
+  COMMAND "${GLOBALCUBE_PVPYTHON}" --force-offscreen-rendering
+    "${CMAKE_CURRENT_SOURCE_DIR}/TestPlugin.py" "${_gc_plugin_dir}/GlobalCubePlugin.so")
+add_test(NAME ParaView.PluginFromPluginPath
+  COMMAND "${GLOBALCUBE_PVPYTHON}" --force-offscreen-rendering -c
+    "from paraview.simple import *\ns = GlobalCubeScene(SceneName='wall', Size=6)\ns.UpdatePipeline()\nprint('points', s.GetDataInformation().GetNumberOfPoints())")
+set_tests_properties(ParaView.PluginMatchesVTK PROPERTIES
+  TIMEOUT 300 LABELS paraview PASS_REGULAR_EXPRESSION "plugin OK"
+  ENVIRONMENT "PYTHONPATH=${GLOBALCUBE_PYTHON_PACKAGE_DIR}"
+  ENVIRONMENT_MODIFICATION "DISPLAY=unset:")
+set_tests_properties(ParaView.PluginFromPluginPath PROPERTIES
+  TIMEOUT 120 LABELS paraview PASS_REGULAR_EXPRESSION "points 216"
+  ENVIRONMENT "PV_PLUGIN_PATH=${_gc_plugin_dir}"
+  ENVIRONMENT_MODIFICATION "DISPLAY=unset:")
