@@ -11,7 +11,8 @@ set(_gc_physics_tests
   TestInvariants)
 set(_gc_filter_tests
   TestRadiosityFilter
-  TestHardCases)
+  TestHardCases
+  TestRandomizedCases)
 set(_gc_rendering_tests
   TestOffscreenWindow
   TestOpenGLSweep
@@ -32,6 +33,12 @@ set(_gc_headless ENVIRONMENT_MODIFICATION "DISPLAY=unset:")
 foreach (_gc_test IN LISTS _gc_unit_tests _gc_filter_tests)
   gtest_discover_tests(${_gc_test} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
 endforeach ()
+# The randomized cases: many more under label long, and a hundred on the OpenGL backend.
+gtest_discover_tests(TestRandomizedCases DISCOVERY_TIMEOUT 60 TEST_SUFFIX .Many
+  PROPERTIES TIMEOUT 3600 LABELS long ENVIRONMENT "GLOBALCUBE_RANDOM_CASES=3000")
+gtest_discover_tests(TestRandomizedCases DISCOVERY_TIMEOUT 60 TEST_SUFFIX .OpenGL
+  PROPERTIES TIMEOUT 900 LABELS opengl
+  ENVIRONMENT "GLOBALCUBE_TEST_BACKEND=opengl;GLOBALCUBE_RANDOM_CASES=100" ${_gc_headless})
 # The hard cases again on the OpenGL backend (software renderer).
 gtest_discover_tests(TestHardCases DISCOVERY_TIMEOUT 60 TEST_SUFFIX .OpenGL
   PROPERTIES TIMEOUT 900 LABELS opengl ENVIRONMENT "GLOBALCUBE_TEST_BACKEND=opengl" ${_gc_headless})
