@@ -75,6 +75,48 @@ int HaarPyramid::GetCellWidth(int level, int axis, int index) const
   return std::max(0, std::min(width, this->FineExtent[axis] - index * width));
 }
 
+/// One 2 x 2 x 2 group of level m - 1 under a cell of level m.
+struct HaarPyramid::Group
+{
+  std::size_t Parent;                  ///< the cell at level m
+  std::array<std::size_t, 8> Children; ///< the children at level m - 1 (index a + 2 b + 4 c)
+  std::array<bool, 8> Present;         ///< whether each child exists
+  std::array<PairWeights, 3> Weights;  ///< the widths of the halves along each axis
+};
+
+template <typename Visit>
+void HaarPyramid::ForEachGroup(int m, Visit&& visit) const
+{
+  const std::array<int, 3>& coarse = this->Extents[m];
+  const std::array<int, 3>& fine = this->Extents[m - 1];
+  Group group;
+  for (int k = 0; k < coarse[2]; ++k)
+  {
+    for (int j = 0; j < coarse[1]; ++j)
+    {
+      for (int i = 0; i < coarse[0]; ++i)
+      {
+        const std::array<int, 3> cell = { i, j, k };
+        for (int a = 0; a < 3; ++a)
+        {
+          group.Weights[a] = { static_cast<double>(this->GetCellWidth(m - 1, a, 2 * cell[a])),
+            static_cast<double>(this->GetCellWidth(m - 1, a, 2 * cell[a] + 1)) };
+        }
+        group.Parent = (static_cast<std::size_t>(k) * coarse[1] + j) * coarse[0] + i;
+        for (int child = 0; child < 8; ++child)
+        {
+          const int x = 2 * i + (child & 1);
+          const int y = 2 * j + ((child >> 1) & 1);
+          const int z = 2 * k + ((child >> 2) & 1);
+          group.Present[child] = x < fine[0] && y < fine[1] && z < fine[2];
+          group.Children[child] = (static_cast<std::size_t>(z) * fine[1] + y) * fine[0] + x;
+        }
+        visit(group);
+      }
+    }
+  }
+}
+
 HaarPyramid::HaarPyramid(
   const std::vector<float>& values, const std::array<int, 3>& extent, int channels, int levels)
   : Channels(channels)
@@ -93,51 +135,31 @@ HaarPyramid::HaarPyramid(
     const std::array<int, 3>& fine = this->Extents.back();
     const std::array<int, 3> coarse = { (fine[0] + 1) / 2, (fine[1] + 1) / 2, (fine[2] + 1) / 2 };
     const std::size_t cells = static_cast<std::size_t>(coarse[0]) * coarse[1] * coarse[2];
+    this->Extents.push_back(coarse);
     std::vector<float> lowpass(cells * channels);
     std::vector<float> details(cells * DetailTypes * channels);
     const std::vector<float>& children = this->Lowpass.back();
-    for (int k = 0; k < coarse[2]; ++k)
-    {
-      for (int j = 0; j < coarse[1]; ++j)
+    this->ForEachGroup(m,
+      [&](const Group& group)
       {
-        for (int i = 0; i < coarse[0]; ++i)
+        for (int c = 0; c < channels; ++c)
         {
-          const std::array<int, 3> cell = { i, j, k };
-          std::array<PairWeights, 3> weights;
-          for (int a = 0; a < 3; ++a)
+          double v[8];
+          for (int child = 0; child < 8; ++child)
           {
-            weights[a] = { static_cast<double>(this->GetCellWidth(m - 1, a, 2 * cell[a])),
-              static_cast<double>(this->GetCellWidth(m - 1, a, 2 * cell[a] + 1)) };
+            v[child] = group.Present[child] ? children[group.Children[child] * channels + c] : 0.0;
           }
-          const std::size_t parent = (static_cast<std::size_t>(k) * coarse[1] + j) * coarse[0] + i;
-          for (int c = 0; c < channels; ++c)
+          Analyse(v, 1, group.Weights[0]);
+          Analyse(v, 2, group.Weights[1]);
+          Analyse(v, 4, group.Weights[2]);
+          lowpass[group.Parent * channels + c] = static_cast<float>(v[0]);
+          for (int type = 1; type < 8; ++type)
           {
-            double v[8];
-            for (int child = 0; child < 8; ++child)
-            {
-              const int x = 2 * i + (child & 1);
-              const int y = 2 * j + ((child >> 1) & 1);
-              const int z = 2 * k + ((child >> 2) & 1);
-              const bool present = x < fine[0] && y < fine[1] && z < fine[2];
-              v[child] = present
-                ? children[((static_cast<std::size_t>(z) * fine[1] + y) * fine[0] + x) * channels +
-                    c]
-                : 0.0;
-            }
-            Analyse(v, 1, weights[0]);
-            Analyse(v, 2, weights[1]);
-            Analyse(v, 4, weights[2]);
-            lowpass[parent * channels + c] = static_cast<float>(v[0]);
-            for (int type = 1; type < 8; ++type)
-            {
-              details[(parent * DetailTypes + type - 1) * channels + c] =
-                static_cast<float>(v[type]);
-            }
+            details[(group.Parent * DetailTypes + type - 1) * channels + c] =
+              static_cast<float>(v[type]);
           }
         }
-      }
-    }
-    this->Extents.push_back(coarse);
+      });
     this->Lowpass.push_back(std::move(lowpass));
     this->Details.push_back(std::move(details));
   }
@@ -146,54 +168,35 @@ HaarPyramid::HaarPyramid(
 std::vector<float> HaarPyramid::Synthesize() const
 {
   std::vector<float> current = this->Lowpass.back();
+  const int channels = this->Channels;
   for (int m = this->GetNumberOfLevels(); m >= 1; --m)
   {
-    const std::array<int, 3>& coarse = this->Extents[m];
     const std::array<int, 3>& fine = this->Extents[m - 1];
-    std::vector<float> children(
-      static_cast<std::size_t>(fine[0]) * fine[1] * fine[2] * this->Channels);
+    std::vector<float> children(static_cast<std::size_t>(fine[0]) * fine[1] * fine[2] * channels);
     const std::vector<float>& details = this->Details[m];
-    for (int k = 0; k < coarse[2]; ++k)
-    {
-      for (int j = 0; j < coarse[1]; ++j)
+    this->ForEachGroup(m,
+      [&](const Group& group)
       {
-        for (int i = 0; i < coarse[0]; ++i)
+        for (int c = 0; c < channels; ++c)
         {
-          const std::array<int, 3> cell = { i, j, k };
-          std::array<PairWeights, 3> weights;
-          for (int a = 0; a < 3; ++a)
+          double v[8];
+          v[0] = current[group.Parent * channels + c];
+          for (int type = 1; type < 8; ++type)
           {
-            weights[a] = { static_cast<double>(this->GetCellWidth(m - 1, a, 2 * cell[a])),
-              static_cast<double>(this->GetCellWidth(m - 1, a, 2 * cell[a] + 1)) };
+            v[type] = details[(group.Parent * DetailTypes + type - 1) * channels + c];
           }
-          const std::size_t parent = (static_cast<std::size_t>(k) * coarse[1] + j) * coarse[0] + i;
-          for (int c = 0; c < this->Channels; ++c)
+          Synthesise(v, 4, group.Weights[2]);
+          Synthesise(v, 2, group.Weights[1]);
+          Synthesise(v, 1, group.Weights[0]);
+          for (int child = 0; child < 8; ++child)
           {
-            double v[8];
-            v[0] = current[parent * this->Channels + c];
-            for (int type = 1; type < 8; ++type)
+            if (group.Present[child])
             {
-              v[type] = details[(parent * DetailTypes + type - 1) * this->Channels + c];
-            }
-            Synthesise(v, 4, weights[2]);
-            Synthesise(v, 2, weights[1]);
-            Synthesise(v, 1, weights[0]);
-            for (int child = 0; child < 8; ++child)
-            {
-              const int x = 2 * i + (child & 1);
-              const int y = 2 * j + ((child >> 1) & 1);
-              const int z = 2 * k + ((child >> 2) & 1);
-              if (x < fine[0] && y < fine[1] && z < fine[2])
-              {
-                children[((static_cast<std::size_t>(z) * fine[1] + y) * fine[0] + x) *
-                    this->Channels +
-                  c] = static_cast<float>(v[child]);
-              }
+              children[group.Children[child] * channels + c] = static_cast<float>(v[child]);
             }
           }
         }
-      }
-    }
+      });
     current = std::move(children);
   }
   return current;

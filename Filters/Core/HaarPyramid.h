@@ -53,6 +53,11 @@ public:
   std::vector<float> Synthesize() const;
 
 private:
+  struct Group;
+  /// Calls @p visit for every 2 x 2 x 2 group of level m - 1 (a cell of level m).
+  template <typename Visit>
+  void ForEachGroup(int m, Visit&& visit) const;
+
   int Channels;
   std::array<int, 3> FineExtent;
   std::vector<std::array<int, 3>> Extents;
