@@ -572,6 +572,7 @@ private:
     this->SetCommonUniforms(program, begin, end);
     const std::array<double, 3>& h = this->Context.TheMedium.GetSpacing();
     program->SetUniformf("thinSize", static_cast<float>(std::min({ h[0], h[1], h[2] })));
+    program->SetUniformf("thickOpticalSize", globalcube::ThickOpticalSize);
     this->Projection.Bind("pixelTexture", this->PixelTable);
     this->Projection.Bind("octantTexture", this->Octants);
     this->Projection.Bind("templateTexture", this->Templates);

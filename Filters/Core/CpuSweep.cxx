@@ -14,13 +14,8 @@
 
 namespace globalcube
 {
-
 namespace
 {
-/// Optical thickness (sigma_t times the smallest voxel edge) from which a voxel's faces are shaded
-/// separately (1 - P_u is then above 2%).
-constexpr float ThickOpticalSize = 0.05f;
-
 /// One Jacobi sweep over a range of receivers: gather every pixel, then update the voxel.
 template <int Channels>
 class SweepFunctor

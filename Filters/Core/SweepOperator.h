@@ -49,6 +49,10 @@ struct SweepOutputs
   }
 };
 
+/// Optical thickness (sigma_t times the smallest voxel edge) from which a voxel's faces are shaded
+/// separately (1 - P_u is then above 2%); the same for both backends.
+constexpr float ThickOpticalSize = 0.05f;
+
 /// What a sweep measured.
 struct SweepTally
 {

@@ -10,6 +10,7 @@
 uniform sampler3D octantTexture;  // see ExpandFS.glsl
 uniform sampler3D templateTexture; // R32F: chord bits with the crossed axes in the low 3 bits
 uniform float thinSize;
+uniform float thickOpticalSize; // ThickOpticalSize (SweepOperator.h)
 
 //VTK::Output::Dec
 
@@ -41,12 +42,12 @@ vec3 ExpNegative(vec3 x)
 
 bool Thick(float sigma)
 {
-  return sigma * thinSize >= 0.05;
+  return sigma * thinSize >= thickOpticalSize;
 }
 
 bvec3 Thick(vec3 sigma)
 {
-  return greaterThanEqual(sigma * thinSize, vec3(0.05));
+  return greaterThanEqual(sigma * thinSize, vec3(thickOpticalSize));
 }
 
 bool Any(bool flag)

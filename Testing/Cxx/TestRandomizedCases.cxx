@@ -24,7 +24,8 @@ struct RandomCase
   Medium TheMedium;
   SolverSettings Settings;
   std::string Description;
-  bool Thin = true; ///< no voxel optically thick (tau >= 0.05 along its shortest edge) or opaque
+  bool Thin =
+    true; ///< no voxel optically thick (ThickOpticalSize along its shortest edge) or opaque
 };
 
 RandomCase MakeCase(std::mt19937& random)
@@ -52,7 +53,7 @@ RandomCase MakeCase(std::mt19937& random)
     const double tau = kind < 0.25 ? 0.0 : (kind < 0.6 ? 0.04 * unit(random) : 5.0 * unit(random));
     const bool opaque = kind > 0.9;
     const double shortest = std::min({ spacing[0], spacing[1], spacing[2] });
-    c.Thin = c.Thin && !opaque && tau / h * shortest < 0.05;
+    c.Thin = c.Thin && !opaque && tau / h * shortest < ThickOpticalSize;
     const double source = unit(random) < 0.15 ? std::pow(10.0, -12.0 + 24.0 * unit(random)) : 0.0;
     emitting = emitting || source > 0.0;
     for (int ch = 0; ch < channels; ++ch)
