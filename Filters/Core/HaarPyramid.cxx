@@ -15,9 +15,13 @@ struct PairWeights
   double Second;
 };
 
-/// One axis step of the analysis on the 2 x 2 x 2 group @p v (index a + 2 b + 4 c), in place:
-/// position with the axis bit clear gets the weighted average, the other the difference.
-void Analyse(double* v, int axisBit, const PairWeights& w)
+/**
+ * Apply @p transform to every pair of the 2 x 2 x 2 group @p v (index a + 2 b + 4 c) along the
+ * axis @p axisBit, in place: (v[low], v[high]) with the axis bit clear in low and set in high.
+ * Where the second half does not exist (weight 0) there is no pair, and v[high] is 0.
+ */
+template <typename Transform>
+void TransformPairs(double* v, int axisBit, const PairWeights& w, Transform&& transform)
 {
   for (int low = 0; low < 8; ++low)
   {
@@ -29,33 +33,36 @@ void Analyse(double* v, int axisBit, const PairWeights& w)
     if (w.Second == 0.0)
     {
       v[high] = 0.0;
-      continue;
     }
-    const double average = (w.First * v[low] + w.Second * v[high]) / (w.First + w.Second);
-    v[high] = v[low] - average;
-    v[low] = average;
+    else
+    {
+      transform(v[low], v[high]);
+    }
   }
 }
 
+/// Analysis: the weighted average to the first position, the difference to the second.
+void Analyse(double* v, int axisBit, const PairWeights& w)
+{
+  TransformPairs(v, axisBit, w,
+    [&w](double& first, double& second)
+    {
+      const double average = (w.First * first + w.Second * second) / (w.First + w.Second);
+      second = first - average;
+      first = average;
+    });
+}
+
+/// Synthesis: the inverse of Analyse.
 void Synthesise(double* v, int axisBit, const PairWeights& w)
 {
-  for (int low = 0; low < 8; ++low)
-  {
-    if (low & axisBit)
+  TransformPairs(v, axisBit, w,
+    [&w](double& average, double& difference)
     {
-      continue;
-    }
-    const int high = low | axisBit;
-    if (w.Second == 0.0)
-    {
-      v[high] = 0.0;
-      continue;
-    }
-    const double average = v[low];
-    const double difference = v[high];
-    v[low] = average + difference;
-    v[high] = average - difference * w.First / w.Second;
-  }
+      const double first = average + difference;
+      difference = average - difference * w.First / w.Second;
+      average = first;
+    });
 }
 } // namespace
 
