@@ -17,6 +17,8 @@
 #include <vtkTable.h>
 #include <vtkXMLImageDataReader.h>
 #include <vtkXMLImageDataWriter.h>
+#include <vtkXMLMultiBlockDataWriter.h>
+#include <vtkMultiBlockDataSet.h>
 
 #include <sys/resource.h>
 
@@ -205,6 +207,43 @@ void WriteImage(vtkImageData* image, const std::string& path)
     std::remove(temporary.c_str());
     throw UsageError("cannot write '" + path + "'");
   }
+}
+
+void WriteMultiBlock(vtkMultiBlockDataSet* hierarchy, const std::string& path)
+{
+  vtkNew<vtkXMLMultiBlockDataWriter> writer;
+  ErrorCollector errors;
+  errors.Watch(writer);
+  writer->SetInputData(hierarchy);
+  writer->SetFileName(path.c_str());
+  writer->SetDataModeToAppended();
+  writer->SetCompressorTypeToZLib();
+  const int written = writer->Write();
+  errors.ThrowIfError("cannot write '" + path + "': ");
+  if (!written)
+  {
+    throw UsageError("cannot write '" + path + "'");
+  }
+}
+
+std::string TableCsv(vtkTable* table)
+{
+  std::ostringstream csv;
+  csv.precision(9);
+  for (vtkIdType column = 0; column < table->GetNumberOfColumns(); ++column)
+  {
+    csv << (column ? "," : "") << table->GetColumnName(column);
+  }
+  csv << "\n";
+  for (vtkIdType row = 0; row < table->GetNumberOfRows(); ++row)
+  {
+    for (vtkIdType column = 0; column < table->GetNumberOfColumns(); ++column)
+    {
+      csv << (column ? "," : "") << table->GetValue(row, column).ToDouble();
+    }
+    csv << "\n";
+  }
+  return csv.str();
 }
 
 void AttachProgressBar(vtkAlgorithm* algorithm, const std::string& label)

@@ -17,6 +17,7 @@
 class vtkAlgorithm;
 class vtkDataObject;
 class vtkImageData;
+class vtkMultiBlockDataSet;
 class vtkTable;
 
 namespace globalcube
@@ -67,6 +68,11 @@ private:
 vtkSmartPointer<vtkImageData> ReadImage(const std::string& path);
 /// Write @p data to @p path through a temporary file, so that a failed run leaves no file behind.
 void WriteImage(vtkImageData* image, const std::string& path);
+
+/// Write the blocks of @p hierarchy to @p path (.vtm, its pieces in a folder beside it).
+void WriteMultiBlock(vtkMultiBlockDataSet* hierarchy, const std::string& path);
+/// The columns of @p table as CSV, a header row first.
+std::string TableCsv(vtkTable* table);
 
 /// Show a progress bar on stderr for runs of more than a second.
 void AttachProgressBar(vtkAlgorithm* algorithm, const std::string& label);

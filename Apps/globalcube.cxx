@@ -18,7 +18,11 @@
 #include <vtkOutputWindow.h>
 #include <vtkTable.h>
 
+#include <cmath>
+#include <cstdlib>
 #include <iostream>
+#include <sstream>
+#include <utility>
 
 namespace globalcube
 {
@@ -36,6 +40,9 @@ const char* const Usage = R"(usage:
                    [--tolerance T] [--max-iterations N] [--albedo A]
                    [--opacity-unit-distance D] [--threads N] [--memory-limit MIB]
                    [--acceleration auto|jacobi|krylov] [--json SUMMARY.json]
+                   [--levels M] [--emission-threshold E] [--opacity-threshold O]
+                   [--radiosity-threshold R] [--level-framebuffer R0,R1,...]
+                   [--hierarchy OUT.vtm] [--table OUT.csv]
   globalcube montecarlo IN.vti -o OUT.vti --histories N [--seed S] [--batches B]
                    [--albedo A] [--opacity-unit-distance D] [--threads N] [--json SUMMARY.json]
   globalcube bench flat [--sizes 32,64] [--framebuffer R] [--steps N] [--threads N]
@@ -147,13 +154,57 @@ int Scene(const std::vector<std::string>& args)
   return 0;
 }
 
+/// --levels, the oracles' thresholds and --level-framebuffer.
+void SetHierarchyOptions(const Options& options, vtkGlobalCubeRadiosity* filter)
+{
+  const long long levels = options.Integer("--levels", 0);
+  if (levels < 0 || levels > 30)
+  {
+    throw UsageError("--levels must be between 0 and 30");
+  }
+  filter->SetHierarchyLevels(static_cast<int>(levels));
+  const std::pair<const char*, void (vtkGlobalCubeRadiosity::*)(double)> thresholds[] = {
+    { "--emission-threshold", &vtkGlobalCubeRadiosity::SetEmissionThreshold },
+    { "--opacity-threshold", &vtkGlobalCubeRadiosity::SetOpacityThreshold },
+    { "--radiosity-threshold", &vtkGlobalCubeRadiosity::SetRadiosityThreshold }
+  };
+  for (const auto& threshold : thresholds)
+  {
+    if (options.Has(threshold.first))
+    {
+      const double value = options.Number(threshold.first, 0.0);
+      if (!(value >= 0.0) || !std::isfinite(value))
+      {
+        throw UsageError(std::string(threshold.first) + " must be a finite number >= 0");
+      }
+      (filter->*threshold.second)(value);
+    }
+  }
+  std::istringstream sizes(options.String("--level-framebuffer"));
+  std::string size;
+  for (int level = 0; std::getline(sizes, size, ','); ++level)
+  {
+    char* end = nullptr;
+    const long value = std::strtol(size.c_str(), &end, 10);
+    if (size.empty() || *end != '\0' || value < 1 || value > 1024)
+    {
+      throw UsageError("--level-framebuffer needs sizes between 1 and 1024 per level, "
+                       "finest first (e.g. 64,32,16), not '" + size + "'");
+    }
+    filter->SetLevelFrameBufferSize(level, static_cast<int>(value));
+  }
+}
+
 int Solve(const std::vector<std::string>& args)
 {
   const Options options(args,
     { { "-o", true }, { "--backend", true }, { "--framebuffer", true }, { "--tolerance", true },
       { "--max-iterations", true }, { "--albedo", true }, { "--opacity-unit-distance", true },
       { "--threads", true }, { "--memory-limit", true }, { "--json", true },
-      { "--acceleration", true }, { "--device", true } });
+      { "--acceleration", true }, { "--device", true }, { "--levels", true },
+      { "--emission-threshold", true }, { "--opacity-threshold", true },
+      { "--radiosity-threshold", true }, { "--level-framebuffer", true },
+      { "--hierarchy", true }, { "--table", true } });
   const std::string input = RequireOneInput(options, "input .vti file");
   const std::string output = RequireOutput(options);
   vtkNew<vtkGlobalCubeRadiosity> filter;
@@ -229,9 +280,18 @@ int Solve(const std::vector<std::string>& args)
     throw UsageError("--memory-limit must be >= 0");
   }
   filter->SetMemoryLimit(memory);
+  SetHierarchyOptions(options, filter);
 
   RunOnFile(
     filter, "solve", input, output, options.String("--json"), filter->GetConvergenceOutput());
+  if (options.Has("--hierarchy"))
+  {
+    WriteMultiBlock(filter->GetHierarchyOutput(), options.String("--hierarchy"));
+  }
+  if (options.Has("--table"))
+  {
+    WriteText(options.String("--table"), TableCsv(filter->GetConvergenceOutput()));
+  }
   return 0;
 }
 

@@ -5,7 +5,8 @@
 #include "vtkGlobalCubeSummary.h"
 
 #include "CubeTables.h"
-#include "FlatSolver.h"
+#include "HaarPyramid.h"
+#include "HierarchicalSolver.h"
 #include "vtkGlobalCubeOffscreenWindow.h"
 #include "vtkGlobalCubeProjector.h"
 
@@ -47,7 +48,7 @@ namespace
 const char* const FaceNames[globalcube::FaceCount] = { "-X", "+X", "-Y", "+Y", "-Z", "+Z" };
 const char* const ChannelNames[3] = { "R", "G", "B" };
 
-/// The hierarchy of the flat solve: one level, every voxel a leaf, nothing refined.
+/// The element hierarchy: one image per level, cells of 2^m voxels over the input's voxels.
 void FillHierarchy(vtkMultiBlockDataSet* hierarchy, vtkImageData* input,
   const vtkGlobalCubeInputLayout& layout, const globalcube::SolverResult& result)
 {
@@ -55,29 +56,38 @@ void FillHierarchy(vtkMultiBlockDataSet* hierarchy, vtkImageData* input,
   input->GetBounds(bounds);
   double spacing[3];
   input->GetSpacing(spacing);
-  vtkNew<vtkImageData> level;
-  level->SetDimensions(layout.Voxels[0] + 1, layout.Voxels[1] + 1, layout.Voxels[2] + 1);
-  level->SetSpacing(spacing);
   const bool pointVoxels = layout.Association == vtkDataObject::FIELD_ASSOCIATION_POINTS;
-  level->SetOrigin(bounds[0] - (pointVoxels ? 0.5 * spacing[0] : 0.0),
+  const double corner[3] = { bounds[0] - (pointVoxels ? 0.5 * spacing[0] : 0.0),
     bounds[2] - (pointVoxels ? 0.5 * spacing[1] : 0.0),
-    bounds[4] - (pointVoxels ? 0.5 * spacing[2] : 0.0));
-  const vtkIdType voxels =
-    static_cast<vtkIdType>(layout.Voxels[0]) * layout.Voxels[1] * layout.Voxels[2];
-  vtkNew<vtkUnsignedCharArray> isLeaf;
-  isLeaf->SetName("IsLeaf");
-  isLeaf->SetNumberOfTuples(voxels);
-  isLeaf->Fill(1);
-  vtkNew<vtkUnsignedCharArray> refinedBy;
-  refinedBy->SetName("RefinedBy");
-  refinedBy->SetNumberOfTuples(voxels);
-  refinedBy->Fill(0);
-  level->GetCellData()->AddArray(isLeaf);
-  level->GetCellData()->AddArray(refinedBy);
-  vtkGlobalCubeAddVoxelArray(level->GetCellData(), "Radiosity", result.Radiosity, result.Channels);
-  hierarchy->SetNumberOfBlocks(1);
-  hierarchy->SetBlock(0, level);
-  hierarchy->GetMetaData(0u)->Set(vtkCompositeDataSet::NAME(), "Level 0");
+    bounds[4] - (pointVoxels ? 0.5 * spacing[2] : 0.0) };
+  hierarchy->SetNumberOfBlocks(static_cast<unsigned int>(result.Hierarchy.size()));
+  for (std::size_t m = 0; m < result.Hierarchy.size(); ++m)
+  {
+    const globalcube::HierarchyLevel& cells = result.Hierarchy[m];
+    vtkNew<vtkImageData> level;
+    level->SetDimensions(cells.Extent[0] + 1, cells.Extent[1] + 1, cells.Extent[2] + 1);
+    // The solver's spacing is the medium's (the voxels' edges); the image keeps the input's
+    // signs and units by scaling the input's spacing with the cells per voxel.
+    level->SetSpacing(spacing[0] * layout.Voxels[0] / cells.Extent[0],
+      spacing[1] * layout.Voxels[1] / cells.Extent[1],
+      spacing[2] * layout.Voxels[2] / cells.Extent[2]);
+    level->SetOrigin(corner);
+    const vtkIdType count = static_cast<vtkIdType>(cells.IsLeaf.size());
+    vtkNew<vtkUnsignedCharArray> isLeaf;
+    isLeaf->SetName("IsLeaf");
+    isLeaf->SetNumberOfTuples(count);
+    std::copy(cells.IsLeaf.begin(), cells.IsLeaf.end(), isLeaf->GetPointer(0));
+    vtkNew<vtkUnsignedCharArray> refinedBy;
+    refinedBy->SetName("RefinedBy");
+    refinedBy->SetNumberOfTuples(count);
+    std::copy(cells.RefinedBy.begin(), cells.RefinedBy.end(), refinedBy->GetPointer(0));
+    level->GetCellData()->AddArray(isLeaf);
+    level->GetCellData()->AddArray(refinedBy);
+    vtkGlobalCubeAddVoxelArray(level->GetCellData(), "Radiosity", cells.Radiosity, result.Channels);
+    hierarchy->SetBlock(static_cast<unsigned int>(m), level);
+    hierarchy->GetMetaData(static_cast<unsigned int>(m))
+      ->Set(vtkCompositeDataSet::NAME(), ("Level " + std::to_string(m)).c_str());
+  }
 }
 } // namespace
 
@@ -88,6 +98,42 @@ vtkGlobalCubeRadiosity::vtkGlobalCubeRadiosity()
 }
 
 vtkGlobalCubeRadiosity::~vtkGlobalCubeRadiosity() = default;
+
+void vtkGlobalCubeRadiosity::SetLevelFrameBufferSize(int level, int size)
+{
+  if (level < 0 || size < 0)
+  {
+    vtkErrorMacro(<< "SetLevelFrameBufferSize(" << level << ", " << size
+                  << "): the level and the size must not be negative");
+    return;
+  }
+  if (this->GetLevelFrameBufferSize(level) == size)
+  {
+    return;
+  }
+  if (static_cast<std::size_t>(level) >= this->LevelFrameBufferSizes.size())
+  {
+    this->LevelFrameBufferSizes.resize(level + 1, 0);
+  }
+  this->LevelFrameBufferSizes[level] = size;
+  this->Modified();
+}
+
+int vtkGlobalCubeRadiosity::GetLevelFrameBufferSize(int level) const
+{
+  return level >= 0 && static_cast<std::size_t>(level) < this->LevelFrameBufferSizes.size()
+    ? this->LevelFrameBufferSizes[level]
+    : 0;
+}
+
+void vtkGlobalCubeRadiosity::RemoveAllLevelFrameBufferSizes()
+{
+  if (!this->LevelFrameBufferSizes.empty())
+  {
+    this->LevelFrameBufferSizes.clear();
+    this->Modified();
+  }
+}
 
 vtkMultiBlockDataSet* vtkGlobalCubeRadiosity::GetHierarchyOutput()
 {
@@ -141,8 +187,22 @@ int vtkGlobalCubeRadiosity::RequestData(
     ? globalcube::SolverSettings::AccelerationType::Jacobi
     : (this->Acceleration == KRYLOV ? globalcube::SolverSettings::AccelerationType::Krylov
                                     : globalcube::SolverSettings::AccelerationType::Auto);
+  settings.HierarchyLevels = this->HierarchyLevels;
+  settings.EmissionThreshold = this->EmissionThreshold;
+  settings.OpacityThreshold = this->OpacityThreshold;
+  settings.RadiosityThreshold = this->RadiosityThreshold;
+  settings.LevelFrameBufferSizes = this->LevelFrameBufferSizes;
+  const int maximumLevels = globalcube::HaarPyramid::GetMaximumLevels(medium.GetExtent());
+  if (this->HierarchyLevels > maximumLevels)
+  {
+    vtkErrorMacro(<< "HierarchyLevels " << this->HierarchyLevels << " is more than the "
+                  << maximumLevels << " levels a grid of " << medium.GetExtent()[0] << " x "
+                  << medium.GetExtent()[1] << " x " << medium.GetExtent()[2] << " voxels has");
+    return 0;
+  }
   const double estimateMiB =
-    static_cast<double>(globalcube::FlatSolver::EstimateMemory(medium, settings)) / 1048576.0;
+    static_cast<double>(globalcube::HierarchicalSolver::EstimateMemory(medium, settings)) /
+    1048576.0;
   double limitMiB = this->MemoryLimit;
   if (limitMiB <= 0.0)
   {
@@ -195,7 +255,7 @@ int vtkGlobalCubeRadiosity::RequestData(
   }
 
   globalcube::SolverResult result;
-  const globalcube::FlatSolver solver(medium, settings);
+  const globalcube::HierarchicalSolver solver(medium, settings);
   const auto progress = [this](double fraction)
   {
     this->UpdateProgress(fraction);
@@ -277,6 +337,16 @@ void vtkGlobalCubeRadiosity::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Device: "
      << (this->Device == SOFTWARE ? "Software" : (this->Device == GPU ? "GPU" : "Auto")) << "\n";
   os << indent << "MemoryLimit: " << this->MemoryLimit << "\n";
+  os << indent << "HierarchyLevels: " << this->HierarchyLevels << "\n";
+  os << indent << "EmissionThreshold: " << this->EmissionThreshold << "\n";
+  os << indent << "OpacityThreshold: " << this->OpacityThreshold << "\n";
+  os << indent << "RadiosityThreshold: " << this->RadiosityThreshold << "\n";
+  os << indent << "LevelFrameBufferSizes:";
+  for (int size : this->LevelFrameBufferSizes)
+  {
+    os << " " << size;
+  }
+  os << "\n";
   os << indent << "Acceleration: "
      << (this->Acceleration == JACOBI ? "Jacobi"
                                       : (this->Acceleration == KRYLOV ? "Krylov" : "Auto"))

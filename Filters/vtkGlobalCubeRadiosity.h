@@ -12,13 +12,16 @@
  * Around every voxel the filter projects the whole volume onto the six faces of a cube of
  * FrameBufferSize x FrameBufferSize pixels (the global cube), applies the precomputed correction
  * tables and relaxes (Jacobi) the six per-face radiances of every voxel until the largest relative
- * update is below ConvergenceTolerance. See docs/method.md for the model and its derivation.
+ * update is below ConvergenceTolerance. With HierarchyLevels M > 0 it first solves the Haar
+ * lowpass of level M and refines where the static and dynamic oracles say (the hierarchical
+ * global cube). See docs/method.md for the model and its derivation.
  *
  * Output port 0 is the input with the arrays `Radiosity` (mean outgoing radiance S),
  * `RadiosityFaces` (S per face -X, +X, -Y, +Y, -Z, +Z), `IncidentRadiation` (G) and
  * `AbsorbedPower` (per unit volume), and the run's summary in its field data. Output port 1 is the
- * element hierarchy (a vtkMultiBlockDataSet, one block per level), port 2 the convergence log
- * (a vtkTable, one row per relaxation step).
+ * element hierarchy (a vtkMultiBlockDataSet, one image block "Level m" per level with cell arrays
+ * `IsLeaf`, `RefinedBy` (0 none, 1 static, 2 dynamic, 3 both oracles) and `Radiosity`), port 2 the
+ * convergence log (a vtkTable, one row per relaxation step: level, elements, rays, seconds...).
  *
  * Bad input (missing arrays, values out of range, a run that does not fit in MemoryLimit) is
  * reported with vtkErrorMacro and produces empty outputs. An aborted run keeps the previous output.
@@ -31,6 +34,7 @@
 
 #include "vtkSmartPointer.h" // For the OpenGL backend
 #include <memory>            // For std::unique_ptr
+#include <vector>            // For the per-level frame-buffer sizes
 
 class vtkMultiBlockDataSet;
 class vtkTable;
@@ -134,6 +138,50 @@ public:
 
   ///@{
   /**
+   * Levels M of the hierarchy above the voxels (paper §4): the run solves the Haar lowpass of
+   * level M (cells of 2^M voxels per edge) first and refines where the oracles say, level by
+   * level, down to the voxels. 0 (the default) is the flat global cube. At most
+   * ceil(log2(largest extent)).
+   */
+  vtkSetClampMacro(HierarchyLevels, int, 0, 30);
+  vtkGetMacro(HierarchyLevels, int);
+  ///@}
+
+  ///@{
+  /**
+   * The static oracle: a cluster is refined where a Haar detail coefficient inside it exceeds
+   * EmissionThreshold times the largest Source (emission) or OpacityThreshold (opacity, which is
+   * in [0, 1]). Lower values refine more and approach the flat solve. Default 0.05 each.
+   */
+  vtkSetClampMacro(EmissionThreshold, double, 0.0, VTK_DOUBLE_MAX);
+  vtkGetMacro(EmissionThreshold, double);
+  vtkSetClampMacro(OpacityThreshold, double, 0.0, VTK_DOUBLE_MAX);
+  vtkGetMacro(OpacityThreshold, double);
+  ///@}
+
+  ///@{
+  /**
+   * The dynamic oracle: a cluster is refined when its face values differ by more than this
+   * fraction of the scene's radiosity range (largest minus smallest face value of the current
+   * elements, per channel), checked after every relaxation step. Default 0.05.
+   */
+  vtkSetClampMacro(RadiosityThreshold, double, 0.0, VTK_DOUBLE_MAX);
+  vtkGetMacro(RadiosityThreshold, double);
+  ///@}
+
+  ///@{
+  /**
+   * FrameBufferSize of the elements of level @p level (0: the voxels, where FrameBufferSize
+   * applies unless set here). Unset levels (or 0) use FrameBufferSize / 2^level, at least 2:
+   * a coarse element sees a coarse scene (the paper: 64, 32, 16).
+   */
+  void SetLevelFrameBufferSize(int level, int size);
+  int GetLevelFrameBufferSize(int level) const;
+  void RemoveAllLevelFrameBufferSizes();
+  ///@}
+
+  ///@{
+  /**
    * Refuse runs whose memory estimate exceeds this many MiB; 0 (the default) means the physical
    * memory available when the run starts.
    */
@@ -160,6 +208,10 @@ protected:
   int Device = AUTO_DEVICE;
   int Acceleration = AUTO_ACCELERATION;
   double MemoryLimit = 0.0;
+  int HierarchyLevels = 0;
+  double EmissionThreshold = 0.05;
+  double OpacityThreshold = 0.05;
+  double RadiosityThreshold = 0.05;
 
 private:
   vtkGlobalCubeRadiosity(const vtkGlobalCubeRadiosity&) = delete;
@@ -167,6 +219,7 @@ private:
 
   struct PreviousOutputs;
   std::unique_ptr<PreviousOutputs> Previous;
+  std::vector<int> LevelFrameBufferSizes;
   /// The OpenGL backend, kept between runs with its context.
   vtkSmartPointer<vtkGlobalCubeProjector> Projector;
 };

@@ -11,6 +11,8 @@ set(_gc_core
   FlatSolver
   CpuSweep
   HaarPyramid
+  MediumHierarchy
+  HierarchicalSolver
   MonteCarlo
   SceneLibrary)
 # The VTK pipeline layer.

@@ -1,6 +1,10 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "CellModel.h"
 
+#include "Medium.h"
+
+#include <vtkSMPTools.h>
+
 #include <cmath>
 #include <vector>
 
@@ -223,6 +227,34 @@ void CellModel::Update(const CellMaterial& material, const Gather& gather, CellU
   result.LeavingPower = leaving;
   result.AbsorbedPower = result.EmittedPower + collided - leaving;
   result.EscapedPower = escaped;
+}
+
+void EmissionFaces(const Medium& medium, const CellModel& cell, std::vector<float>& faces)
+{
+  const int channels = medium.GetNumberOfChannels();
+  const std::size_t values = medium.GetNumberOfVoxels() * channels;
+  faces.assign(values * FaceCount, 0.0f);
+  vtkSMPTools::For(0, static_cast<vtkIdType>(values),
+    [&](vtkIdType begin, vtkIdType end)
+    {
+      CellUpdate update;
+      for (vtkIdType n = begin; n < end; ++n)
+      {
+        if (medium.Emission[n] == 0.0f)
+        {
+          continue;
+        }
+        const CellMaterial material = { medium.Extinction[n], medium.Albedo[n], medium.Emission[n],
+          medium.Anisotropy[n] };
+        cell.Update(material, CellModel::Gather(), update);
+        const vtkIdType voxel = n / channels;
+        const int c = static_cast<int>(n % channels);
+        for (int f = 0; f < FaceCount; ++f)
+        {
+          faces[(voxel * FaceCount + f) * channels + c] = static_cast<float>(update.Faces[f]);
+        }
+      }
+    });
 }
 
 } // namespace globalcube

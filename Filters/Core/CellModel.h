@@ -27,6 +27,7 @@
 #include "PhaseTables.h"
 
 #include <array>
+#include <vector>
 
 namespace globalcube
 {
@@ -91,6 +92,12 @@ private:
   const CubeTables& Tables;
   const PhaseTables* Phase;
 };
+
+class Medium;
+
+/// The value of every face before any light is gathered: each voxel's own emission, Q e
+/// (faces[(voxel * FaceCount + face) * channels + channel]).
+void EmissionFaces(const Medium& medium, const CellModel& cell, std::vector<float>& faces);
 
 } // namespace globalcube
 

@@ -22,12 +22,14 @@ class SweepFunctor
 {
 public:
   SweepFunctor(const Medium& medium, const CubeTables& tables, const CellModel& cell,
-    const std::vector<PixelWalk>& walks, const float* previous, SweepOutputs& outputs)
+    const std::vector<PixelWalk>& walks, const float* previous, const std::size_t* receivers,
+    SweepOutputs& outputs)
     : TheMedium(medium)
     , Tables(tables)
     , Cell(cell)
     , Walks(walks)
     , Previous(previous)
+    , Receivers(receivers)
     , Outputs(outputs)
   {
     const std::array<double, 3>& h = medium.GetSpacing();
@@ -63,8 +65,9 @@ public:
     const double volume = this->TheMedium.GetVoxelVolume();
     RayResult<Channels> ray;
     CellUpdate update;
-    for (vtkIdType p = begin; p < end; ++p)
+    for (vtkIdType r = begin; r < end; ++r)
     {
+      const vtkIdType p = this->Receivers ? static_cast<vtkIdType>(this->Receivers[r]) : r;
       const std::array<int, 3> ijk = { static_cast<int>(p % extent[0]),
         static_cast<int>((p / extent[0]) % extent[1]),
         static_cast<int>(p / (static_cast<vtkIdType>(extent[0]) * extent[1])) };
@@ -205,6 +208,7 @@ private:
   const CellModel& Cell;
   const std::vector<PixelWalk>& Walks;
   const float* Previous;
+  const std::size_t* Receivers; ///< null: receiver r is voxel r
   SweepOutputs& Outputs;
   float ThinSize = 0.0f; ///< the smallest voxel edge
   vtkSMPThreadLocal<std::vector<float>> Radiance;
@@ -234,19 +238,26 @@ public:
   }
 
   void LoadFaces(const std::vector<float>& faces) override { this->Input = faces; }
+  void SetReceivers(const std::vector<std::size_t>& receivers) override
+  {
+    this->Receivers = receivers;
+  }
 
   bool Sweep(const std::function<bool(double)>& progress, SweepTally& tally) override
   {
     SweepFunctor<Channels> functor(this->Context.TheMedium, this->Context.Tables,
-      this->Context.Cell, this->Walks, this->Input.data(), this->Outputs);
+      this->Context.Cell, this->Walks, this->Input.data(),
+      this->Receivers.empty() ? nullptr : this->Receivers.data(), this->Outputs);
+    const vtkIdType count =
+      this->Receivers.empty() ? this->Voxels : static_cast<vtkIdType>(this->Receivers.size());
     tally = SweepTally();
-    for (vtkIdType begin = 0; begin < this->Voxels; begin += this->Batch)
+    for (vtkIdType begin = 0; begin < count; begin += this->Batch)
     {
-      const vtkIdType end = std::min(this->Voxels, begin + this->Batch);
+      const vtkIdType end = std::min(count, begin + this->Batch);
       vtkSMPTools::For(begin, end, functor);
       tally.VoxelSteps += functor.SweepSteps;
       tally.MaxUpdate = std::max(tally.MaxUpdate, functor.SweepMaxUpdate);
-      if (progress && !progress(static_cast<double>(end) / this->Voxels))
+      if (progress && !progress(static_cast<double>(end) / count))
       {
         return false;
       }
@@ -268,6 +279,7 @@ private:
   const vtkIdType Voxels;
   const vtkIdType Batch;
   std::vector<PixelWalk> Walks;
+  std::vector<std::size_t> Receivers; ///< empty: every voxel
   std::vector<float> Input;
   SweepOutputs Outputs;
 };

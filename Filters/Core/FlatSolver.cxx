@@ -23,35 +23,6 @@ using Clock = std::chrono::steady_clock;
 /// sweeps (the error shrinks by about the albedo per sweep).
 constexpr float KrylovAlbedo = 0.5f;
 
-/// The value of every face before any light is gathered: the voxel's own emission, Q e.
-void InitialFaces(const Medium& medium, const CellModel& cell, std::vector<float>& faces)
-{
-  const int channels = medium.GetNumberOfChannels();
-  const std::size_t values = medium.GetNumberOfVoxels() * channels;
-  faces.assign(values * FaceCount, 0.0f);
-  vtkSMPTools::For(0, static_cast<vtkIdType>(values),
-    [&](vtkIdType begin, vtkIdType end)
-    {
-      CellUpdate update;
-      for (vtkIdType n = begin; n < end; ++n)
-      {
-        if (medium.Emission[n] == 0.0f)
-        {
-          continue;
-        }
-        const CellMaterial material = { medium.Extinction[n], medium.Albedo[n], medium.Emission[n],
-          medium.Anisotropy[n] };
-        cell.Update(material, CellModel::Gather(), update);
-        const vtkIdType voxel = n / channels;
-        const int c = static_cast<int>(n % channels);
-        for (int f = 0; f < FaceCount; ++f)
-        {
-          faces[(voxel * FaceCount + f) * channels + c] = static_cast<float>(update.Faces[f]);
-        }
-      }
-    });
-}
-
 /// The relaxation of one medium: Jacobi sweeps, or GMRES with the sweep as its operator.
 class Relaxation
 {
@@ -76,7 +47,7 @@ public:
   {
     const Clock::time_point start = Clock::now();
     std::vector<float> faces;
-    InitialFaces(this->TheMedium, this->Cell, faces);
+    EmissionFaces(this->TheMedium, this->Cell, faces);
     this->Emission = faces;
     this->Operator->LoadFaces(faces);
     const bool finished = this->UseKrylov() ? this->Gmres(faces) : this->Jacobi();
@@ -107,6 +78,13 @@ public:
       result.AbsorbedPower[n % channels] += outputs.Absorbed[n];
       result.EscapedPower[n % channels] += outputs.Escaped[n];
     }
+    HierarchyLevel voxels;
+    voxels.Extent = this->TheMedium.GetExtent();
+    voxels.Spacing = this->TheMedium.GetSpacing();
+    voxels.IsLeaf.assign(this->Voxels, 1);
+    voxels.RefinedBy.assign(this->Voxels, 0);
+    voxels.Radiosity = result.Radiosity;
+    result.Hierarchy.assign(1, std::move(voxels));
     result.Seconds = std::chrono::duration<double>(Clock::now() - start).count();
     return true;
   }

@@ -11,7 +11,9 @@
 #include "Medium.h"
 #include "SweepOperator.h"
 
+#include <array>
 #include <cstddef>
+#include <cstdint>
 #include <functional>
 #include <string>
 #include <vector>
@@ -36,6 +38,30 @@ struct SolverSettings
   };
   AccelerationType Acceleration = AccelerationType::Auto;
   int KrylovDimension = 20;
+
+  /// The hierarchy (HierarchicalSolver.h): levels M above the voxels; 0 is the flat solve.
+  int HierarchyLevels = 0;
+  /// Static oracle: refine a cluster where an emission detail inside it exceeds this fraction of
+  /// the largest Source, or an opacity detail exceeds this opacity.
+  double EmissionThreshold = 0.05;
+  double OpacityThreshold = 0.05;
+  /// Dynamic oracle: refine a cluster whose face values differ by more than this fraction of the
+  /// scene's radiosity range (the largest minus the smallest face value, per channel).
+  double RadiosityThreshold = 0.05;
+  /// R at level m (index m); missing or 0: FrameBufferSize / 2^m, at least 2 (the paper's
+  /// 64 / 32 / 16).
+  std::vector<int> LevelFrameBufferSizes;
+  /// The R of level @p level.
+  int GetLevelFrameBufferSize(int level) const
+  {
+    if (level < static_cast<int>(this->LevelFrameBufferSizes.size()) &&
+      this->LevelFrameBufferSizes[level] > 0)
+    {
+      return this->LevelFrameBufferSizes[level];
+    }
+    const int halved = this->FrameBufferSize >> level;
+    return halved >= 2 ? halved : (this->FrameBufferSize < 2 ? this->FrameBufferSize : 2);
+  }
 };
 
 /// One relaxation sweep, a row of the convergence table (the paper's Table 1).
@@ -52,6 +78,16 @@ struct RelaxationStep
   double MaxUpdate = 0.0;
 };
 
+/// One level of the element hierarchy as the run left it (the filter's output port 1).
+struct HierarchyLevel
+{
+  std::array<int, 3> Extent = { 0, 0, 0 };
+  std::array<double, 3> Spacing = { 1.0, 1.0, 1.0 };
+  std::vector<std::uint8_t> IsLeaf;    ///< per cell: 1 where the cell is a receiving element
+  std::vector<std::uint8_t> RefinedBy; ///< per cell: 0 not refined, 1 static, 2 dynamic, 3 both
+  std::vector<float> Radiosity;        ///< per cell and channel
+};
+
 struct SolverResult
 {
   int Channels = 1;
@@ -63,6 +99,8 @@ struct SolverResult
   std::vector<float> IncidentRadiation;
   std::vector<float> AbsorbedPowerDensity;
   std::vector<RelaxationStep> Steps;
+  /// Level m at index m; the flat solve has one level, every voxel a leaf.
+  std::vector<HierarchyLevel> Hierarchy;
   int Iterations = 0;
   double Residual = 0.0;
   bool Converged = false;

@@ -25,20 +25,28 @@ bool Inside(double x, double y, double z, const std::array<double, 6>& box)
   return x >= box[0] && x <= box[1] && y >= box[2] && y <= box[3] && z >= box[4] && z <= box[5];
 }
 
-/// A gray scene on the cube [0, width]^3 sampled at voxel centres.
-SceneArrays Sample(int size, double width, const VoxelFunction& voxel)
+/// A grid of size^3 voxels on the cube [0, width]^3 with @p channels channels, all zero.
+SceneArrays EmptyScene(int size, double width, int channels)
 {
   SceneArrays scene;
   scene.Extent = { size, size, size };
   const double h = width / size;
   scene.Spacing = { h, h, h };
   scene.Origin = { 0.5 * h, 0.5 * h, 0.5 * h };
-  const std::size_t voxels = static_cast<std::size_t>(size) * size * size;
-  scene.Source.resize(voxels);
-  scene.Opacity.resize(voxels);
-  scene.Albedo.resize(voxels);
-  std::vector<float> anisotropy(voxels);
-  bool anisotropic = false;
+  scene.Channels = channels;
+  const std::size_t values = static_cast<std::size_t>(size) * size * size * channels;
+  scene.Source.resize(values);
+  scene.Opacity.resize(values);
+  scene.Albedo.resize(values);
+  return scene;
+}
+
+/// Calls visit(voxel, x, y, z) at every voxel centre of @p scene.
+template <typename Visit>
+void ForEachCentre(const SceneArrays& scene, Visit&& visit)
+{
+  const int size = scene.Extent[0];
+  const double h = scene.Spacing[0];
   std::size_t n = 0;
   for (int k = 0; k < size; ++k)
   {
@@ -46,22 +54,92 @@ SceneArrays Sample(int size, double width, const VoxelFunction& voxel)
     {
       for (int i = 0; i < size; ++i, ++n)
       {
-        const Voxel v = voxel((i + 0.5) * h, (j + 0.5) * h, (k + 0.5) * h);
-        scene.Source[n] = static_cast<float>(v.Source);
-        // Opacity per voxel (OpacityUnitDistance = spacing): alpha = 1 - exp(-sigma h).
-        scene.Opacity[n] =
-          std::isinf(v.Extinction) ? 1.0f : static_cast<float>(-std::expm1(-v.Extinction * h));
-        scene.Albedo[n] = static_cast<float>(v.Albedo);
-        anisotropy[n] = static_cast<float>(v.Anisotropy);
-        anisotropic = anisotropic || v.Anisotropy != 0.0;
+        visit(n, (i + 0.5) * h, (j + 0.5) * h, (k + 0.5) * h);
       }
     }
   }
+}
+
+/// Opacity per voxel (OpacityUnitDistance = spacing): alpha = 1 - exp(-sigma h).
+float VoxelOpacity(double extinction, double h)
+{
+  return std::isinf(extinction) ? 1.0f : static_cast<float>(-std::expm1(-extinction * h));
+}
+
+/// A gray scene on the cube [0, width]^3 sampled at voxel centres.
+SceneArrays Sample(int size, double width, const VoxelFunction& voxel)
+{
+  SceneArrays scene = EmptyScene(size, width, 1);
+  std::vector<float> anisotropy(scene.Source.size());
+  bool anisotropic = false;
+  ForEachCentre(scene,
+    [&](std::size_t n, double x, double y, double z)
+    {
+      const Voxel v = voxel(x, y, z);
+      scene.Source[n] = static_cast<float>(v.Source);
+      scene.Opacity[n] = VoxelOpacity(v.Extinction, scene.Spacing[0]);
+      scene.Albedo[n] = static_cast<float>(v.Albedo);
+      anisotropy[n] = static_cast<float>(v.Anisotropy);
+      anisotropic = anisotropic || v.Anisotropy != 0.0;
+    });
   if (anisotropic)
   {
     scene.Anisotropy = std::move(anisotropy);
   }
   return scene;
+}
+
+/// One voxel of an RGB scene: gray extinction, coloured albedo and emission.
+struct ColourVoxel
+{
+  double Extinction = 0.0;
+  std::array<double, 3> Albedo = { 0.0, 0.0, 0.0 };
+  std::array<double, 3> Source = { 0.0, 0.0, 0.0 };
+};
+
+/// An RGB room: the first of @p objects that contains a voxel's centre gives it its material,
+/// else @p air.
+struct ColourObject
+{
+  std::array<double, 6> Box;
+  ColourVoxel Material;
+};
+
+SceneArrays SampleRoom(int size, const std::vector<ColourObject>& objects, const ColourVoxel& air)
+{
+  SceneArrays scene = EmptyScene(size, 1.0, 3);
+  ForEachCentre(scene,
+    [&](std::size_t n, double x, double y, double z)
+    {
+      const ColourVoxel* material = &air;
+      for (const ColourObject& object : objects)
+      {
+        if (Inside(x, y, z, object.Box))
+        {
+          material = &object.Material;
+          break;
+        }
+      }
+      for (int c = 0; c < 3; ++c)
+      {
+        scene.Source[3 * n + c] = static_cast<float>(material->Source[c]);
+        scene.Opacity[3 * n + c] = VoxelOpacity(material->Extinction, scene.Spacing[0]);
+        scene.Albedo[3 * n + c] = static_cast<float>(material->Albedo[c]);
+      }
+    });
+  return scene;
+}
+
+/// An opaque surface of albedo @p albedo.
+ColourVoxel Surface(const std::array<double, 3>& albedo)
+{
+  return ColourVoxel{ INFINITY, albedo, { 0.0, 0.0, 0.0 } };
+}
+
+/// An opaque, black lamp that shows radiance @p source.
+ColourVoxel Lamp(const std::array<double, 3>& source)
+{
+  return ColourVoxel{ INFINITY, { 0.0, 0.0, 0.0 }, source };
 }
 
 struct SceneDefinition
@@ -176,6 +254,49 @@ const std::map<std::string, SceneDefinition>& Definitions()
               }
               return Voxel{ haze, albedo, 0.0, g };
             });
+        } } },
+    { "lounge",
+      { "RGB room after the paper's Fig. 11: a red and a blue sofa, a semi-transparent green "
+        "table with a yellow book, a ceiling lamp, floor and back wall, participating haze",
+        64, { { "haze", 0.5 }, { "lamp", 20.0 }, { "table-opacity", 0.3 } },
+        [](int size, const std::map<std::string, double>& p)
+        {
+          const double lamp = p.at("lamp");
+          const ColourVoxel table{ -std::log1p(-p.at("table-opacity")) * size,
+            { 0.5, 0.8, 0.5 }, { 0.0, 0.0, 0.0 } };
+          return SampleRoom(size,
+            { { { 0.42, 0.58, 0.42, 0.58, 0.86, 0.9 }, Lamp({ lamp, 0.95 * lamp, 0.8 * lamp }) },
+              { { 0.45, 0.55, 0.46, 0.54, 0.29, 0.33 }, Surface({ 0.8, 0.7, 0.1 }) },
+              { { 0.33, 0.67, 0.4, 0.6, 0.25, 0.29 }, table },
+              { { 0.1, 0.45, 0.62, 0.86, 0.06, 0.24 }, Surface({ 0.75, 0.15, 0.1 }) },
+              { { 0.1, 0.45, 0.8, 0.9, 0.24, 0.45 }, Surface({ 0.75, 0.15, 0.1 }) },
+              { { 0.55, 0.9, 0.14, 0.38, 0.06, 0.24 }, Surface({ 0.1, 0.2, 0.75 }) },
+              { { 0.55, 0.9, 0.1, 0.2, 0.24, 0.45 }, Surface({ 0.1, 0.2, 0.75 }) },
+              { { 0.0, 1.0, 0.0, 1.0, 0.0, 0.06 }, Surface({ 0.6, 0.6, 0.6 }) },
+              { { 0.0, 1.0, 0.94, 1.0, 0.0, 1.0 }, Surface({ 0.7, 0.65, 0.55 }) } },
+            ColourVoxel{ p.at("haze"), { 0.6, 0.6, 0.6 }, { 0.0, 0.0, 0.0 } });
+        } } },
+    { "entrance",
+      { "RGB house entrance after the paper's Fig. 12: a square ceiling light, two small lights "
+        "beside the door hidden behind red panels, floor, ceiling and front wall, thin haze",
+        64, { { "haze", 0.3 }, { "ceiling-light", 10.0 }, { "door-lights", 40.0 } },
+        [](int size, const std::map<std::string, double>& p)
+        {
+          const double ceiling = p.at("ceiling-light");
+          const double door = p.at("door-lights");
+          const ColourVoxel red = Surface({ 0.8, 0.1, 0.08 });
+          const ColourVoxel doorLight = Lamp({ door, 0.9 * door, 0.7 * door });
+          return SampleRoom(size,
+            { { { 0.4, 0.6, 0.4, 0.6, 0.9, 0.94 }, Lamp({ ceiling, ceiling, ceiling }) },
+              { { 0.27, 0.34, 0.84, 0.88, 0.34, 0.46 }, doorLight },
+              { { 0.66, 0.73, 0.84, 0.88, 0.34, 0.46 }, doorLight },
+              { { 0.24, 0.37, 0.78, 0.81, 0.3, 0.5 }, red },
+              { { 0.63, 0.76, 0.78, 0.81, 0.3, 0.5 }, red },
+              { { 0.4, 0.6, 0.86, 0.9, 0.06, 0.62 }, Surface({ 0.4, 0.25, 0.1 }) },
+              { { 0.0, 1.0, 0.0, 1.0, 0.0, 0.06 }, Surface({ 0.5, 0.5, 0.5 }) },
+              { { 0.0, 1.0, 0.0, 1.0, 0.94, 1.0 }, Surface({ 0.7, 0.7, 0.7 }) },
+              { { 0.0, 1.0, 0.9, 1.0, 0.0, 1.0 }, Surface({ 0.75, 0.7, 0.6 }) } },
+            ColourVoxel{ p.at("haze"), { 0.5, 0.5, 0.5 }, { 0.0, 0.0, 0.0 } });
         } } },
   };
   return definitions;

@@ -77,6 +77,13 @@ public:
   /// The faces the next sweep gathers from.
   virtual void LoadFaces(const std::vector<float>& faces) = 0;
   /**
+   * Gather only @p receivers (voxel indices, ascending) in the following sweeps; empty: every
+   * voxel (the default). The hierarchy gathers its leaf elements this way. The outputs of other
+   * voxels are then unspecified, so the faces must be loaded before each sweep (ChainFaces does
+   * not apply). An operator may gather more voxels than asked for.
+   */
+  virtual void SetReceivers(const std::vector<std::size_t>& receivers) = 0;
+  /**
    * Gather every receiver from the loaded faces. @p progress is called between batches with the
    * fraction of this sweep done; when it returns false the sweep stops and returns false.
    */
