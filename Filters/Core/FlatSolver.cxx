@@ -5,6 +5,7 @@
 #include "CpuSweep.h"
 #include "CubeTables.h"
 #include "PhaseTables.h"
+#include "Relaxation.h"
 #include "VoxelTraversal.h"
 
 #include <vtkSMPTools.h>
@@ -19,15 +20,11 @@ namespace
 {
 using Clock = std::chrono::steady_clock;
 
-/// Largest albedo from which Auto acceleration uses GMRES: below it Jacobi converges in a few
-/// sweeps (the error shrinks by about the albedo per sweep).
-constexpr float KrylovAlbedo = 0.5f;
-
-/// The relaxation of one medium: Jacobi sweeps, or GMRES with the sweep as its operator.
-class Relaxation
+/// The flat solve of one medium: the voxels are the receivers.
+class FlatRun
 {
 public:
-  Relaxation(const Medium& medium, const SolverSettings& settings,
+  FlatRun(const Medium& medium, const SolverSettings& settings,
     const FlatSolver::ProgressCallback& progress, const SweepOperatorFactory& factory)
     : TheMedium(medium)
     , Settings(settings)
@@ -35,7 +32,6 @@ public:
     , Tables(settings.FrameBufferSize, medium.GetSpacing(), medium.GetExtent())
     , Phase(Tables)
     , Cell(Tables, &Phase)
-    , Voxels(medium.GetNumberOfVoxels())
   {
     this->Phase.Prepare(medium.Anisotropy);
     const SweepContext context = { medium, this->Tables, this->Phase, this->Cell };
@@ -48,10 +44,13 @@ public:
     const Clock::time_point start = Clock::now();
     std::vector<float> faces;
     EmissionFaces(this->TheMedium, this->Cell, faces);
-    this->Emission = faces;
-    this->Operator->LoadFaces(faces);
-    const bool finished = this->UseKrylov() ? this->Gmres(faces) : this->Jacobi();
-    if (!finished)
+    const std::size_t voxels = this->TheMedium.GetNumberOfVoxels();
+    RelaxationStep row;
+    row.Elements = voxels;
+    row.Rays = voxels * this->Tables.GetNumberOfPixels();
+    Relaxation relaxation(*this->Operator, faces, this->Settings, this->Progress, row);
+    const bool krylov = Relaxation::UseKrylov(this->Settings, this->TheMedium.Albedo);
+    if (!relaxation.Run(std::move(faces), krylov))
     {
       return false;
     }
@@ -64,11 +63,11 @@ public:
     result.Radiosity = std::move(outputs.Radiosity);
     result.IncidentRadiation = std::move(outputs.IncidentRadiation);
     result.AbsorbedPowerDensity = std::move(outputs.AbsorbedPowerDensity);
-    result.Steps = std::move(this->Steps);
+    result.Steps = std::move(relaxation.GetSteps());
     result.Iterations = static_cast<int>(result.Steps.size());
-    result.Residual = this->Residual;
-    result.Converged = this->Residual < this->Settings.ConvergenceTolerance;
-    result.Accelerated = this->UseKrylov();
+    result.Residual = relaxation.GetResidual();
+    result.Converged = result.Residual < this->Settings.ConvergenceTolerance;
+    result.Accelerated = krylov;
     result.EmittedPower.assign(channels, 0.0);
     result.AbsorbedPower.assign(channels, 0.0);
     result.EscapedPower.assign(channels, 0.0);
@@ -78,275 +77,25 @@ public:
       result.AbsorbedPower[n % channels] += outputs.Absorbed[n];
       result.EscapedPower[n % channels] += outputs.Escaped[n];
     }
-    HierarchyLevel voxels;
-    voxels.Extent = this->TheMedium.GetExtent();
-    voxels.Spacing = this->TheMedium.GetSpacing();
-    voxels.IsLeaf.assign(this->Voxels, 1);
-    voxels.RefinedBy.assign(this->Voxels, 0);
-    voxels.Radiosity = result.Radiosity;
-    result.Hierarchy.assign(1, std::move(voxels));
+    HierarchyLevel cells;
+    cells.Extent = this->TheMedium.GetExtent();
+    cells.Spacing = this->TheMedium.GetSpacing();
+    cells.IsLeaf.assign(voxels, 1);
+    cells.RefinedBy.assign(voxels, 0);
+    cells.Radiosity = result.Radiosity;
+    result.Hierarchy.assign(1, std::move(cells));
     result.Seconds = std::chrono::duration<double>(Clock::now() - start).count();
     return true;
   }
 
 private:
-  bool UseKrylov() const
-  {
-    switch (this->Settings.Acceleration)
-    {
-      case SolverSettings::AccelerationType::Jacobi:
-        return false;
-      case SolverSettings::AccelerationType::Krylov:
-        return true;
-      default:
-        return *std::max_element(this->TheMedium.Albedo.begin(), this->TheMedium.Albedo.end()) >=
-          KrylovAlbedo;
-    }
-  }
-
-  /**
-   * One gather of every receiver from the loaded faces (the operator's output faces are then
-   * Q e + K faces). Returns false when aborted; @p maxUpdate is the largest relative change of a
-   * face.
-   */
-  bool Sweep(double& maxUpdate)
-  {
-    const Clock::time_point sweepStart = Clock::now();
-    const int done = static_cast<int>(this->Steps.size());
-    const auto progress = [&](double fraction)
-    {
-      return !this->Progress ||
-        this->Progress(std::min(0.99, (done + fraction) / this->ExpectedSweeps));
-    };
-    SweepTally tally;
-    if (!this->Operator->Sweep(progress, tally))
-    {
-      return false;
-    }
-    maxUpdate = tally.MaxUpdate;
-    RelaxationStep row;
-    row.Step = done + 1;
-    row.Elements = this->Voxels;
-    row.Rays = this->Voxels * this->Tables.GetNumberOfPixels();
-    row.VoxelSteps = tally.VoxelSteps;
-    row.Seconds = std::chrono::duration<double>(Clock::now() - sweepStart).count();
-    row.MaxUpdate = maxUpdate;
-    this->Steps.push_back(row);
-    return true;
-  }
-
-  /// Geometric convergence: extrapolate the sweeps still needed from the last two residuals.
-  void EstimateSweeps(double previous, double current)
-  {
-    const double tolerance = this->Settings.ConvergenceTolerance;
-    const int done = static_cast<int>(this->Steps.size());
-    if (std::isfinite(previous) && current > 0.0 && current < previous)
-    {
-      const double left = std::log(tolerance / current) / std::log(current / previous);
-      this->ExpectedSweeps =
-        std::min<double>(this->Settings.MaximumIterations, done + std::max(0.0, left) + 1.0);
-    }
-    else
-    {
-      this->ExpectedSweeps = std::max<double>(this->ExpectedSweeps, done + 1);
-    }
-  }
-
-  /// Jacobi sweeps from the loaded faces; the operator keeps the faces between them.
-  bool Jacobi()
-  {
-    double previous = INFINITY;
-    while (static_cast<int>(this->Steps.size()) < this->Settings.MaximumIterations)
-    {
-      if (!this->Sweep(this->Residual))
-      {
-        return false;
-      }
-      this->EstimateSweeps(previous, this->Residual);
-      previous = this->Residual;
-      if (this->Residual < this->Settings.ConvergenceTolerance ||
-        static_cast<int>(this->Steps.size()) >= this->Settings.MaximumIterations)
-      {
-        break;
-      }
-      this->Operator->ChainFaces();
-    }
-    return true;
-  }
-
-  /**
-   * GMRES(m) on (I - K) S = Q e, where K is the linear part of a sweep (one sweep per Krylov
-   * vector). Each cycle ends with a Jacobi sweep from its solution: that sweep's largest relative
-   * update is the convergence measure of the Jacobi path, and it leaves consistent outputs.
-   */
-  bool Gmres(std::vector<float>& faces)
-  {
-    const std::size_t size = faces.size();
-    std::vector<double> x(faces.begin(), faces.end()); // start from b = Q e
-    const double sourceNorm = Norm(x);
-    const int m = std::max(1, this->Settings.KrylovDimension);
-    std::vector<std::vector<double>> basis(m + 1, std::vector<double>(size));
-    std::vector<float> argument(size);
-    std::vector<float> swept(size);
-    double innerTolerance = 0.1 * this->Settings.ConvergenceTolerance;
-    double previous = INFINITY;
-    int stagnantCycles = 0;
-    for (;;)
-    {
-      // The Jacobi sweep from x: S = Q e + K x. Its change S - x is the residual b - (I - K) x.
-      std::copy(x.begin(), x.end(), argument.begin());
-      this->Operator->LoadFaces(argument);
-      if (!this->Sweep(this->Residual))
-      {
-        return false;
-      }
-      this->EstimateSweeps(previous, this->Residual);
-      if (this->Residual < this->Settings.ConvergenceTolerance || sourceNorm == 0.0 ||
-        static_cast<int>(this->Steps.size()) >= this->Settings.MaximumIterations)
-      {
-        return true;
-      }
-      // Near the single-precision floor of the sweep GMRES stops gaining; Jacobi sweeps from here
-      // settle on the sweep's own fixed point.
-      stagnantCycles = this->Residual > 0.5 * previous ? stagnantCycles + 1 : 0;
-      previous = this->Residual;
-      if (stagnantCycles >= 2)
-      {
-        this->Operator->ChainFaces();
-        return this->Jacobi();
-      }
-      this->Operator->StoreFaces(swept);
-      std::vector<double>& r = basis[0];
-      for (std::size_t n = 0; n < size; ++n)
-      {
-        r[n] = swept[n] - x[n];
-      }
-      const double beta = Norm(r);
-      if (!(beta > 0.0))
-      {
-        return true; // x is the exact fixed point of the sweep
-      }
-      Scale(r, 1.0 / beta);
-      std::vector<std::vector<double>> H(m + 1, std::vector<double>(m, 0.0));
-      std::vector<double> cs(m), sn(m), g(m + 1, 0.0);
-      g[0] = beta;
-      int j = 0;
-      for (; j < m && static_cast<int>(this->Steps.size()) < this->Settings.MaximumIterations;)
-      {
-        // w = (I - K) v_j
-        std::copy(basis[j].begin(), basis[j].end(), argument.begin());
-        std::vector<double>& w = basis[j + 1];
-        if (!this->ApplyK(argument, swept, w))
-        {
-          return false;
-        }
-        for (std::size_t n = 0; n < size; ++n)
-        {
-          w[n] = basis[j][n] - w[n];
-        }
-        for (int i = 0; i <= j; ++i) // modified Gram-Schmidt
-        {
-          H[i][j] = Dot(w, basis[i]);
-          Axpy(-H[i][j], basis[i], w);
-        }
-        H[j + 1][j] = Norm(w);
-        if (H[j + 1][j] > 0.0)
-        {
-          Scale(w, 1.0 / H[j + 1][j]);
-        }
-        for (int i = 0; i < j; ++i) // Givens rotations
-        {
-          const double t = cs[i] * H[i][j] + sn[i] * H[i + 1][j];
-          H[i + 1][j] = -sn[i] * H[i][j] + cs[i] * H[i + 1][j];
-          H[i][j] = t;
-        }
-        const double rho = std::hypot(H[j][j], H[j + 1][j]);
-        cs[j] = rho > 0.0 ? H[j][j] / rho : 1.0;
-        sn[j] = rho > 0.0 ? H[j + 1][j] / rho : 0.0;
-        H[j][j] = rho;
-        H[j + 1][j] = 0.0;
-        g[j + 1] = -sn[j] * g[j];
-        g[j] = cs[j] * g[j];
-        ++j;
-        this->Steps.back().MaxUpdate = std::fabs(g[j]) / sourceNorm;
-        if (std::fabs(g[j]) < innerTolerance * sourceNorm || rho == 0.0)
-        {
-          break;
-        }
-      }
-      // x += V y with H y = g (upper triangular).
-      std::vector<double> y(j, 0.0);
-      for (int i = j - 1; i >= 0; --i)
-      {
-        double sum = g[i];
-        for (int k = i + 1; k < j; ++k)
-        {
-          sum -= H[i][k] * y[k];
-        }
-        y[i] = H[i][i] != 0.0 ? sum / H[i][i] : 0.0;
-      }
-      for (int i = 0; i < j; ++i)
-      {
-        Axpy(y[i], basis[i], x);
-      }
-      innerTolerance *= 0.1;
-    }
-  }
-
-  /// out = K v: a sweep of v less its emission part Q e (@p swept receives the sweep).
-  bool ApplyK(const std::vector<float>& v, std::vector<float>& swept, std::vector<double>& out)
-  {
-    double ignored = 0.0;
-    this->Operator->LoadFaces(v);
-    if (!this->Sweep(ignored))
-    {
-      return false;
-    }
-    this->Operator->StoreFaces(swept);
-    for (std::size_t n = 0; n < out.size(); ++n)
-    {
-      out[n] = static_cast<double>(swept[n]) - this->Emission[n];
-    }
-    return true;
-  }
-
-  static double Dot(const std::vector<double>& a, const std::vector<double>& b)
-  {
-    double sum = 0.0;
-    for (std::size_t n = 0; n < a.size(); ++n)
-    {
-      sum += a[n] * b[n];
-    }
-    return sum;
-  }
-  static double Norm(const std::vector<double>& a) { return std::sqrt(Dot(a, a)); }
-  static void Scale(std::vector<double>& a, double factor)
-  {
-    for (double& value : a)
-    {
-      value *= factor;
-    }
-  }
-  static void Axpy(double alpha, const std::vector<double>& x, std::vector<double>& y)
-  {
-    for (std::size_t n = 0; n < x.size(); ++n)
-    {
-      y[n] += alpha * x[n];
-    }
-  }
-
   const Medium& TheMedium;
   const SolverSettings& Settings;
   const FlatSolver::ProgressCallback& Progress;
   const CubeTables Tables;
   PhaseTables Phase;
   const CellModel Cell;
-  const std::size_t Voxels;
   std::unique_ptr<SweepOperator> Operator;
-  std::vector<float> Emission; ///< Q e per face, for ApplyK
-  std::vector<RelaxationStep> Steps;
-  double Residual = INFINITY;
-  double ExpectedSweeps = 1.0;
 };
 } // namespace
 
@@ -365,7 +114,7 @@ bool FlatSolver::Solve(
   const vtkSMPTools::Config threads(this->Settings.NumberOfThreads, "STDThread", false);
   vtkSMPTools::LocalScope(threads,
     [&]()
-    { finished = Relaxation(this->TheMedium, this->Settings, progress, backend).Run(computed); });
+    { finished = FlatRun(this->TheMedium, this->Settings, progress, backend).Run(computed); });
   if (finished)
   {
     result = std::move(computed);

@@ -7,6 +7,7 @@
 #include "HaarPyramid.h"
 #include "MediumHierarchy.h"
 #include "PhaseTables.h"
+#include "Relaxation.h"
 
 #include <vtkSMPTools.h>
 
@@ -30,13 +31,61 @@ enum CellState : std::uint8_t
   Split = 2    ///< refined: its children are leaves or split
 };
 
+/// The update to which the light is relaxed between refinements: enough for the dynamic oracle,
+/// whose thresholds are far coarser, and a fraction of the sweeps to the tolerance.
+constexpr double RefinementTolerance = 1e-2;
+
 /// Faces darker than this fraction of the brightest converge in absolute terms (TakeOutputs).
-constexpr float DarkFaces = 1e-6f;
+constexpr float DarkFaces = 1e-3f;
 
 enum Oracle : std::uint8_t
 {
   StaticOracle = 1,
   DynamicOracle = 2
+};
+
+/**
+ * The largest relative change of the faces of @p cells from @p before to @p after (per cell
+ * @p width values), relative to the new value but to no less than @p floor: a refinement leaves
+ * light inside opaque or shadowed children that then decays towards 0 geometrically, with a
+ * relative change that never gets small.
+ */
+template <typename Cells>
+double LargestUpdate(const std::vector<float>& before, const std::vector<float>& after,
+  const Cells& cells, std::size_t width, float floor)
+{
+  double largest = 0.0;
+  for (std::size_t cell : cells)
+  {
+    for (std::size_t n = cell * width; n < (cell + 1) * width; ++n)
+    {
+      const float scale = std::max(after[n], floor);
+      if (scale > 0.0f)
+      {
+        largest = std::max(largest, static_cast<double>(std::fabs(after[n] - before[n]) / scale));
+      }
+    }
+  }
+  return largest;
+}
+
+/// The indices 0 .. count - 1, as a range of cells.
+struct AllCells
+{
+  struct Iterator
+  {
+    std::size_t Cell;
+    std::size_t operator*() const { return this->Cell; }
+    Iterator& operator++()
+    {
+      ++this->Cell;
+      return *this;
+    }
+    bool operator!=(const Iterator& other) const { return this->Cell != other.Cell; }
+  };
+  std::size_t Count;
+  Iterator begin() const { return { 0 }; }
+  Iterator end() const { return { this->Count }; }
 };
 
 /// One level of the octree: its grid, the discretisation there and the state of its cells.
@@ -49,6 +98,7 @@ struct Level
     , Cell(Tables, &Phase)
   {
     this->Phase.Prepare(medium.Anisotropy);
+    EmissionFaces(medium, this->Cell, this->Emission);
     const std::size_t cells = medium.GetNumberOfVoxels();
     const std::size_t values = cells * medium.GetNumberOfChannels();
     this->State.assign(cells, Covered);
@@ -57,9 +107,6 @@ struct Level
     this->Radiosity.assign(values, 0.0f);
     this->IncidentRadiation.assign(values, 0.0f);
     this->AbsorbedPowerDensity.assign(values, 0.0f);
-    this->Emitted.assign(values, 0.0);
-    this->Absorbed.assign(values, 0.0);
-    this->Escaped.assign(values, 0.0);
   }
 
   const Medium& TheMedium;
@@ -70,6 +117,9 @@ struct Level
   std::vector<std::uint8_t> State;
   std::vector<std::uint8_t> RefinedBy;
   std::vector<std::size_t> Leaves; ///< ascending
+  std::size_t FirstLeaf = 0;       ///< index of Leaves[0] among all leaves (levels 0..M)
+  std::vector<float> Emission;     ///< Q e of every cell, as Faces
+  SweepOutputs Outputs;            ///< the level's last sweep
   /// The face values the level's receivers gather: the leaves' own, averaged over split cells
   /// and repeated in covered ones. [(cell * FaceCount + face) * channels + channel].
   std::vector<float> Faces;
@@ -77,10 +127,6 @@ struct Level
   std::vector<float> Radiosity;
   std::vector<float> IncidentRadiation;
   std::vector<float> AbsorbedPowerDensity;
-  /// The energy tallies of the leaves' last update (meaningful at leaves only).
-  std::vector<double> Emitted;
-  std::vector<double> Absorbed;
-  std::vector<double> Escaped;
 };
 
 /// The octree of one run and its relaxation.
@@ -114,140 +160,185 @@ public:
     bool converged = true;
     for (int stage = top; stage >= 0; --stage)
     {
-      if (stage < top)
-      {
-        this->Refine(stage);
-        this->Synchronise();
-      }
       int steps = 0;
-      double update = INFINITY;
-      for (;;)
+      this->StageProgress = 0.0;
+      // Refine, relax far enough for the dynamic oracle, and again until it asks for nothing
+      // more; then relax to the tolerance. The top level is never refined.
+      if (stage < top && this->Refine(stage) > 0)
       {
-        if (!this->Relax(stage, steps, update))
+        do
         {
-          return false;
-        }
-        ++steps;
-        const bool refined = stage < top && this->Refine(stage) > 0;
-        this->Synchronise();
-        if (update < this->Settings.ConvergenceTolerance && !refined)
-        {
-          break;
-        }
-        if (steps >= this->Settings.MaximumIterations)
-        {
-          converged = false;
-          break;
-        }
+          if (!this->RelaxLeaves(stage, RefinementTolerance, steps))
+          {
+            return false;
+          }
+        } while (this->Refine(stage) > 0);
       }
-      this->Residual = update;
+      if (!this->RelaxLeaves(stage, this->Settings.ConvergenceTolerance, steps))
+      {
+        return false;
+      }
+      converged = converged && this->Residual < this->Settings.ConvergenceTolerance;
     }
-    this->Finish(result, converged);
+    SweepOutputs gathered;
+    if (!this->FinalGather(gathered))
+    {
+      return false;
+    }
+    this->Finish(result, gathered, converged);
     result.Seconds = std::chrono::duration<double>(Clock::now() - start).count();
     return true;
   }
 
-private:
-  /// One Jacobi step: every leaf of every level gathers from the synchronised faces.
-  bool Relax(int stage, int stageSteps, double& maxUpdate)
+  /// Per-face values of every leaf, [(leaf * FaceCount + face) * channels + channel] in leaf order
+  /// (by level, then by cell), from the per-cell vector @p of returns for each level.
+  template <typename Values>
+  std::vector<float> Pack(Values&& of) const
   {
-    const Clock::time_point stepStart = Clock::now();
-    RelaxationStep row;
-    row.Level = stage;
-    row.Step = stageSteps + 1;
-    maxUpdate = 0.0;
-    const int top = this->Settings.HierarchyLevels;
-    const double stageDone = top - stage;
-    const double stepShare = 1.0 / (stageSteps + 4.0); // the stage's length is not known
-    const double stepDone = std::min(0.95, stageSteps * stepShare);
-    std::size_t swept = 0;
+    const std::size_t width = FaceCount * this->Channels;
+    std::vector<float> packed(this->LeafCount * width);
+    for (const auto& level : this->Levels)
+    {
+      const std::vector<float>& values = of(*level);
+      for (std::size_t n = 0; n < level->Leaves.size(); ++n)
+      {
+        std::copy_n(values.begin() + level->Leaves[n] * width, width,
+          packed.begin() + (level->FirstLeaf + n) * width);
+      }
+    }
+    return packed;
+  }
+
+  /// The leaves' faces from @p packed (Pack's layout), then every level synchronised.
+  void UnpackFaces(const std::vector<float>& packed)
+  {
+    const std::size_t width = FaceCount * this->Channels;
+    for (auto& level : this->Levels)
+    {
+      for (std::size_t n = 0; n < level->Leaves.size(); ++n)
+      {
+        std::copy_n(packed.begin() + (level->FirstLeaf + n) * width, width,
+          level->Faces.begin() + level->Leaves[n] * width);
+      }
+    }
+    this->Synchronise();
+  }
+
+  /// The brightest face value of the leaves' last sweep.
+  float BrightestSweptFace() const
+  {
     float brightest = 0.0f;
     for (const auto& level : this->Levels)
     {
+      const std::size_t width = FaceCount * this->Channels;
       for (std::size_t cell : level->Leaves)
       {
-        const auto faces = level->Faces.begin() + cell * FaceCount * this->Channels;
-        brightest = std::max(brightest, *std::max_element(faces, faces + FaceCount * this->Channels));
+        const auto own = level->Outputs.Faces.begin() + cell * width;
+        brightest = std::max(brightest, *std::max_element(own, own + width));
       }
     }
-    for (int m = stage; m <= top; ++m)
-    {
-      Level& level = *this->Levels[m];
-      if (level.Leaves.empty())
-      {
-        continue;
-      }
-      if (!level.Operator)
-      {
-        const SweepContext context = { level.TheMedium, level.Tables, level.Phase, level.Cell };
-        level.Operator = this->Factory ? this->Factory(context) : MakeCpuSweep(context);
-      }
-      const double levelShare = static_cast<double>(level.Leaves.size()) / this->LeafCount;
-      const double before = static_cast<double>(swept) / this->LeafCount;
-      const auto progress = [&](double fraction)
-      {
-        const double step = stepDone + stepShare * (before + levelShare * fraction);
-        return !this->Progress ||
-          this->Progress(std::min(0.99, (stageDone + std::min(0.99, step)) / (top + 1)));
-      };
-      SweepTally tally;
-      level.Operator->SetReceivers(level.Leaves);
-      level.Operator->LoadFaces(level.Faces);
-      if (!level.Operator->Sweep(progress, tally))
-      {
-        return false;
-      }
-      level.Operator->StoreOutputs(this->Outputs);
-      maxUpdate = std::max(maxUpdate, this->TakeOutputs(level, brightest));
-      swept += level.Leaves.size();
-      row.Elements += level.Leaves.size();
-      row.Rays += level.Leaves.size() * static_cast<std::size_t>(level.Tables.GetNumberOfPixels());
-      row.VoxelSteps += tally.VoxelSteps;
-    }
-    row.Seconds = std::chrono::duration<double>(Clock::now() - stepStart).count();
-    row.MaxUpdate = maxUpdate;
-    this->Steps.push_back(row);
-    return true;
+    return brightest;
   }
 
   /**
-   * The leaves' new values from the level's sweep; returns their largest relative face update.
-   * Relative to the face value, but to no less than DarkFaces times the brightest face: a
-   * refinement leaves light inside opaque or shadowed children that then decays towards 0
-   * geometrically, with a relative change that never gets small.
+   * The largest relative change of a leaf's faces in its level's last sweep, over the faces loaded
+   * before it (faces darker than DarkFaces times the brightest count as that bright); with
+   * @p take the new faces replace them.
    */
-  double TakeOutputs(Level& level, float brightest)
+  double TakeFaces(bool take)
   {
-    const int channels = this->Channels;
-    const float floor = DarkFaces * brightest;
+    const std::size_t width = FaceCount * this->Channels;
+    const float floor = DarkFaces * this->BrightestSweptFace();
     double maxUpdate = 0.0;
-    for (std::size_t cell : level.Leaves)
+    for (auto& level : this->Levels)
     {
-      for (int n = 0; n < FaceCount * channels; ++n)
+      maxUpdate = std::max(
+        maxUpdate, LargestUpdate(level->Faces, level->Outputs.Faces, level->Leaves, width, floor));
+      if (take)
       {
-        const std::size_t index = cell * FaceCount * channels + n;
-        const float value = this->Outputs.Faces[index];
-        const float scale = std::max(value, floor);
-        if (scale > 0.0f)
+        for (std::size_t cell : level->Leaves)
         {
-          maxUpdate = std::max(maxUpdate,
-            static_cast<double>(std::fabs(value - level.Faces[index]) / scale));
+          std::copy_n(level->Outputs.Faces.begin() + cell * width, width,
+            level->Faces.begin() + cell * width);
         }
-        level.Faces[index] = value;
-      }
-      for (int c = 0; c < channels; ++c)
-      {
-        const std::size_t n = cell * channels + c;
-        level.Radiosity[n] = this->Outputs.Radiosity[n];
-        level.IncidentRadiation[n] = this->Outputs.IncidentRadiation[n];
-        level.AbsorbedPowerDensity[n] = this->Outputs.AbsorbedPowerDensity[n];
-        level.Emitted[n] = this->Outputs.Emitted[n];
-        level.Absorbed[n] = this->Outputs.Absorbed[n];
-        level.Escaped[n] = this->Outputs.Escaped[n];
       }
     }
     return maxUpdate;
   }
+
+  /// The leaves' radiosity, G and absorbed power from their last sweep.
+  void TakeOutputs()
+  {
+    const int channels = this->Channels;
+    for (auto& level : this->Levels)
+    {
+      const SweepOutputs& outputs = level->Outputs;
+      for (std::size_t cell : level->Leaves)
+      {
+        for (int c = 0; c < channels; ++c)
+        {
+          const std::size_t n = cell * channels + c;
+          level->Radiosity[n] = outputs.Radiosity[n];
+          level->IncidentRadiation[n] = outputs.IncidentRadiation[n];
+          level->AbsorbedPowerDensity[n] = outputs.AbsorbedPowerDensity[n];
+        }
+      }
+    }
+  }
+
+  /// Gathers every leaf of every level from the synchronised faces (LeafSweep::Sweep).
+  bool SweepLeaves(const std::function<bool(double)>& progress, SweepTally& tally)
+  {
+    tally = SweepTally();
+    std::size_t swept = 0;
+    for (auto& level : this->Levels)
+    {
+      if (level->Leaves.empty())
+      {
+        continue;
+      }
+      if (!level->Operator)
+      {
+        const SweepContext context = { level->TheMedium, level->Tables, level->Phase,
+          level->Cell };
+        level->Operator = this->Factory ? this->Factory(context) : MakeCpuSweep(context);
+      }
+      const double before = static_cast<double>(swept) / this->LeafCount;
+      const double share = static_cast<double>(level->Leaves.size()) / this->LeafCount;
+      SweepTally levelTally;
+      level->Operator->SetReceivers(level->Leaves);
+      level->Operator->LoadFaces(level->Faces);
+      if (!level->Operator->Sweep(
+            [&](double fraction) { return !progress || progress(before + share * fraction); },
+            levelTally))
+      {
+        return false;
+      }
+      level->Operator->StoreOutputs(level->Outputs);
+      tally.VoxelSteps += levelTally.VoxelSteps;
+      swept += level->Leaves.size();
+    }
+    tally.MaxUpdate = this->TakeFaces(false);
+    return true;
+  }
+
+  std::string GetDeviceDescription() const
+  {
+    return this->Levels.back()->Operator->GetDeviceDescription();
+  }
+
+  /// The leaves' faces become their last sweep's, and every level is synchronised.
+  void ChainLeafFaces()
+  {
+    this->TakeFaces(true);
+    this->Synchronise();
+  }
+
+private:
+  /// Relaxes the current leaves (Relaxation over a LeafSweep) until the update is below
+  /// @p tolerance (or the tolerance); false when aborted.
+  bool RelaxLeaves(int stage, double tolerance, int& steps);
+  double StageProgress = 0.0; ///< of the current stage, for the progress bar
 
   /// Visits every child of @p cell at level @p m >= 1: visit(child index, child offset bits).
   template <typename Visit>
@@ -538,12 +629,7 @@ private:
     return count;
   }
 
-  /**
-   * Makes the children of leaf @p cell at level @p m leaves that start from it by an over
-   * operation: a child's face on the parent's surface keeps the parent's face value (the power
-   * leaving the parent is unchanged: no energy is added), a face between siblings is the child's
-   * own share (its opacity) of the parent's mean radiance over the parent's value along that face.
-   */
+  /// Makes the children of leaf @p cell at level @p m leaves, starting from it (ChildFaces).
   void SplitLeaf(int m, std::size_t cell, std::uint8_t by)
   {
     Level& level = *this->Levels[m];
@@ -554,31 +640,23 @@ private:
     const std::array<double, 3>& h = finer.TheMedium.GetSpacing();
     const double edge = std::min({ h[0], h[1], h[2] });
     const float* parent = level.Faces.data() + cell * FaceCount * channels;
-    double mean[3] = {};
-    for (int f = 0; f < FaceCount; ++f)
-    {
-      for (int c = 0; c < channels; ++c)
-      {
-        mean[c] += parent[f * channels + c] / FaceCount;
-      }
-    }
     this->ForEachChild(m, cell,
       [&](std::size_t child, int offset)
       {
         finer.State[child] = Leaf;
+        unsigned onParent = 0;
+        for (int f = 0; f < FaceCount; ++f)
+        {
+          onParent |= this->OnParentFace(m, cell, offset, f) ? 1u << f : 0u;
+        }
+        float opacity[3];
         for (int c = 0; c < channels; ++c)
         {
-          const double opacity =
-            -std::expm1(-static_cast<double>(finer.TheMedium.Extinction[child * channels + c]) * edge);
-          for (int f = 0; f < FaceCount; ++f)
-          {
-            const double along = parent[f * channels + c];
-            finer.Faces[(child * FaceCount + f) * channels + c] =
-              static_cast<float>(this->OnParentFace(m, cell, offset, f)
-                  ? along
-                  : opacity * mean[c] + (1.0 - opacity) * along);
-          }
+          opacity[c] = static_cast<float>(-std::expm1(
+            -static_cast<double>(finer.TheMedium.Extinction[child * channels + c]) * edge));
         }
+        ChildFaces(parent, finer.Emission.data() + child * FaceCount * channels, opacity,
+          onParent, channels, finer.Faces.data() + child * FaceCount * channels);
       });
   }
 
@@ -595,40 +673,80 @@ private:
           level->Leaves.push_back(cell);
         }
       }
+      level->FirstLeaf = this->LeafCount;
       this->LeafCount += level->Leaves.size();
     }
   }
 
-  void Finish(SolverResult& result, bool converged)
+  /**
+   * The final gather: every voxel gathers once from the converged hierarchy (the faces of coarse
+   * leaves repeated in their voxels), so that the voxels inside coarse leaves see the scene at
+   * full resolution -- radiosity's final gather. Its update, the convergence table's last row,
+   * is how far the hierarchical answer is from the flat one's fixed point.
+   */
+  bool FinalGather(SweepOutputs& outputs)
   {
-    const Level& voxels = *this->Levels[0];
+    Level& voxels = *this->Levels[0];
+    if (!voxels.Operator)
+    {
+      const SweepContext context = { voxels.TheMedium, voxels.Tables, voxels.Phase, voxels.Cell };
+      voxels.Operator = this->Factory ? this->Factory(context) : MakeCpuSweep(context);
+    }
+    const Clock::time_point start = Clock::now();
+    const int top = this->Settings.HierarchyLevels;
+    const std::size_t count = voxels.State.size();
+    SweepTally tally;
+    voxels.Operator->SetReceivers({});
+    voxels.Operator->LoadFaces(voxels.Faces);
+    if (!voxels.Operator->Sweep(
+          [&](double fraction)
+          { return !this->Progress || this->Progress((top + 0.9 + 0.09 * fraction) / (top + 1)); },
+          tally))
+    {
+      return false;
+    }
+    voxels.Operator->StoreOutputs(outputs);
+    RelaxationStep row;
+    row.Level = 0;
+    row.Step = this->Steps.empty() ? 1 : this->Steps.back().Step + 1;
+    row.Elements = count;
+    row.Rays = count * static_cast<std::size_t>(voxels.Tables.GetNumberOfPixels());
+    row.VoxelSteps = tally.VoxelSteps;
+    const std::size_t width = FaceCount * this->Channels;
+    const float brightest = *std::max_element(outputs.Faces.begin(), outputs.Faces.end());
+    row.MaxUpdate = LargestUpdate(
+      voxels.Faces, outputs.Faces, AllCells{ count }, width, DarkFaces * brightest);
+    row.Seconds = std::chrono::duration<double>(Clock::now() - start).count();
+    this->Steps.push_back(row);
+    return true;
+  }
+
+  void Finish(SolverResult& result, SweepOutputs& gathered, bool converged)
+  {
     const int channels = this->Channels;
     result.Channels = channels;
-    result.Device = this->Levels.back()->Operator->GetDeviceDescription();
-    result.Faces = voxels.Faces;
-    result.Radiosity = voxels.Radiosity;
-    result.IncidentRadiation = voxels.IncidentRadiation;
-    result.AbsorbedPowerDensity = voxels.AbsorbedPowerDensity;
+    result.Device = this->GetDeviceDescription();
+    result.Faces = std::move(gathered.Faces);
+    result.Radiosity = std::move(gathered.Radiosity);
+    result.IncidentRadiation = std::move(gathered.IncidentRadiation);
+    result.AbsorbedPowerDensity = std::move(gathered.AbsorbedPowerDensity);
     result.Steps = std::move(this->Steps);
     result.Iterations = static_cast<int>(result.Steps.size());
     result.Residual = this->Residual;
     result.Converged = converged;
-    result.Accelerated = false;
+    result.Accelerated = Relaxation::UseKrylov(this->Settings, this->Media.GetMedium(0).Albedo);
     result.EmittedPower.assign(channels, 0.0);
     result.AbsorbedPower.assign(channels, 0.0);
     result.EscapedPower.assign(channels, 0.0);
+    for (std::size_t n = 0; n < gathered.Emitted.size(); ++n)
+    {
+      result.EmittedPower[n % channels] += gathered.Emitted[n];
+      result.AbsorbedPower[n % channels] += gathered.Absorbed[n];
+      result.EscapedPower[n % channels] += gathered.Escaped[n];
+    }
     result.Hierarchy.clear();
     for (const auto& level : this->Levels)
     {
-      for (std::size_t cell : level->Leaves)
-      {
-        for (int c = 0; c < channels; ++c)
-        {
-          result.EmittedPower[c] += level->Emitted[cell * channels + c];
-          result.AbsorbedPower[c] += level->Absorbed[cell * channels + c];
-          result.EscapedPower[c] += level->Escaped[cell * channels + c];
-        }
-      }
       HierarchyLevel out;
       out.Extent = level->TheMedium.GetExtent();
       out.Spacing = level->TheMedium.GetSpacing();
@@ -648,11 +766,106 @@ private:
   const int Channels;
   std::vector<std::unique_ptr<Level>> Levels;
   std::size_t LeafCount = 0;
-  SweepOutputs Outputs; ///< the last level's sweep, reused between levels
   std::vector<RelaxationStep> Steps;
   double Residual = INFINITY;
 };
+
+/**
+ * The sweep of every leaf of a hierarchy, over the leaves' faces packed in leaf order
+ * (Hierarchy::Pack): the operator the relaxation (Jacobi or GMRES) drives between refinements.
+ */
+class LeafSweep : public SweepOperator
+{
+public:
+  explicit LeafSweep(Hierarchy& tree)
+    : Tree(tree)
+  {
+  }
+
+  void LoadFaces(const std::vector<float>& faces) override { this->Tree.UnpackFaces(faces); }
+  /// The receivers are the hierarchy's leaves.
+  void SetReceivers(const std::vector<std::size_t>&) override {}
+  bool Sweep(const std::function<bool(double)>& progress, SweepTally& tally) override
+  {
+    return this->Tree.SweepLeaves(progress, tally);
+  }
+  void ChainFaces() override { this->Tree.ChainLeafFaces(); }
+  void StoreFaces(std::vector<float>& faces) override
+  {
+    faces = this->Tree.Pack([](const Level& level) -> const std::vector<float>&
+      { return level.Outputs.Faces; });
+  }
+  /// The new faces of the leaves, packed; their other outputs go into the hierarchy's levels.
+  void StoreOutputs(SweepOutputs& outputs) override
+  {
+    this->StoreFaces(outputs.Faces);
+    this->Tree.TakeOutputs();
+  }
+  std::string GetDeviceDescription() const override { return this->Tree.GetDeviceDescription(); }
+
+private:
+  Hierarchy& Tree;
+};
+
+bool Hierarchy::RelaxLeaves(int stage, double tolerance, int& steps)
+{
+  SolverSettings settings = this->Settings;
+  settings.ConvergenceTolerance = std::max(tolerance, settings.ConvergenceTolerance);
+  RelaxationStep row;
+  row.Level = stage;
+  row.Elements = this->LeafCount;
+  for (const auto& level : this->Levels)
+  {
+    row.Rays += level->Leaves.size() * static_cast<std::size_t>(level->Tables.GetNumberOfPixels());
+  }
+  // Progress: each stage an equal share, a relaxation within it a share that shrinks as the
+  // stage goes on (how many refinements follow is not known).
+  const int top = this->Settings.HierarchyLevels;
+  const double stageDone = top - stage;
+  const double done = this->StageProgress;
+  const double share = 0.5 * (1.0 - done);
+  const FlatSolver::ProgressCallback progress = [&](double fraction)
+  {
+    return !this->Progress ||
+      this->Progress(std::min(0.99, (stageDone + done + share * fraction) / (top + 1)));
+  };
+  const auto leafFaces = [](const Level& level) -> const std::vector<float>&
+  { return level.Faces; };
+  const auto leafEmission = [](const Level& level) -> const std::vector<float>&
+  { return level.Emission; };
+  LeafSweep sweep(*this);
+  Relaxation relaxation(sweep, this->Pack(leafEmission), settings, progress, row, steps);
+  if (!relaxation.Run(
+        this->Pack(leafFaces), Relaxation::UseKrylov(settings, this->Media.GetMedium(0).Albedo)))
+  {
+    return false;
+  }
+  SweepOutputs outputs;
+  sweep.StoreOutputs(outputs);
+  this->ChainLeafFaces();
+  std::vector<RelaxationStep>& relaxed = relaxation.GetSteps();
+  steps += static_cast<int>(relaxed.size());
+  this->Steps.insert(this->Steps.end(), relaxed.begin(), relaxed.end());
+  this->Residual = relaxation.GetResidual();
+  this->StageProgress = done + share;
+  return true;
+}
 } // namespace
+
+void ChildFaces(const float* parent, const float* emission, const float* opacity,
+  unsigned onParentFaces, int channels, float* child)
+{
+  for (int f = 0; f < FaceCount; ++f)
+  {
+    for (int c = 0; c < channels; ++c)
+    {
+      const int n = f * channels + c;
+      child[n] = (onParentFaces & (1u << f))
+        ? parent[n]
+        : opacity[c] * emission[n] + (1.0f - opacity[c]) * parent[n];
+    }
+  }
+}
 
 HierarchicalSolver::HierarchicalSolver(const Medium& medium, const SolverSettings& settings)
   : TheMedium(medium)

@@ -21,10 +21,22 @@
 #ifndef globalcube_HierarchicalSolver_h
 #define globalcube_HierarchicalSolver_h
 
+#include "CubeTables.h"
 #include "FlatSolver.h"
 
 namespace globalcube
 {
+
+/**
+ * The faces a child starts from when its parent splits, by an over operation (paper eq. 33): a
+ * face on the parent's surface (bit f of @p onParentFaces) keeps the parent's value, so the power
+ * leaving the parent is unchanged and no energy is added; a face between siblings shows the
+ * child's own emission (@p emission, its Q e) over the parent's light along that face,
+ * alpha Q e + (1 - alpha) S_parent,f with the child's opacity alpha across itself. An opaque
+ * child inside an opaque parent thus starts dark, as it ends. Values [face * channels + c].
+ */
+void ChildFaces(const float* parent, const float* emission, const float* opacity,
+  unsigned onParentFaces, int channels, float* child);
 
 class HierarchicalSolver
 {

@@ -8,7 +8,8 @@ set(_gc_unit_tests
   TestHaarPyramid)
 set(_gc_physics_tests
   TestReferenceSolutions
-  TestInvariants)
+  TestInvariants
+  TestHierarchicalSolver)
 set(_gc_filter_tests
   TestRadiosityFilter
   TestHardCases
