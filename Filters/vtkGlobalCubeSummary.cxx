@@ -46,6 +46,12 @@ void vtkGlobalCubeSummary::SetFromResult(const globalcube::SolverResult& result)
   this->EmittedPower = result.EmittedPower;
   this->AbsorbedPower = result.AbsorbedPower;
   this->EscapedPower = result.EscapedPower;
+  this->LeavesPerLevel.clear();
+  for (const globalcube::HierarchyLevel& level : result.Hierarchy)
+  {
+    this->LeavesPerLevel.push_back(static_cast<double>(
+      std::count(level.IsLeaf.begin(), level.IsLeaf.end(), std::uint8_t(1))));
+  }
 }
 
 double vtkGlobalCubeSummary::EnergyBalanceError() const
@@ -73,6 +79,12 @@ void vtkGlobalCubeSummary::AddToFieldData(vtkFieldData* data) const
   AddString(data, "Device", this->Device);
   AddString(data, "Effects", this->Effects);
   AddNumbers(data, "FrameBufferSize", { static_cast<double>(this->FrameBufferSize) });
+  if (!this->LeavesPerLevel.empty())
+  {
+    AddNumbers(
+      data, "HierarchyLevels", { static_cast<double>(this->LeavesPerLevel.size()) - 1.0 });
+    AddNumbers(data, "LeavesPerLevel", this->LeavesPerLevel);
+  }
   AddNumbers(data, "Iterations", { static_cast<double>(this->Iterations) });
   AddNumbers(data, "Converged", { this->Converged ? 1.0 : 0.0 });
   AddNumbers(data, "Residual", { this->Residual });

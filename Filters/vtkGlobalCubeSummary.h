@@ -30,6 +30,8 @@ struct vtkGlobalCubeSummary
   std::vector<double> EmittedPower;
   std::vector<double> AbsorbedPower;
   std::vector<double> EscapedPower;
+  /// Elements at each level of the hierarchy (one level: the flat solve).
+  std::vector<double> LeavesPerLevel;
 
   void SetFromResult(const globalcube::SolverResult& result);
   /// |emitted - absorbed - escaped| / emitted, the largest over the channels (0 if nothing emits).

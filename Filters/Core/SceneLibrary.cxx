@@ -265,8 +265,8 @@ const std::map<std::string, SceneDefinition>& Definitions()
           const ColourVoxel table{ -std::log1p(-p.at("table-opacity")) * size,
             { 0.5, 0.8, 0.5 }, { 0.0, 0.0, 0.0 } };
           return SampleRoom(size,
-            { { { 0.42, 0.58, 0.42, 0.58, 0.86, 0.9 }, Lamp({ lamp, 0.95 * lamp, 0.8 * lamp }) },
-              { { 0.45, 0.55, 0.46, 0.54, 0.29, 0.33 }, Surface({ 0.8, 0.7, 0.1 }) },
+            { { { 0.42, 0.58, 0.42, 0.58, 0.84, 0.9 }, Lamp({ lamp, 0.95 * lamp, 0.8 * lamp }) },
+              { { 0.45, 0.55, 0.46, 0.54, 0.29, 0.35 }, Surface({ 0.8, 0.7, 0.1 }) },
               { { 0.33, 0.67, 0.4, 0.6, 0.25, 0.29 }, table },
               { { 0.1, 0.45, 0.62, 0.86, 0.06, 0.24 }, Surface({ 0.75, 0.15, 0.1 }) },
               { { 0.1, 0.45, 0.8, 0.9, 0.24, 0.45 }, Surface({ 0.75, 0.15, 0.1 }) },

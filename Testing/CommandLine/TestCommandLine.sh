@@ -44,7 +44,19 @@ grep -qF 'llvmpipe' gl.json || fail "the OpenGL run's summary does not name the 
 "$globalcube" montecarlo scene.vti -o mc.vti --histories 2000 --seed 3 2>/dev/null || fail "montecarlo"
 [ -s mc.vti ] || fail "montecarlo wrote no result"
 
+# The hierarchy: ports 1 and 2 written beside the result.
+"$globalcube" scene lounge --size 12 -o lounge.vti || fail "scene lounge"
+"$globalcube" solve lounge.vti -o lh.vti --framebuffer 4 --backend cpu --levels 2 --radiosity-threshold 0.1 \
+  --level-framebuffer 4,4,2 --hierarchy lh.vtm --table lh.csv --json lh.json 2>/dev/null || fail "solve --levels"
+grep -qF '"HierarchyLevels": 2' lh.json || fail "the summary does not give the hierarchy levels"
+[ -s lh.vtm ] && grep -qF 'name="Level 2"' lh.vtm || fail "the hierarchy has no block Level 2"
+head -1 lh.csv | grep -qF 'Level,Step,Elements,Rays' || fail "the convergence CSV has no header"
+[ "$(cut -d, -f1 lh.csv | sort -u | tr '\n' ' ')" = "0 1 2 Level " ] || fail "the table lacks levels: $(cut -d, -f1 lh.csv | sort -u)"
+
 # Bad input.
+expect_error "too many levels" "HierarchyLevels 9 is more than the 4 levels" "$globalcube" solve lounge.vti -o out.vti --levels 9 --json summary.json
+expect_error "negative threshold" "--radiosity-threshold must be a finite number >= 0" "$globalcube" solve lounge.vti -o out.vti --levels 1 --radiosity-threshold -1
+expect_error "bad level framebuffer" "--level-framebuffer needs sizes" "$globalcube" solve lounge.vti -o out.vti --levels 1 --level-framebuffer 8,x
 expect_error "missing file" "cannot open 'missing.vti'" "$globalcube" solve missing.vti -o out.vti --json summary.json
 echo "not a vti" >text.vti
 expect_error "non-VTI file" "is not a VTK XML image data" "$globalcube" solve text.vti -o out.vti --json summary.json

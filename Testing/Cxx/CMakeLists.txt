@@ -8,7 +8,8 @@ set(_gc_unit_tests
   TestHaarPyramid)
 set(_gc_physics_tests
   TestReferenceSolutions
-  TestInvariants
+  TestInvariants)
+set(_gc_hierarchy_tests
   TestHierarchicalSolver)
 set(_gc_filter_tests
   TestRadiosityFilter
@@ -19,7 +20,8 @@ set(_gc_rendering_tests
   TestOpenGLSweep
   TestOpenGLBackend)
 
-foreach (_gc_test IN LISTS _gc_unit_tests _gc_physics_tests _gc_filter_tests _gc_rendering_tests)
+foreach (_gc_test IN LISTS _gc_unit_tests _gc_physics_tests _gc_hierarchy_tests _gc_filter_tests
+    _gc_rendering_tests)
   add_executable(${_gc_test} ${_gc_test}.cxx)
   target_link_libraries(${_gc_test} PRIVATE GlobalCube::GlobalCube VTK::CommonCore
     VTK::CommonDataModel VTK::CommonExecutionModel VTK::RenderingCore VTK::RenderingOpenGL2
@@ -40,6 +42,11 @@ gtest_discover_tests(TestRandomizedCases DISCOVERY_TIMEOUT 60 TEST_SUFFIX .Many
 gtest_discover_tests(TestRandomizedCases DISCOVERY_TIMEOUT 60 TEST_SUFFIX .OpenGL
   PROPERTIES TIMEOUT 900 LABELS opengl
   ENVIRONMENT "GLOBALCUBE_TEST_BACKEND=opengl;GLOBALCUBE_RANDOM_CASES=100" ${_gc_headless})
+# The hierarchy on both backends (issue: its convergence to the flat solve on each).
+gtest_discover_tests(TestHierarchicalSolver DISCOVERY_TIMEOUT 60
+  PROPERTIES TIMEOUT 900 LABELS physics)
+gtest_discover_tests(TestHierarchicalSolver DISCOVERY_TIMEOUT 60 TEST_SUFFIX .OpenGL
+  PROPERTIES TIMEOUT 900 LABELS opengl ENVIRONMENT "GLOBALCUBE_TEST_BACKEND=opengl" ${_gc_headless})
 # The hard cases again on the OpenGL backend (software renderer).
 gtest_discover_tests(TestHardCases DISCOVERY_TIMEOUT 60 TEST_SUFFIX .OpenGL
   PROPERTIES TIMEOUT 900 LABELS opengl ENVIRONMENT "GLOBALCUBE_TEST_BACKEND=opengl" ${_gc_headless})
