@@ -33,7 +33,8 @@ find_package(ParaView REQUIRED COMPONENTS RemotingCore RemotingServerManager Rem
 find_package(VTK REQUIRED COMPONENTS
   CommonCore CommonDataModel CommonExecutionModel CommonSystem IOXML
   RenderingCore RenderingOpenGL2 glew FiltersSources IOImage TestingRendering
-  RenderingAnnotation RenderingFreeType Python)
+  RenderingAnnotation RenderingFreeType ChartsCore ViewsContext2D RenderingContext2D
+  RenderingContextOpenGL2 Python)
 # The Python wrapping builds against the system Python that ParaView's VTK was built for.
 find_package(Python3 REQUIRED COMPONENTS Interpreter Development)
 

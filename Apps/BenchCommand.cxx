@@ -4,6 +4,7 @@
  * on this machine, in one run, so that ratios between rows are meaningful.
  */
 #include "CommandLine.h"
+#include "HierarchyStudies.h"
 
 #include "FlatSolver.h"
 #include "Medium.h"
@@ -16,6 +17,7 @@
 
 #include <cstdio>
 #include <iostream>
+#include <map>
 #include <sstream>
 
 namespace globalcube
@@ -170,11 +172,20 @@ int BenchFlat(const Options& options)
 
 int Bench(const std::vector<std::string>& args)
 {
+  const std::string known = "flat, backends, table1, framebuffer, threshold";
   if (args.empty())
   {
-    throw UsageError("expected a benchmark name: flat, backends");
+    throw UsageError("expected a benchmark name: " + known);
   }
-  const Options options(std::vector<std::string>(args.begin() + 1, args.end()),
+  const std::vector<std::string> rest(args.begin() + 1, args.end());
+  const std::map<std::string, int (*)(const Options&)> studies = { { "table1", &BenchTable1 },
+    { "framebuffer", &BenchFrameBuffer }, { "threshold", &BenchThreshold } };
+  const auto study = studies.find(args[0]);
+  if (study != studies.end())
+  {
+    return study->second(Options(rest, HierarchyStudyOptions()));
+  }
+  const Options options(rest,
     { { "--sizes", true }, { "--framebuffer", true }, { "--steps", true }, { "--threads", true },
       { "--device", true } });
   if (args[0] == "flat")
@@ -185,7 +196,7 @@ int Bench(const std::vector<std::string>& args)
   {
     return BenchBackends(options);
   }
-  throw UsageError("unknown benchmark '" + args[0] + "' (known: flat, backends)");
+  throw UsageError("unknown benchmark '" + args[0] + "' (known: " + known + ")");
 }
 
 } // namespace cli

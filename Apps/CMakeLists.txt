@@ -2,6 +2,8 @@ add_executable(globalcube
   globalcube.cxx
   CommandLine.cxx
   BenchCommand.cxx
+  HierarchyStudies.cxx
+  Plot.cxx
   PictureCommand.cxx)
 target_link_libraries(globalcube
   PRIVATE
@@ -14,6 +16,11 @@ target_link_libraries(globalcube
     VTK::RenderingCore
     VTK::RenderingOpenGL2
     VTK::RenderingAnnotation
-    VTK::RenderingFreeType)
-vtk_module_autoinit(TARGETS globalcube MODULES VTK::IOXML VTK::RenderingOpenGL2 VTK::RenderingFreeType)
+    VTK::RenderingFreeType
+    VTK::ChartsCore
+    VTK::ViewsContext2D
+    VTK::RenderingContext2D
+    VTK::RenderingContextOpenGL2)
+vtk_module_autoinit(TARGETS globalcube MODULES VTK::IOXML VTK::RenderingOpenGL2 VTK::RenderingFreeType
+  VTK::RenderingContextOpenGL2)
 install(TARGETS globalcube RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}")

@@ -48,6 +48,13 @@ const char* const Usage = R"(usage:
   globalcube bench flat [--sizes 32,64] [--framebuffer R] [--steps N] [--threads N]
   globalcube bench backends [--sizes 32,64] [--framebuffer R] [--steps N] [--threads N]
                    [--device auto|software|gpu]
+  globalcube bench table1 [--scene lounge] [--size 64] [--framebuffer 16] [--levels 2]
+                   [--threshold 0.1] [--csv table1.csv] [--plot table1.png]
+  globalcube bench framebuffer [--scene haze-block] [--size 12] [--sizes 2,4,...,64]
+                   [--reference 128] [--csv framebuffer.csv] [--plot framebuffer.png]
+  globalcube bench threshold [--scene lounge] [--size 32] [--framebuffer 8] [--levels 2]
+                   [--thresholds 0.3,...,0.03] [--csv threshold.csv] [--plot threshold.png]
+                   (the studies also take --tolerance T and --threads N)
   globalcube picture IN.vti ARRAY -o OUT.png [--slice K] [--decades D] [--size PIXELS]
                    [--device auto|software|gpu]   a z slice, log colour scale, headless
   globalcube scenes        list the scenes and their parameters

@@ -1,0 +1,41 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @file Plot.h
+ * Line plots of the benchmarks (vtkChartXY) rendered on the headless window and written as PNG.
+ */
+#ifndef globalcube_Plot_h
+#define globalcube_Plot_h
+
+#include <string>
+#include <vector>
+
+namespace globalcube
+{
+namespace cli
+{
+
+struct PlotSeries
+{
+  std::string Name;
+  std::vector<double> X;
+  std::vector<double> Y;
+  bool Points = false; ///< markers only, no line
+};
+
+struct Plot
+{
+  std::string Title;
+  std::string XLabel;
+  std::string YLabel;
+  bool LogX = false;
+  bool LogY = false;
+  std::vector<PlotSeries> Series;
+
+  /// Render on the headless window and write @p path (PNG); throws std::runtime_error.
+  void Write(const std::string& path) const;
+};
+
+} // namespace cli
+} // namespace globalcube
+
+#endif
