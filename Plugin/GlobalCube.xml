@@ -74,6 +74,22 @@
         <DoubleRangeDomain name="range" min="0" max="1" />
         <Documentation>Relaxation stops when the largest relative change of a face radiance in one step is below this.</Documentation>
       </DoubleVectorProperty>
+      <IntVectorProperty name="HierarchyLevels" command="SetHierarchyLevels" number_of_elements="1" default_values="0">
+        <IntRangeDomain name="range" min="0" max="30" />
+        <Documentation>Levels of the Haar hierarchy above the voxels (the hierarchical global cube): the coarsest level's cells of 2^M voxels are solved first and refined where the oracles say, down to the voxels. 0: the flat global cube. The Hierarchy output shows the elements per level.</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="EmissionThreshold" command="SetEmissionThreshold" number_of_elements="1" default_values="0.05" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0" />
+        <Documentation>Static oracle: refine a cluster where a Haar detail of the Source inside it exceeds this fraction of the largest Source.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="OpacityThreshold" command="SetOpacityThreshold" number_of_elements="1" default_values="0.05" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0" />
+        <Documentation>Static oracle: refine a cluster where a Haar detail of the opacity (in [0, 1]) inside it exceeds this.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="RadiosityThreshold" command="SetRadiosityThreshold" number_of_elements="1" default_values="0.05" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0" />
+        <Documentation>Dynamic oracle: refine a cluster whose face radiances differ, among themselves or from their neighbours', by more than this fraction of the scene's radiosity range (lamps excluded).</Documentation>
+      </DoubleVectorProperty>
       <DoubleVectorProperty name="Albedo" command="SetAlbedo" number_of_elements="1" default_values="0.5">
         <DoubleRangeDomain name="range" min="0" max="1" />
         <Documentation>Single-scattering albedo where no Albedo array is selected.</Documentation>
@@ -130,9 +146,10 @@
       <Documentation
         long_help="A procedural scene for the global cube (Source, Opacity, Albedo arrays)."
         short_help="A procedural scene for the global cube.">
-        The scenes of the validation: isothermal-cube, burns-christon, scattering-cube,
-        point-source, wall and haze-block (see `globalcube scenes`), on a Size^3 grid (0: the
-        scene's default size), with the scene's default parameters.
+        The scenes of the validation (isothermal-cube, burns-christon, scattering-cube,
+        point-source, wall, haze-block) and the paper's RGB rooms (lounge, entrance; see
+        `globalcube scenes`), on a Size^3 grid (0: the scene's default size), with the scene's
+        default parameters.
       </Documentation>
       <StringVectorProperty name="SceneName" command="SetSceneName" number_of_elements="1" default_values="haze-block">
         <StringListDomain name="list">
@@ -142,6 +159,8 @@
           <String value="burns-christon" />
           <String value="scattering-cube" />
           <String value="point-source" />
+          <String value="lounge" />
+          <String value="entrance" />
         </StringListDomain>
         <Documentation>Which scene.</Documentation>
       </StringVectorProperty>

@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
-# Usage: TestCommandLine.sh GLOBALCUBE WORKDIR
+# Usage: TestCommandLine.sh GLOBALCUBE WORKDIR DATADIR
 set -u
 globalcube="$1"
 work="$2"
+data="$3"
 rm -rf "$work" && mkdir -p "$work" && cd "$work" || exit 1
 failures=0
 fail() { echo "FAIL: $*"; failures=$((failures + 1)); }
@@ -43,6 +44,12 @@ grep -qF 'llvmpipe' gl.json || fail "the OpenGL run's summary does not name the 
 [ "$(head -c 4 slice.png | tail -c 3)" = "PNG" ] || fail "picture wrote no PNG"
 "$globalcube" montecarlo scene.vti -o mc.vti --histories 2000 --seed 3 2>/dev/null || fail "montecarlo"
 [ -s mc.vti ] || fail "montecarlo wrote no result"
+
+# The scenes shipped in Data/ are what `globalcube scene` generates.
+for name in lounge entrance; do
+  "$globalcube" scene "$name" -o "shipped-$name.vti" || fail "scene $name"
+  cmp -s "shipped-$name.vti" "$data/$name.vti" || fail "Data/$name.vti differs from 'globalcube scene $name'"
+done
 
 # The hierarchy: ports 1 and 2 written beside the result.
 "$globalcube" scene lounge --size 12 -o lounge.vti || fail "scene lounge"
