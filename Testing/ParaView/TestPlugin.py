@@ -1,6 +1,6 @@
-"""The ParaView plugin in pvpython: it loads, its source and filter build the haze-block scene and
-its radiosity, and the arrays equal a VTK-level run of the same settings (the wrapped Python
-package, in the same process).
+"""The ParaView plugin in pvpython: it loads, its source and filter build the lounge scene and its
+hierarchical radiosity, the hierarchy output has its levels, and the arrays equal a VTK-level run
+of the same settings (the wrapped Python package, in the same process).
 
     pvpython TestPlugin.py PLUGIN.so
 """
@@ -14,7 +14,7 @@ from vtkmodules.util.numpy_support import vtk_to_numpy
 pv.LoadPlugin(sys.argv[1], ns=globals())
 
 scene = GlobalCubeScene(  # noqa: F821 (defined by LoadPlugin)
-    SceneName="haze-block", Size=8)
+    SceneName="lounge", Size=12)
 scene.UpdatePipeline()
 radiosity = GlobalCubeRadiosity(Input=scene)  # noqa: F821
 radiosity.SourceArray = ["POINTS", "Source"]
@@ -22,8 +22,17 @@ radiosity.OpacityArray = ["POINTS", "Opacity"]
 radiosity.AlbedoArray = ["POINTS", "Albedo"]
 radiosity.AnisotropyArray = ["POINTS", "(none)"]
 radiosity.FrameBufferSize = 4
+radiosity.HierarchyLevels = 2
 radiosity.Backend = "CPU"
 radiosity.UpdatePipeline()
+hierarchy = servermanager.Fetch(radiosity, idx=1)
+names = [hierarchy.GetMetaData(m).Get(hierarchy.NAME()) for m in range(hierarchy.GetNumberOfBlocks())]
+if names != ["Level 0", "Level 1", "Level 2"]:
+    sys.exit(f"the hierarchy output has blocks {names}")
+for m in range(3):
+    for array in ("IsLeaf", "RefinedBy", "Radiosity"):
+        if hierarchy.GetBlock(m).GetCellData().GetArray(array) is None:
+            sys.exit(f"the hierarchy's Level {m} lacks {array}")
 result = servermanager.Fetch(radiosity)
 for name in ("Radiosity", "RadiosityFaces", "IncidentRadiation", "AbsorbedPower"):
     if result.GetPointData().GetArray(name) is None:
@@ -35,15 +44,16 @@ if result.GetFieldData().GetAbstractArray("Backend").GetValue(0) != "CPU":
 from globalcube import vtkGlobalCubeRadiosity, vtkGlobalCubeScene  # noqa: E402
 
 vtk_scene = vtkGlobalCubeScene()
-vtk_scene.SetSceneName("haze-block")
-vtk_scene.SetSize(8)
+vtk_scene.SetSceneName("lounge")
+vtk_scene.SetSize(12)
 vtk_radiosity = vtkGlobalCubeRadiosity()
 vtk_radiosity.SetInputConnection(vtk_scene.GetOutputPort())
 vtk_radiosity.SetFrameBufferSize(4)
+vtk_radiosity.SetHierarchyLevels(2)
 vtk_radiosity.SetBackendToCPU()
 vtk_radiosity.Update()
 expected = vtk_to_numpy(vtk_radiosity.GetOutput().GetPointData().GetArray("IncidentRadiation"))
 got = vtk_to_numpy(result.GetPointData().GetArray("IncidentRadiation"))
 if expected.shape != got.shape or abs(expected - got).max() > 1e-6 * abs(expected).max():
     sys.exit(f"ParaView and VTK runs differ: max |difference| {abs(expected - got).max()}")
-print(f"plugin OK: G in [{got.min():.4g}, {got.max():.4g}], equal to the VTK-level run")
+print(f"plugin OK: lounge, hierarchy of {names}, G in [{got.min():.4g}, {got.max():.4g}], equal to the VTK-level run")
