@@ -20,7 +20,8 @@ target_link_libraries(globalcube
     VTK::ChartsCore
     VTK::ViewsContext2D
     VTK::RenderingContext2D
-    VTK::RenderingContextOpenGL2)
+    VTK::RenderingContextOpenGL2
+    VTK::RenderingVolumeOpenGL2)
 vtk_module_autoinit(TARGETS globalcube MODULES VTK::IOXML VTK::RenderingOpenGL2 VTK::RenderingFreeType
-  VTK::RenderingContextOpenGL2)
+  VTK::RenderingContextOpenGL2 VTK::RenderingVolumeOpenGL2)
 install(TARGETS globalcube RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}")

@@ -55,8 +55,11 @@ const char* const Usage = R"(usage:
   globalcube bench threshold [--scene lounge] [--size 32] [--framebuffer 8] [--levels 2]
                    [--thresholds 0.3,...,0.03] [--csv threshold.csv] [--plot threshold.png]
                    (the studies also take --tolerance T and --threads N)
-  globalcube picture IN.vti ARRAY -o OUT.png [--slice K] [--decades D] [--size PIXELS]
-                   [--device auto|software|gpu]   a z slice, log colour scale, headless
+  globalcube picture IN.vti ARRAY -o OUT.png [--view slice|volume] [--size PIXELS]
+                   [--device auto|software|gpu]   rendered headless
+                   slice: [--slice K] [--decades D] [--hierarchy H.vtm]  log colour scale,
+                          the hierarchy's elements over it
+                   volume: [--opacity ARRAY] [--exposure E]  the radiosity volume-rendered
   globalcube scenes        list the scenes and their parameters
 )";
 

@@ -35,8 +35,9 @@ foreach (_gc_name IN LISTS _gc_filters)
   list(APPEND _gc_sources "${_gc_root}/Filters/${_gc_name}.cxx")
   list(APPEND _gc_headers "${_gc_root}/Filters/${_gc_name}.h")
 endforeach ()
-# The OpenGL layer: the headless context and the OpenGL backend.
-foreach (_gc_name IN ITEMS vtkGlobalCubeOffscreenWindow vtkGlobalCubeProjector)
+# The OpenGL layer: the headless context, the OpenGL backend and the pictures.
+foreach (_gc_name IN ITEMS vtkGlobalCubeOffscreenWindow vtkGlobalCubeProjector
+    vtkGlobalCubePictures)
   list(APPEND _gc_sources "${_gc_root}/Rendering/${_gc_name}.cxx")
   list(APPEND _gc_headers "${_gc_root}/Rendering/${_gc_name}.h")
 endforeach ()

@@ -64,15 +64,20 @@ foreach (_gc_test IN LISTS _gc_physics_tests)
     ENVIRONMENT "GLOBALCUBE_TEST_BACKEND=opengl" ${_gc_headless})
 endforeach ()
 
-# The regression image (vtkTesting): a failing run leaves the image and its difference from the
-# baseline in Testing/Temporary of the build tree.
-add_executable(TestRadiositySliceImage TestRadiositySliceImage.cxx)
-target_link_libraries(TestRadiositySliceImage PRIVATE GlobalCube::GlobalCube VTK::CommonCore
-  VTK::CommonDataModel VTK::RenderingCore VTK::RenderingOpenGL2 VTK::TestingRendering VTK::vtksys)
-vtk_module_autoinit(TARGETS TestRadiositySliceImage MODULES VTK::RenderingOpenGL2)
-add_test(NAME RegressionImage.HazeBlockRadiositySlice
-  COMMAND TestRadiositySliceImage
-    "${CMAKE_SOURCE_DIR}/Testing/Data/Baseline/HazeBlockRadiositySlice.png"
-    "${CMAKE_BINARY_DIR}/Testing/Temporary")
-set_tests_properties(RegressionImage.HazeBlockRadiositySlice PROPERTIES
-  TIMEOUT 300 LABELS "opengl;image" ${_gc_headless})
+# The regression images (vtkTesting, threshold 10): a failing run leaves the image and its
+# difference from the baseline in Testing/Temporary of the build tree.
+add_executable(TestPictures TestPictures.cxx)
+target_link_libraries(TestPictures PRIVATE GlobalCube::GlobalCube VTK::CommonCore
+  VTK::CommonDataModel VTK::RenderingCore VTK::RenderingOpenGL2 VTK::RenderingFreeType
+  VTK::RenderingVolumeOpenGL2 VTK::TestingRendering VTK::vtksys)
+vtk_module_autoinit(TARGETS TestPictures MODULES VTK::RenderingOpenGL2 VTK::RenderingFreeType
+  VTK::RenderingVolumeOpenGL2)
+foreach (_gc_picture IN ITEMS HazeBlockRadiositySlice LoungeVolume EntranceVolume
+    LoungeHierarchySlice)
+  add_test(NAME RegressionImage.${_gc_picture}
+    COMMAND TestPictures ${_gc_picture}
+      "${CMAKE_SOURCE_DIR}/Testing/Data/Baseline/${_gc_picture}.png"
+      "${CMAKE_BINARY_DIR}/Testing/Temporary")
+  set_tests_properties(RegressionImage.${_gc_picture} PROPERTIES
+    TIMEOUT 300 LABELS "opengl;image" ${_gc_headless})
+endforeach ()
