@@ -199,25 +199,18 @@ int BenchTable1(const Options& options)
 
   std::ostringstream csv;
   csv << "level,step,elements,rays,seconds,max_update\n";
-  Plot plot;
-  plot.Title = "Hierarchical global cube: the update per relaxation step";
-  plot.XLabel = "seconds (cumulative)";
-  plot.YLabel = "largest relative face update";
-  plot.LogY = true;
-  double elapsed = 0.0;
+  std::vector<int> levels;
+  std::vector<double> stepSeconds;
+  std::vector<double> updates;
   for (const RelaxationStep& step : result.Steps)
   {
-    elapsed += step.Seconds;
     csv << step.Level << "," << step.Step << "," << step.Elements << "," << step.Rays << ","
         << step.Seconds << "," << step.MaxUpdate << "\n";
-    const std::string name = "level " + std::to_string(step.Level);
-    if (plot.Series.empty() || plot.Series.back().Name != name)
-    {
-      plot.Series.push_back({ name, {}, {} });
-    }
-    plot.Series.back().X.push_back(elapsed);
-    plot.Series.back().Y.push_back(std::max(step.MaxUpdate, 1e-12));
+    levels.push_back(step.Level);
+    stepSeconds.push_back(step.Seconds);
+    updates.push_back(step.MaxUpdate);
   }
+  const Plot plot = ConvergencePlot(levels, stepSeconds, updates);
   Finish(options.String("--csv", "table1.csv"), csv.str(), options.String("--plot", "table1.png"),
     plot);
   return 0;

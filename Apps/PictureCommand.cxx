@@ -71,7 +71,7 @@ int Picture(const std::vector<std::string>& args)
   {
     throw UsageError("--decades must be in (0, 30]");
   }
-  const double exposure = options.Number("--exposure", 6.0);
+  const double exposure = options.Number("--exposure", 20.0);
   if (!(exposure > 0.0 && exposure < 1e6))
   {
     throw UsageError("--exposure must be in (0, 1e6)");

@@ -19,12 +19,37 @@
 #include <vtkTextProperty.h>
 #include <vtkWindowToImageFilter.h>
 
+#include <algorithm>
 #include <stdexcept>
 
 namespace globalcube
 {
 namespace cli
 {
+
+Plot ConvergencePlot(const std::vector<int>& levels, const std::vector<double>& seconds,
+  const std::vector<double>& updates)
+{
+  Plot plot;
+  plot.Title = "Relaxation: the update per step and level";
+  plot.XLabel = "seconds (cumulative)";
+  plot.YLabel = "largest relative face update";
+  plot.LogY = true;
+  double elapsed = 0.0;
+  for (std::size_t step = 0; step < levels.size(); ++step)
+  {
+    elapsed += seconds[step];
+    const std::string name = "level " + std::to_string(levels[step]);
+    if (plot.Series.empty() || plot.Series.back().Name != name)
+    {
+      plot.Series.push_back({ name, {}, {} });
+    }
+    plot.Series.back().X.push_back(elapsed);
+    // A log axis shows no zero: an exact fixed point is drawn at 1e-12.
+    plot.Series.back().Y.push_back(std::max(updates[step], 1e-12));
+  }
+  return plot;
+}
 
 void Plot::Write(const std::string& path) const
 {

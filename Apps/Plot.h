@@ -35,6 +35,14 @@ struct Plot
   void Write(const std::string& path) const;
 };
 
+/**
+ * The convergence of a run, the paper's Table 1 as a plot: the largest relative face update of
+ * each relaxation step against the cumulative seconds, a series per level. @p levels, @p seconds
+ * and @p updates are per step.
+ */
+Plot ConvergencePlot(const std::vector<int>& levels, const std::vector<double>& seconds,
+  const std::vector<double>& updates);
+
 } // namespace cli
 } // namespace globalcube
 

@@ -5,6 +5,7 @@
  * behind by a failed run.
  */
 #include "CommandLine.h"
+#include "Plot.h"
 
 #include "vtkGlobalCubeMonteCarlo.h"
 #include "vtkGlobalCubeRadiosity.h"
@@ -17,6 +18,7 @@
 #include <vtkNew.h>
 #include <vtkOutputWindow.h>
 #include <vtkTable.h>
+#include <vtkVariant.h>
 
 #include <cmath>
 #include <cstdlib>
@@ -42,7 +44,7 @@ const char* const Usage = R"(usage:
                    [--acceleration auto|jacobi|krylov] [--json SUMMARY.json]
                    [--levels M] [--emission-threshold E] [--opacity-threshold O]
                    [--radiosity-threshold R] [--level-framebuffer R0,R1,...]
-                   [--hierarchy OUT.vtm] [--table OUT.csv]
+                   [--hierarchy OUT.vtm] [--table OUT.csv] [--table-plot OUT.png]
   globalcube montecarlo IN.vti -o OUT.vti --histories N [--seed S] [--batches B]
                    [--albedo A] [--opacity-unit-distance D] [--threads N] [--json SUMMARY.json]
   globalcube bench flat [--sizes 32,64] [--framebuffer R] [--steps N] [--threads N]
@@ -59,7 +61,7 @@ const char* const Usage = R"(usage:
                    [--device auto|software|gpu]   rendered headless
                    slice: [--slice K] [--decades D] [--hierarchy H.vtm]  log colour scale,
                           the hierarchy's elements over it
-                   volume: [--opacity ARRAY] [--exposure E]  the radiosity volume-rendered
+                   volume: [--opacity ARRAY] [--exposure E (20)]  the radiosity volume-rendered
   globalcube scenes        list the scenes and their parameters
 )";
 
@@ -214,7 +216,7 @@ int Solve(const std::vector<std::string>& args)
       { "--acceleration", true }, { "--device", true }, { "--levels", true },
       { "--emission-threshold", true }, { "--opacity-threshold", true },
       { "--radiosity-threshold", true }, { "--level-framebuffer", true },
-      { "--hierarchy", true }, { "--table", true } });
+      { "--hierarchy", true }, { "--table", true }, { "--table-plot", true } });
   const std::string input = RequireOneInput(options, "input .vti file");
   const std::string output = RequireOutput(options);
   vtkNew<vtkGlobalCubeRadiosity> filter;
@@ -298,9 +300,23 @@ int Solve(const std::vector<std::string>& args)
   {
     WriteMultiBlock(filter->GetHierarchyOutput(), options.String("--hierarchy"));
   }
+  vtkTable* table = filter->GetConvergenceOutput();
   if (options.Has("--table"))
   {
-    WriteText(options.String("--table"), TableCsv(filter->GetConvergenceOutput()));
+    WriteText(options.String("--table"), TableCsv(table));
+  }
+  if (options.Has("--table-plot"))
+  {
+    std::vector<int> levels;
+    std::vector<double> seconds;
+    std::vector<double> updates;
+    for (vtkIdType row = 0; row < table->GetNumberOfRows(); ++row)
+    {
+      levels.push_back(table->GetValueByName(row, "Level").ToInt());
+      seconds.push_back(table->GetValueByName(row, "Seconds").ToDouble());
+      updates.push_back(table->GetValueByName(row, "MaxUpdate").ToDouble());
+    }
+    ConvergencePlot(levels, seconds, updates).Write(options.String("--table-plot"));
   }
   return 0;
 }

@@ -256,9 +256,12 @@ int vtkGlobalCubeRadiosity::RequestData(
 
   globalcube::SolverResult result;
   const globalcube::HierarchicalSolver solver(medium, settings);
-  const auto progress = [this](double fraction)
+  // The solvers estimate how many sweeps are left; the bar only moves forward.
+  double shown = 0.0;
+  const auto progress = [this, &shown](double fraction)
   {
-    this->UpdateProgress(fraction);
+    shown = std::max(shown, fraction);
+    this->UpdateProgress(shown);
     // GetAbortExecute, not CheckAbort: CheckAbort makes the executive clear the output, and an
     // aborted run must keep the previous one.
     return !this->GetAbortExecute();
