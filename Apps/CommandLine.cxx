@@ -16,6 +16,9 @@
 #include <vtkStringArray.h>
 #include <vtkTable.h>
 #include <vtkXMLImageDataReader.h>
+#include <vtkPNGWriter.h>
+#include <vtkRenderWindow.h>
+#include <vtkWindowToImageFilter.h>
 #include <vtkXMLImageDataWriter.h>
 #include <vtkXMLMultiBlockDataWriter.h>
 #include <vtkMultiBlockDataSet.h>
@@ -244,6 +247,20 @@ std::string TableCsv(vtkTable* table)
     csv << "\n";
   }
   return csv.str();
+}
+
+void WritePng(vtkRenderWindow* window, const std::string& path)
+{
+  vtkNew<vtkWindowToImageFilter> grab;
+  grab->SetInput(window);
+  vtkNew<vtkPNGWriter> writer;
+  writer->SetInputConnection(grab->GetOutputPort());
+  writer->SetFileName(path.c_str());
+  writer->Write();
+  if (writer->GetErrorCode() != 0)
+  {
+    throw std::runtime_error("cannot write '" + path + "'");
+  }
 }
 
 void AttachProgressBar(vtkAlgorithm* algorithm, const std::string& label)

@@ -18,6 +18,7 @@ class vtkAlgorithm;
 class vtkDataObject;
 class vtkImageData;
 class vtkMultiBlockDataSet;
+class vtkRenderWindow;
 class vtkTable;
 
 namespace globalcube
@@ -73,6 +74,9 @@ void WriteImage(vtkImageData* image, const std::string& path);
 void WriteMultiBlock(vtkMultiBlockDataSet* hierarchy, const std::string& path);
 /// The columns of @p table as CSV, a header row first.
 std::string TableCsv(vtkTable* table);
+
+/// Write what @p window shows to @p path as PNG (throws std::runtime_error).
+void WritePng(vtkRenderWindow* window, const std::string& path);
 
 /// Show a progress bar on stderr for runs of more than a second.
 void AttachProgressBar(vtkAlgorithm* algorithm, const std::string& label);

@@ -13,9 +13,7 @@
 #include <vtkImageData.h>
 #include <vtkMultiBlockDataSet.h>
 #include <vtkNew.h>
-#include <vtkPNGWriter.h>
 #include <vtkSmartPointer.h>
-#include <vtkWindowToImageFilter.h>
 #include <vtkXMLMultiBlockDataReader.h>
 
 #include <fstream>
@@ -110,16 +108,7 @@ int Picture(const std::vector<std::string>& args)
     throw UsageError("'" + options.Positional()[0] + "': " + error);
   }
   window->Render();
-  vtkNew<vtkWindowToImageFilter> grab;
-  grab->SetInput(window);
-  vtkNew<vtkPNGWriter> writer;
-  writer->SetInputConnection(grab->GetOutputPort());
-  writer->SetFileName(output.c_str());
-  writer->Write();
-  if (writer->GetErrorCode() != 0)
-  {
-    throw std::runtime_error("cannot write '" + output + "'");
-  }
+  WritePng(window, output);
   return 0;
 }
 

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "Plot.h"
 
+#include "CommandLine.h"
+
 #include "vtkGlobalCubeOffscreenWindow.h"
 
 #include <vtkAxis.h>
@@ -10,14 +12,12 @@
 #include <vtkContextView.h>
 #include <vtkDoubleArray.h>
 #include <vtkNew.h>
-#include <vtkPNGWriter.h>
 #include <vtkPen.h>
 #include <vtkPlot.h>
 #include <vtkRenderer.h>
 #include <vtkSmartPointer.h>
 #include <vtkTable.h>
 #include <vtkTextProperty.h>
-#include <vtkWindowToImageFilter.h>
 
 #include <algorithm>
 #include <stdexcept>
@@ -97,16 +97,7 @@ void Plot::Write(const std::string& path) const
     plot->SetWidth(2.0);
   }
   window->Render();
-  vtkNew<vtkWindowToImageFilter> grab;
-  grab->SetInput(window);
-  vtkNew<vtkPNGWriter> writer;
-  writer->SetInputConnection(grab->GetOutputPort());
-  writer->SetFileName(path.c_str());
-  writer->Write();
-  if (writer->GetErrorCode() != 0)
-  {
-    throw std::runtime_error("cannot write '" + path + "'");
-  }
+  WritePng(window, path);
 }
 
 } // namespace cli

@@ -74,7 +74,7 @@ expect_error "bad number" "needs a number" "$globalcube" solve scene.vti -o out.
 expect_error "bad backend" "--backend must be" "$globalcube" solve scene.vti -o out.vti --backend gpu
 expect_error "bad device" "--device must be auto, software or gpu" "$globalcube" solve scene.vti -o out.vti --device cuda
 expect_error "framebuffer 0" "--framebuffer must be between 1 and 1024" "$globalcube" solve scene.vti -o out.vti --framebuffer 0
-expect_error "picture of a missing array" "has no array 'Nope'" "$globalcube" picture result.vti Nope -o out.vti
+expect_error "picture of a missing array" "'result.vti': no array 'Nope'" "$globalcube" picture result.vti Nope -o out.vti
 expect_error "unknown scene" "unknown scene 'nope'" "$globalcube" scene nope -o out.vti
 expect_error "memory limit" "needs an estimated" "$globalcube" solve scene.vti -o out.vti --memory-limit 0.0001 --json summary.json
 /usr/bin/python3 - <<'PY' || fail "could not write the bad-data files"
