@@ -15,6 +15,7 @@ packages=(
   python3-numpy                           # the Python examples
   libegl-dev libgl1-mesa-dri libglew-dev  # headless OpenGL (EGL + llvmpipe) for the rendering path
   libgtest-dev                            # GoogleTest
+  xvfb xauth                              # an X server for the ParaView render-view test only
 )
 missing=()
 for package in "${packages[@]}"; do

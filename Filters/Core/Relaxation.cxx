@@ -165,7 +165,10 @@ bool Relaxation::Gmres(std::vector<float>& faces)
   for (;;)
   {
     // The Jacobi sweep from x: S = Q e + K x. Its change S - x is the residual b - (I - K) x.
-    std::copy(x.begin(), x.end(), argument.begin());
+    // The fixed point is non-negative; a GMRES iterate may dip below 0 at round-off, which the
+    // sweep would carry into the outputs.
+    std::transform(x.begin(), x.end(), argument.begin(),
+      [](double value) { return static_cast<float>(std::max(0.0, value)); });
     this->Operator.LoadFaces(argument);
     if (!this->Sweep(this->Residual))
     {

@@ -16,3 +16,13 @@ set_tests_properties(ParaView.PluginFromPluginPath PROPERTIES
   TIMEOUT 120 LABELS paraview PASS_REGULAR_EXPRESSION "points 216"
   ENVIRONMENT "PV_PLUGIN_PATH=${_gc_plugin_dir}"
   ENVIRONMENT_MODIFICATION "DISPLAY=unset:")
+# A ParaView render view against its baseline: ParaView's views need an X server, so xvfb-run
+# starts Xvfb for this test only and stops it after.
+find_program(GLOBALCUBE_XVFB_RUN xvfb-run REQUIRED)
+add_test(NAME ParaView.RenderViewScreenshot
+  COMMAND "${GLOBALCUBE_XVFB_RUN}" -a "${GLOBALCUBE_PVPYTHON}"
+    "${CMAKE_CURRENT_SOURCE_DIR}/TestRenderView.py" "${_gc_plugin_dir}/GlobalCubePlugin.so"
+    "${CMAKE_SOURCE_DIR}/Testing/Data/Baseline/ParaViewLoungeSlice.png"
+    "${CMAKE_BINARY_DIR}/Testing/Temporary")
+set_tests_properties(ParaView.RenderViewScreenshot PROPERTIES
+  TIMEOUT 300 LABELS "paraview;image" PASS_REGULAR_EXPRESSION "render view OK")

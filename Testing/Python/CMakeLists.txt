@@ -13,10 +13,13 @@ add_test(NAME Python.NumpySceneExample
     "${CMAKE_CURRENT_BINARY_DIR}/numpy_scene")
 set_tests_properties(Python.NumpySceneExample PROPERTIES
   TIMEOUT 300 LABELS python ${_gc_python_environment})
-# `cmake --install` into a fresh prefix: the command runs and the package imports from there.
+# `cmake --install` into a fresh prefix: the command runs, the package imports and the plugin
+# loads (PV_PLUGIN_PATH) from there.
+find_program(GLOBALCUBE_PVPYTHON pvpython REQUIRED)
 set(_gc_prefix "${CMAKE_CURRENT_BINARY_DIR}/installed")
+set(_gc_installed_plugin "${_gc_prefix}/${CMAKE_INSTALL_LIBDIR}/paraview-5.11/plugins/GlobalCubePlugin")
 add_test(NAME Python.InstalledPackage
-  COMMAND bash -c "rm -rf '${_gc_prefix}' && '${CMAKE_COMMAND}' --install '${CMAKE_BINARY_DIR}' --prefix '${_gc_prefix}' >/dev/null && '${_gc_prefix}/${CMAKE_INSTALL_BINDIR}/globalcube' scenes >/dev/null && PYTHONPATH='${_gc_prefix}/${GLOBALCUBE_PYTHON_DESTINATION}' '${Python3_EXECUTABLE}' -c 'from globalcube import vtkGlobalCubeRadiosity; print(vtkGlobalCubeRadiosity().GetClassName())'")
+  COMMAND bash -c "rm -rf '${_gc_prefix}' && '${CMAKE_COMMAND}' --install '${CMAKE_BINARY_DIR}' --prefix '${_gc_prefix}' >/dev/null && '${_gc_prefix}/${CMAKE_INSTALL_BINDIR}/globalcube' scenes >/dev/null && PYTHONPATH='${_gc_prefix}/${GLOBALCUBE_PYTHON_DESTINATION}' '${Python3_EXECUTABLE}' -c 'from globalcube import vtkGlobalCubeRadiosity; print(vtkGlobalCubeRadiosity().GetClassName())' && PV_PLUGIN_PATH='${_gc_installed_plugin}' '${GLOBALCUBE_PVPYTHON}' --force-offscreen-rendering -c 'from paraview.simple import *; s = GlobalCubeScene(SceneName=\"lounge\", Size=6); s.UpdatePipeline(); print(\"installed plugin\", s.GetDataInformation().GetNumberOfPoints())'")
 set_tests_properties(Python.InstalledPackage PROPERTIES
-  PASS_REGULAR_EXPRESSION "vtkGlobalCubeRadiosity" TIMEOUT 120 LABELS python
+  PASS_REGULAR_EXPRESSION "vtkGlobalCubeRadiosity.*installed plugin 216" TIMEOUT 120 LABELS python
   ENVIRONMENT_MODIFICATION "DISPLAY=unset:")
