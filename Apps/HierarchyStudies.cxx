@@ -77,12 +77,13 @@ SolverSettings StudySettings(const Options& options, int frameBufferSize, int le
   settings.HierarchyLevels = static_cast<int>(options.Integer("--levels", levels));
   settings.ConvergenceTolerance = options.Number("--tolerance", 1e-4);
   settings.NumberOfThreads = static_cast<int>(options.Integer("--threads", 0));
-  if (settings.FrameBufferSize < 1 || settings.FrameBufferSize > 1024 ||
+  settings.FinalGathers = static_cast<int>(options.Integer("--final-gathers", 2));
+  if (settings.FinalGathers < 1 || settings.FinalGathers > 100 ||settings.FrameBufferSize < 1 || settings.FrameBufferSize > 1024 ||
     settings.HierarchyLevels < 0 || settings.NumberOfThreads < 0 ||
     !(settings.ConvergenceTolerance > 0.0 && settings.ConvergenceTolerance < 1.0))
   {
-    throw UsageError("need 1 <= --framebuffer <= 1024, --levels >= 0, --threads >= 0 and "
-                     "--tolerance in (0, 1)");
+    throw UsageError("need 1 <= --framebuffer <= 1024, --levels >= 0, --threads >= 0, "
+                     "1 <= --final-gathers <= 100 and --tolerance in (0, 1)");
   }
   return settings;
 }
@@ -138,7 +139,8 @@ const std::map<std::string, bool>& HierarchyStudyOptions()
   static const std::map<std::string, bool> options = { { "--scene", true }, { "--size", true },
     { "--framebuffer", true }, { "--levels", true }, { "--threshold", true },
     { "--thresholds", true }, { "--sizes", true }, { "--reference", true },
-    { "--tolerance", true }, { "--threads", true }, { "--csv", true }, { "--plot", true } };
+    { "--tolerance", true }, { "--threads", true }, { "--final-gathers", true }, { "--csv", true },
+    { "--plot", true } };
   return options;
 }
 

@@ -43,7 +43,7 @@ const char* const Usage = R"(usage:
                    [--opacity-unit-distance D] [--threads N] [--memory-limit MIB]
                    [--acceleration auto|jacobi|krylov] [--json SUMMARY.json]
                    [--levels M] [--emission-threshold E] [--opacity-threshold O]
-                   [--radiosity-threshold R] [--level-framebuffer R0,R1,...]
+                   [--radiosity-threshold R] [--level-framebuffer R0,R1,...] [--final-gathers N]
                    [--hierarchy OUT.vtm] [--table OUT.csv] [--table-plot OUT.png]
   globalcube montecarlo IN.vti -o OUT.vti --histories N [--seed S] [--batches B]
                    [--albedo A] [--opacity-unit-distance D] [--threads N] [--json SUMMARY.json]
@@ -56,7 +56,7 @@ const char* const Usage = R"(usage:
                    [--reference 128] [--csv framebuffer.csv] [--plot framebuffer.png]
   globalcube bench threshold [--scene lounge] [--size 32] [--framebuffer 8] [--levels 2]
                    [--thresholds 0.3,...,0.03] [--csv threshold.csv] [--plot threshold.png]
-                   (the studies also take --tolerance T and --threads N)
+                   (the studies also take --tolerance T, --threads N, --final-gathers N)
   globalcube picture IN.vti ARRAY -o OUT.png [--view slice|volume] [--size PIXELS]
                    [--device auto|software|gpu]   rendered headless
                    slice: [--slice K] [--decades D] [--hierarchy H.vtm]  log colour scale,
@@ -166,7 +166,7 @@ int Scene(const std::vector<std::string>& args)
   return 0;
 }
 
-/// --levels, the oracles' thresholds and --level-framebuffer.
+/// --levels, the oracles' thresholds, --final-gathers and --level-framebuffer.
 void SetHierarchyOptions(const Options& options, vtkGlobalCubeRadiosity* filter)
 {
   const long long levels = options.Integer("--levels", 0);
@@ -175,6 +175,12 @@ void SetHierarchyOptions(const Options& options, vtkGlobalCubeRadiosity* filter)
     throw UsageError("--levels must be between 0 and 30");
   }
   filter->SetHierarchyLevels(static_cast<int>(levels));
+  const long long gathers = options.Integer("--final-gathers", filter->GetFinalGathers());
+  if (gathers < 1 || gathers > 100)
+  {
+    throw UsageError("--final-gathers must be between 1 and 100");
+  }
+  filter->SetFinalGathers(static_cast<int>(gathers));
   const std::pair<const char*, void (vtkGlobalCubeRadiosity::*)(double)> thresholds[] = {
     { "--emission-threshold", &vtkGlobalCubeRadiosity::SetEmissionThreshold },
     { "--opacity-threshold", &vtkGlobalCubeRadiosity::SetOpacityThreshold },
@@ -216,7 +222,8 @@ int Solve(const std::vector<std::string>& args)
       { "--acceleration", true }, { "--device", true }, { "--levels", true },
       { "--emission-threshold", true }, { "--opacity-threshold", true },
       { "--radiosity-threshold", true }, { "--level-framebuffer", true },
-      { "--hierarchy", true }, { "--table", true }, { "--table-plot", true } });
+      { "--hierarchy", true }, { "--table", true }, { "--table-plot", true },
+      { "--final-gathers", true } });
   const std::string input = RequireOneInput(options, "input .vti file");
   const std::string output = RequireOutput(options);
   vtkNew<vtkGlobalCubeRadiosity> filter;

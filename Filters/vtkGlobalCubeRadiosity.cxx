@@ -192,6 +192,7 @@ int vtkGlobalCubeRadiosity::RequestData(
   settings.OpacityThreshold = this->OpacityThreshold;
   settings.RadiosityThreshold = this->RadiosityThreshold;
   settings.LevelFrameBufferSizes = this->LevelFrameBufferSizes;
+  settings.FinalGathers = this->FinalGathers;
   const int maximumLevels = globalcube::HaarPyramid::GetMaximumLevels(medium.GetExtent());
   if (this->HierarchyLevels > maximumLevels)
   {
@@ -344,6 +345,7 @@ void vtkGlobalCubeRadiosity::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "EmissionThreshold: " << this->EmissionThreshold << "\n";
   os << indent << "OpacityThreshold: " << this->OpacityThreshold << "\n";
   os << indent << "RadiosityThreshold: " << this->RadiosityThreshold << "\n";
+  os << indent << "FinalGathers: " << this->FinalGathers << "\n";
   os << indent << "LevelFrameBufferSizes:";
   for (int size : this->LevelFrameBufferSizes)
   {

@@ -171,6 +171,17 @@ public:
 
   ///@{
   /**
+   * Sweeps of every voxel at FrameBufferSize from the hierarchy's converged light, at the end of a
+   * hierarchical run (the final gather): voxels inside coarse elements then see the scene at full
+   * resolution, and each sweep brings the answer about 5x closer to the flat solve's (lounge 32^3:
+   * 1.1% RMS with one, 0.2% with two; docs/benchmarks.md). Default 2.
+   */
+  vtkSetClampMacro(FinalGathers, int, 1, 100);
+  vtkGetMacro(FinalGathers, int);
+  ///@}
+
+  ///@{
+  /**
    * FrameBufferSize of the elements of level @p level (0: the voxels, where FrameBufferSize
    * applies unless set here). Unset levels (or 0) use FrameBufferSize / 2^level, at least 2:
    * a coarse element sees a coarse scene (the paper: 64, 32, 16).
@@ -212,6 +223,7 @@ protected:
   double EmissionThreshold = 0.05;
   double OpacityThreshold = 0.05;
   double RadiosityThreshold = 0.05;
+  int FinalGathers = 2;
 
 private:
   vtkGlobalCubeRadiosity(const vtkGlobalCubeRadiosity&) = delete;

@@ -90,6 +90,10 @@
         <DoubleRangeDomain name="range" min="0" />
         <Documentation>Dynamic oracle: refine a cluster whose face radiances differ, among themselves or from their neighbours', by more than this fraction of the scene's radiosity range (lamps excluded).</Documentation>
       </DoubleVectorProperty>
+      <IntVectorProperty name="FinalGathers" command="SetFinalGathers" number_of_elements="1" default_values="2" panel_visibility="advanced">
+        <IntRangeDomain name="range" min="1" max="100" />
+        <Documentation>Sweeps of every voxel at FrameBufferSize from the hierarchy's converged light at the end of a hierarchical run: each brings the answer about 5x closer to the flat solve's, at the cost of one flat sweep.</Documentation>
+      </IntVectorProperty>
       <DoubleVectorProperty name="Albedo" command="SetAlbedo" number_of_elements="1" default_values="0.5">
         <DoubleRangeDomain name="range" min="0" max="1" />
         <Documentation>Single-scattering albedo where no Albedo array is selected.</Documentation>

@@ -51,6 +51,9 @@ struct SolverSettings
   /// R at level m (index m); missing or 0: FrameBufferSize / 2^m, at least 2 (the paper's
   /// 64 / 32 / 16).
   std::vector<int> LevelFrameBufferSizes;
+  /// Sweeps of every voxel from the hierarchy's converged light at the end (the final gather; at
+  /// least 1): each brings the answer closer to the flat fixed point, at the cost of one flat sweep.
+  int FinalGathers = 2;
   /// The R of level @p level.
   int GetLevelFrameBufferSize(int level) const
   {

@@ -692,32 +692,41 @@ private:
       const SweepContext context = { voxels.TheMedium, voxels.Tables, voxels.Phase, voxels.Cell };
       voxels.Operator = this->Factory ? this->Factory(context) : MakeCpuSweep(context);
     }
-    const Clock::time_point start = Clock::now();
     const int top = this->Settings.HierarchyLevels;
+    const int gathers = std::max(1, this->Settings.FinalGathers);
     const std::size_t count = voxels.State.size();
-    SweepTally tally;
-    voxels.Operator->SetReceivers({});
-    voxels.Operator->LoadFaces(voxels.Faces);
-    if (!voxels.Operator->Sweep(
-          [&](double fraction)
-          { return !this->Progress || this->Progress((top + 0.9 + 0.09 * fraction) / (top + 1)); },
-          tally))
-    {
-      return false;
-    }
-    voxels.Operator->StoreOutputs(outputs);
-    RelaxationStep row;
-    row.Level = 0;
-    row.Step = this->Steps.empty() ? 1 : this->Steps.back().Step + 1;
-    row.Elements = count;
-    row.Rays = count * static_cast<std::size_t>(voxels.Tables.GetNumberOfPixels());
-    row.VoxelSteps = tally.VoxelSteps;
     const std::size_t width = FaceCount * this->Channels;
-    const float brightest = *std::max_element(outputs.Faces.begin(), outputs.Faces.end());
-    row.MaxUpdate = LargestUpdate(
-      voxels.Faces, outputs.Faces, AllCells{ count }, width, DarkFaces * brightest);
-    row.Seconds = std::chrono::duration<double>(Clock::now() - start).count();
-    this->Steps.push_back(row);
+    voxels.Operator->SetReceivers({});
+    for (int gather = 0; gather < gathers; ++gather)
+    {
+      const Clock::time_point start = Clock::now();
+      SweepTally tally;
+      voxels.Operator->LoadFaces(voxels.Faces);
+      const double share = 0.09 / gathers;
+      if (!voxels.Operator->Sweep(
+            [&](double fraction)
+            {
+              return !this->Progress ||
+                this->Progress((top + 0.9 + share * (gather + fraction)) / (top + 1));
+            },
+            tally))
+      {
+        return false;
+      }
+      voxels.Operator->StoreOutputs(outputs);
+      RelaxationStep row;
+      row.Level = 0;
+      row.Step = this->Steps.empty() ? 1 : this->Steps.back().Step + 1;
+      row.Elements = count;
+      row.Rays = count * static_cast<std::size_t>(voxels.Tables.GetNumberOfPixels());
+      row.VoxelSteps = tally.VoxelSteps;
+      const float brightest = *std::max_element(outputs.Faces.begin(), outputs.Faces.end());
+      row.MaxUpdate = LargestUpdate(
+        voxels.Faces, outputs.Faces, AllCells{ count }, width, DarkFaces * brightest);
+      row.Seconds = std::chrono::duration<double>(Clock::now() - start).count();
+      this->Steps.push_back(row);
+      voxels.Faces = outputs.Faces;
+    }
     return true;
   }
 

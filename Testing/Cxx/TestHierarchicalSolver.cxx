@@ -26,6 +26,8 @@ SolverSettings Settings(int frameBufferSize, int levels, double threshold)
   settings.EmissionThreshold = threshold;
   settings.OpacityThreshold = threshold;
   settings.RadiosityThreshold = threshold;
+  // One final gather: the hierarchy itself must converge, not only the sweeps after it.
+  settings.FinalGathers = 1;
   return settings;
 }
 
