@@ -227,4 +227,11 @@ TEST(RadiosityFilter, AbortKeepsThePreviousOutput)
   vtkDataArray* g = filter->GetOutput()->GetPointData()->GetArray("IncidentRadiation");
   ASSERT_NE(g, nullptr);
   EXPECT_EQ(g->GetRange()[1], before);
+  // Aborted in the middle of a hierarchical run: the previous output and hierarchy stay.
+  filter->SetHierarchyLevels(2);
+  filter->Update();
+  g = filter->GetOutput()->GetPointData()->GetArray("IncidentRadiation");
+  ASSERT_NE(g, nullptr);
+  EXPECT_EQ(g->GetRange()[1], before);
+  EXPECT_EQ(filter->GetHierarchyOutput()->GetNumberOfBlocks(), 1u);
 }
