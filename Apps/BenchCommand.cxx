@@ -4,7 +4,7 @@
  * on this machine, in one run, so that ratios between rows are meaningful.
  */
 #include "CommandLine.h"
-#include "HierarchyStudies.h"
+#include "Studies.h"
 
 #include "FlatSolver.h"
 #include "Medium.h"
@@ -172,18 +172,19 @@ int BenchFlat(const Options& options)
 
 int Bench(const std::vector<std::string>& args)
 {
-  const std::string known = "flat, backends, table1, framebuffer, threshold";
+  const std::string known = "flat, backends, table1, framebuffer, threshold, albedo";
   if (args.empty())
   {
     throw UsageError("expected a benchmark name: " + known);
   }
   const std::vector<std::string> rest(args.begin() + 1, args.end());
   const std::map<std::string, int (*)(const Options&)> studies = { { "table1", &BenchTable1 },
-    { "framebuffer", &BenchFrameBuffer }, { "threshold", &BenchThreshold } };
+    { "framebuffer", &BenchFrameBuffer }, { "threshold", &BenchThreshold },
+    { "albedo", &BenchAlbedo } };
   const auto study = studies.find(args[0]);
   if (study != studies.end())
   {
-    return study->second(Options(rest, HierarchyStudyOptions()));
+    return study->second(Options(rest, StudyOptions()));
   }
   const Options options(rest,
     { { "--sizes", true }, { "--framebuffer", true }, { "--steps", true }, { "--threads", true },

@@ -2,7 +2,9 @@ add_executable(globalcube
   globalcube.cxx
   CommandLine.cxx
   BenchCommand.cxx
+  Studies.cxx
   HierarchyStudies.cxx
+  AlbedoStudy.cxx
   Plot.cxx
   PictureCommand.cxx)
 target_link_libraries(globalcube

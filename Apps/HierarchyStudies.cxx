@@ -8,7 +8,7 @@
  * - `bench threshold` (Fig. 10): the hierarchical solve at decreasing thresholds against the flat
  *   solve, with the time of each in the same run.
  */
-#include "HierarchyStudies.h"
+#include "Studies.h"
 
 #include "CommandLine.h"
 #include "Plot.h"
@@ -29,29 +29,6 @@ namespace cli
 {
 namespace
 {
-std::vector<double> ParseNumbers(const Options& options, const char* name, const char* fallback)
-{
-  std::vector<double> numbers;
-  std::stringstream stream(options.String(name, fallback));
-  std::string item;
-  while (std::getline(stream, item, ','))
-  {
-    char* end = nullptr;
-    const double value = std::strtod(item.c_str(), &end);
-    if (item.empty() || *end != '\0' || !(value >= 0.0) || !std::isfinite(value))
-    {
-      throw UsageError(std::string(name) + " needs a comma-separated list of numbers >= 0, not '" +
-        options.String(name) + "'");
-    }
-    numbers.push_back(value);
-  }
-  if (numbers.empty())
-  {
-    throw UsageError(std::string(name) + " needs at least one value");
-  }
-  return numbers;
-}
-
 /// The scene of a study: --scene, --size (0: the scene's default).
 Medium StudyScene(const Options& options, const char* scene, int size)
 {
@@ -95,30 +72,6 @@ void SetThresholds(SolverSettings& settings, double threshold)
   settings.RadiosityThreshold = threshold;
 }
 
-/// One timed solve on the CPU backend.
-SolverResult TimedSolve(const Medium& medium, const SolverSettings& settings, double& seconds)
-{
-  const auto start = std::chrono::steady_clock::now();
-  SolverResult result;
-  HierarchicalSolver(medium, settings).Solve(result);
-  seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  return result;
-}
-
-/// The paper's eq. 35 error, the 2-norm of the difference relative to the reference's.
-double RelativeError(const std::vector<float>& values, const std::vector<float>& reference)
-{
-  double difference = 0.0;
-  double norm = 0.0;
-  for (std::size_t n = 0; n < reference.size(); ++n)
-  {
-    const double d = static_cast<double>(values[n]) - reference[n];
-    difference += d * d;
-    norm += static_cast<double>(reference[n]) * reference[n];
-  }
-  return norm > 0.0 ? std::sqrt(difference / norm) : 0.0;
-}
-
 std::size_t VoxelLeaves(const SolverResult& result)
 {
   const std::vector<std::uint8_t>& leaves = result.Hierarchy.front().IsLeaf;
@@ -133,16 +86,6 @@ void Finish(const std::string& csvPath, const std::string& csv, const std::strin
   std::printf("wrote %s and %s\n", csvPath.c_str(), plotPath.c_str());
 }
 } // namespace
-
-const std::map<std::string, bool>& HierarchyStudyOptions()
-{
-  static const std::map<std::string, bool> options = { { "--scene", true }, { "--size", true },
-    { "--framebuffer", true }, { "--levels", true }, { "--threshold", true },
-    { "--thresholds", true }, { "--sizes", true }, { "--reference", true },
-    { "--tolerance", true }, { "--threads", true }, { "--final-gathers", true }, { "--csv", true },
-    { "--plot", true } };
-  return options;
-}
 
 int BenchTable1(const Options& options)
 {
