@@ -88,11 +88,7 @@ int BenchAlbedo(const Options& options)
       }
     }
   }
-  const std::string csvPath = options.String("--csv", "albedo.csv");
-  const std::string plotPath = options.String("--plot", "albedo.png");
-  WriteText(csvPath, csv.str());
-  plot.Write(plotPath);
-  std::printf("wrote %s and %s\n", csvPath.c_str(), plotPath.c_str());
+  WriteStudy(options, "albedo", csv.str(), plot);
   return 0;
 }
 

@@ -78,13 +78,6 @@ std::size_t VoxelLeaves(const SolverResult& result)
   return static_cast<std::size_t>(std::count(leaves.begin(), leaves.end(), std::uint8_t(1)));
 }
 
-void Finish(const std::string& csvPath, const std::string& csv, const std::string& plotPath,
-  const Plot& plot)
-{
-  WriteText(csvPath, csv);
-  plot.Write(plotPath);
-  std::printf("wrote %s and %s\n", csvPath.c_str(), plotPath.c_str());
-}
 } // namespace
 
 int BenchTable1(const Options& options)
@@ -156,8 +149,7 @@ int BenchTable1(const Options& options)
     updates.push_back(step.MaxUpdate);
   }
   const Plot plot = ConvergencePlot(levels, stepSeconds, updates);
-  Finish(options.String("--csv", "table1.csv"), csv.str(), options.String("--plot", "table1.png"),
-    plot);
+  WriteStudy(options, "table1", csv.str(), plot);
   return 0;
 }
 
@@ -207,8 +199,7 @@ int BenchFrameBuffer(const Options& options)
     plot.Series[1].X.push_back(size);
     plot.Series[1].Y.push_back(incident);
   }
-  Finish(options.String("--csv", "framebuffer.csv"), csv.str(),
-    options.String("--plot", "framebuffer.png"), plot);
+  WriteStudy(options, "framebuffer", csv.str(), plot);
   return 0;
 }
 
@@ -258,8 +249,7 @@ int BenchThreshold(const Options& options)
     plot.Series[1].X.push_back(threshold);
     plot.Series[1].Y.push_back(std::max(incident, 1e-12));
   }
-  Finish(options.String("--csv", "threshold.csv"), csv.str(),
-    options.String("--plot", "threshold.png"), plot);
+  WriteStudy(options, "threshold", csv.str(), plot);
   return 0;
 }
 

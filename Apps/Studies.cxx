@@ -2,11 +2,13 @@
 #include "Studies.h"
 
 #include "CommandLine.h"
+#include "Plot.h"
 
 #include "HierarchicalSolver.h"
 
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <sstream>
 
@@ -58,6 +60,16 @@ double RelativeError(const std::vector<float>& values, const std::vector<float>&
     norm += static_cast<double>(reference[n]) * reference[n];
   }
   return norm > 0.0 ? std::sqrt(difference / norm) : 0.0;
+}
+
+void WriteStudy(const Options& options, const std::string& name, const std::string& csv,
+  const Plot& plot)
+{
+  const std::string csvPath = options.String("--csv", name + ".csv");
+  const std::string plotPath = options.String("--plot", name + ".png");
+  WriteText(csvPath, csv);
+  plot.Write(plotPath);
+  std::printf("wrote %s and %s\n", csvPath.c_str(), plotPath.c_str());
 }
 
 const std::map<std::string, bool>& StudyOptions()

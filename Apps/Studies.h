@@ -20,6 +20,7 @@ namespace globalcube
 namespace cli
 {
 class Options;
+struct Plot;
 
 /// The options the studies take (name -> takes a value).
 const std::map<std::string, bool>& StudyOptions();
@@ -32,6 +33,9 @@ int BenchAlbedo(const Options& options);
 std::vector<double> ParseNumbers(const Options& options, const char* name, const char* fallback);
 /// One solve (hierarchical or flat, HierarchicalSolver) on the CPU backend, timed.
 SolverResult TimedSolve(const Medium& medium, const SolverSettings& settings, double& seconds);
+/// Write a study's table to --csv and its plot to --plot (defaults NAME.csv, NAME.png).
+void WriteStudy(const Options& options, const std::string& name, const std::string& csv,
+  const Plot& plot);
 /// The paper's eq. 35 error, the 2-norm of the difference relative to the reference's.
 double RelativeError(const std::vector<float>& values, const std::vector<float>& reference);
 

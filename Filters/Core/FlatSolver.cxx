@@ -1,10 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "FlatSolver.h"
 
-#include "CellModel.h"
-#include "CpuSweep.h"
-#include "CubeTables.h"
-#include "PhaseTables.h"
+#include "Discretisation.h"
 #include "Relaxation.h"
 #include "VoxelTraversal.h"
 
@@ -26,60 +23,42 @@ class FlatRun
 public:
   FlatRun(const Medium& medium, const SolverSettings& settings,
     const FlatSolver::ProgressCallback& progress, const SweepOperatorFactory& factory)
-    : TheMedium(medium)
-    , Settings(settings)
+    : Settings(settings)
     , Progress(progress)
-    , Tables(settings.FrameBufferSize, medium.GetSpacing(), medium.GetExtent())
-    , Phase(Tables)
-    , Cell(Tables, &Phase)
+    , Grid(medium, settings.FrameBufferSize)
+    , Operator(Grid.GetOperator(factory))
   {
-    this->Phase.Prepare(medium.Anisotropy);
-    const SweepContext context = { medium, this->Tables, this->Phase, this->Cell };
-    this->Operator = factory ? factory(context) : MakeCpuSweep(context);
   }
 
   /// Run to convergence; false when aborted.
   bool Run(SolverResult& result)
   {
     const Clock::time_point start = Clock::now();
+    const Medium& medium = this->Grid.TheMedium;
     std::vector<float> faces;
-    EmissionFaces(this->TheMedium, this->Cell, faces);
-    const std::size_t voxels = this->TheMedium.GetNumberOfVoxels();
+    EmissionFaces(medium, this->Grid.Cell, faces);
+    const std::size_t voxels = medium.GetNumberOfVoxels();
     RelaxationStep row;
     row.Elements = voxels;
-    row.Rays = voxels * this->Tables.GetNumberOfPixels();
-    Relaxation relaxation(*this->Operator, faces, this->Settings, this->Progress, row);
-    const bool krylov = Relaxation::UseKrylov(this->Settings, this->TheMedium.Albedo);
+    row.Rays = voxels * this->Grid.Tables.GetNumberOfPixels();
+    Relaxation relaxation(this->Operator, faces, this->Settings, this->Progress, row);
+    const bool krylov = Relaxation::UseKrylov(this->Settings, medium.Albedo);
     if (!relaxation.Run(std::move(faces), krylov))
     {
       return false;
     }
-    const int channels = this->TheMedium.GetNumberOfChannels();
     SweepOutputs outputs;
-    this->Operator->StoreOutputs(outputs);
-    result.Channels = channels;
-    result.Device = this->Operator->GetDeviceDescription();
-    result.Faces = std::move(outputs.Faces);
-    result.Radiosity = std::move(outputs.Radiosity);
-    result.IncidentRadiation = std::move(outputs.IncidentRadiation);
-    result.AbsorbedPowerDensity = std::move(outputs.AbsorbedPowerDensity);
+    this->Operator.StoreOutputs(outputs);
+    result.TakeOutputs(std::move(outputs), medium.GetNumberOfChannels());
+    result.Device = this->Operator.GetDeviceDescription();
     result.Steps = std::move(relaxation.GetSteps());
     result.Iterations = static_cast<int>(result.Steps.size());
     result.Residual = relaxation.GetResidual();
     result.Converged = result.Residual < this->Settings.ConvergenceTolerance;
     result.Accelerated = krylov;
-    result.EmittedPower.assign(channels, 0.0);
-    result.AbsorbedPower.assign(channels, 0.0);
-    result.EscapedPower.assign(channels, 0.0);
-    for (std::size_t n = 0; n < outputs.Emitted.size(); ++n)
-    {
-      result.EmittedPower[n % channels] += outputs.Emitted[n];
-      result.AbsorbedPower[n % channels] += outputs.Absorbed[n];
-      result.EscapedPower[n % channels] += outputs.Escaped[n];
-    }
     HierarchyLevel cells;
-    cells.Extent = this->TheMedium.GetExtent();
-    cells.Spacing = this->TheMedium.GetSpacing();
+    cells.Extent = medium.GetExtent();
+    cells.Spacing = medium.GetSpacing();
     cells.IsLeaf.assign(voxels, 1);
     cells.RefinedBy.assign(voxels, 0);
     cells.Radiosity = result.Radiosity;
@@ -89,15 +68,30 @@ public:
   }
 
 private:
-  const Medium& TheMedium;
   const SolverSettings& Settings;
   const FlatSolver::ProgressCallback& Progress;
-  const CubeTables Tables;
-  PhaseTables Phase;
-  const CellModel Cell;
-  std::unique_ptr<SweepOperator> Operator;
+  Discretisation Grid;
+  SweepOperator& Operator;
 };
 } // namespace
+
+void SolverResult::TakeOutputs(SweepOutputs&& outputs, int channels)
+{
+  this->Channels = channels;
+  this->Faces = std::move(outputs.Faces);
+  this->Radiosity = std::move(outputs.Radiosity);
+  this->IncidentRadiation = std::move(outputs.IncidentRadiation);
+  this->AbsorbedPowerDensity = std::move(outputs.AbsorbedPowerDensity);
+  this->EmittedPower.assign(channels, 0.0);
+  this->AbsorbedPower.assign(channels, 0.0);
+  this->EscapedPower.assign(channels, 0.0);
+  for (std::size_t n = 0; n < outputs.Emitted.size(); ++n)
+  {
+    this->EmittedPower[n % channels] += outputs.Emitted[n];
+    this->AbsorbedPower[n % channels] += outputs.Absorbed[n];
+    this->EscapedPower[n % channels] += outputs.Escaped[n];
+  }
+}
 
 FlatSolver::FlatSolver(const Medium& medium, const SolverSettings& settings)
   : TheMedium(medium)

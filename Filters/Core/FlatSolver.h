@@ -113,6 +113,9 @@ struct SolverResult
   std::vector<double> EmittedPower;
   std::vector<double> AbsorbedPower;
   std::vector<double> EscapedPower;
+
+  /// Faces, radiosity, G, absorbed power and the energy totals from the sweep that ends a run.
+  void TakeOutputs(SweepOutputs&& outputs, int channels);
 };
 
 class FlatSolver

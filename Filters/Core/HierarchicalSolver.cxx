@@ -1,12 +1,9 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "HierarchicalSolver.h"
 
-#include "CellModel.h"
-#include "CpuSweep.h"
-#include "CubeTables.h"
+#include "Discretisation.h"
 #include "HaarPyramid.h"
 #include "MediumHierarchy.h"
-#include "PhaseTables.h"
 #include "Relaxation.h"
 
 #include <vtkSMPTools.h>
@@ -35,7 +32,7 @@ enum CellState : std::uint8_t
 /// whose thresholds are far coarser, and a fraction of the sweeps to the tolerance.
 constexpr double RefinementTolerance = 1e-2;
 
-/// Faces darker than this fraction of the brightest converge in absolute terms (TakeOutputs).
+/// Faces darker than this fraction of the brightest converge in absolute terms (LargestUpdate).
 constexpr float DarkFaces = 1e-3f;
 
 enum Oracle : std::uint8_t
@@ -45,59 +42,37 @@ enum Oracle : std::uint8_t
 };
 
 /**
- * The largest relative change of the faces of @p cells from @p before to @p after (per cell
- * @p width values), relative to the new value but to no less than @p floor: a refinement leaves
- * light inside opaque or shadowed children that then decays towards 0 geometrically, with a
- * relative change that never gets small.
+ * The largest relative change from @p before to @p after of @p count values, relative to the new
+ * value but to no less than @p floor: a refinement leaves light inside opaque or shadowed children
+ * that then decays towards 0 geometrically, with a relative change that never gets small.
  */
-template <typename Cells>
-double LargestUpdate(const std::vector<float>& before, const std::vector<float>& after,
-  const Cells& cells, std::size_t width, float floor)
+double LargestUpdate(const float* before, const float* after, std::size_t count, float floor)
 {
   double largest = 0.0;
-  for (std::size_t cell : cells)
+  for (std::size_t n = 0; n < count; ++n)
   {
-    for (std::size_t n = cell * width; n < (cell + 1) * width; ++n)
+    const float scale = std::max(after[n], floor);
+    if (scale > 0.0f)
     {
-      const float scale = std::max(after[n], floor);
-      if (scale > 0.0f)
-      {
-        largest = std::max(largest, static_cast<double>(std::fabs(after[n] - before[n]) / scale));
-      }
+      largest = std::max(largest, static_cast<double>(std::fabs(after[n] - before[n]) / scale));
     }
   }
   return largest;
 }
 
-/// The indices 0 .. count - 1, as a range of cells.
-struct AllCells
+/// The (i, j, k) of cell @p cell on a grid of @p extent cells.
+std::array<int, 3> CellCoordinates(const std::array<int, 3>& extent, std::size_t cell)
 {
-  struct Iterator
-  {
-    std::size_t Cell;
-    std::size_t operator*() const { return this->Cell; }
-    Iterator& operator++()
-    {
-      ++this->Cell;
-      return *this;
-    }
-    bool operator!=(const Iterator& other) const { return this->Cell != other.Cell; }
-  };
-  std::size_t Count;
-  Iterator begin() const { return { 0 }; }
-  Iterator end() const { return { this->Count }; }
-};
+  return { static_cast<int>(cell % extent[0]), static_cast<int>((cell / extent[0]) % extent[1]),
+    static_cast<int>(cell / (static_cast<std::size_t>(extent[0]) * extent[1])) };
+}
 
 /// One level of the octree: its grid, the discretisation there and the state of its cells.
-struct Level
+struct Level : Discretisation
 {
   Level(const Medium& medium, int resolution)
-    : TheMedium(medium)
-    , Tables(resolution, medium.GetSpacing(), medium.GetExtent())
-    , Phase(Tables)
-    , Cell(Tables, &Phase)
+    : Discretisation(medium, resolution)
   {
-    this->Phase.Prepare(medium.Anisotropy);
     EmissionFaces(medium, this->Cell, this->Emission);
     const std::size_t cells = medium.GetNumberOfVoxels();
     const std::size_t values = cells * medium.GetNumberOfChannels();
@@ -109,11 +84,6 @@ struct Level
     this->AbsorbedPowerDensity.assign(values, 0.0f);
   }
 
-  const Medium& TheMedium;
-  const CubeTables Tables;
-  PhaseTables Phase;
-  const CellModel Cell;
-  std::unique_ptr<SweepOperator> Operator; ///< made when the level first has leaves
   std::vector<std::uint8_t> State;
   std::vector<std::uint8_t> RefinedBy;
   std::vector<std::size_t> Leaves; ///< ascending
@@ -127,6 +97,13 @@ struct Level
   std::vector<float> Radiosity;
   std::vector<float> IncidentRadiation;
   std::vector<float> AbsorbedPowerDensity;
+};
+
+/// The per-cell outputs of a level, beside where a sweep leaves each of them.
+const std::pair<std::vector<float> Level::*, std::vector<float> SweepOutputs::*> CellOutputs[] = {
+  { &Level::Radiosity, &SweepOutputs::Radiosity },
+  { &Level::IncidentRadiation, &SweepOutputs::IncidentRadiation },
+  { &Level::AbsorbedPowerDensity, &SweepOutputs::AbsorbedPowerDensity }
 };
 
 /// The octree of one run and its relaxation.
@@ -148,7 +125,7 @@ public:
     }
     Level& top = *this->Levels.back();
     std::fill(top.State.begin(), top.State.end(), Leaf);
-    EmissionFaces(top.TheMedium, top.Cell, top.Faces);
+    top.Faces = top.Emission;
     this->CollectLeaves();
     this->Synchronise();
   }
@@ -252,14 +229,14 @@ public:
     double maxUpdate = 0.0;
     for (auto& level : this->Levels)
     {
-      maxUpdate = std::max(
-        maxUpdate, LargestUpdate(level->Faces, level->Outputs.Faces, level->Leaves, width, floor));
-      if (take)
+      for (std::size_t cell : level->Leaves)
       {
-        for (std::size_t cell : level->Leaves)
+        const float* swept = level->Outputs.Faces.data() + cell * width;
+        float* faces = level->Faces.data() + cell * width;
+        maxUpdate = std::max(maxUpdate, LargestUpdate(faces, swept, width, floor));
+        if (take)
         {
-          std::copy_n(level->Outputs.Faces.begin() + cell * width, width,
-            level->Faces.begin() + cell * width);
+          std::copy_n(swept, width, faces);
         }
       }
     }
@@ -269,18 +246,16 @@ public:
   /// The leaves' radiosity, G and absorbed power from their last sweep.
   void TakeOutputs()
   {
-    const int channels = this->Channels;
     for (auto& level : this->Levels)
     {
-      const SweepOutputs& outputs = level->Outputs;
-      for (std::size_t cell : level->Leaves)
+      for (const auto& output : CellOutputs)
       {
-        for (int c = 0; c < channels; ++c)
+        const std::vector<float>& swept = level->Outputs.*output.second;
+        std::vector<float>& values = (*level).*output.first;
+        for (std::size_t cell : level->Leaves)
         {
-          const std::size_t n = cell * channels + c;
-          level->Radiosity[n] = outputs.Radiosity[n];
-          level->IncidentRadiation[n] = outputs.IncidentRadiation[n];
-          level->AbsorbedPowerDensity[n] = outputs.AbsorbedPowerDensity[n];
+          std::copy_n(swept.begin() + cell * this->Channels, this->Channels,
+            values.begin() + cell * this->Channels);
         }
       }
     }
@@ -297,24 +272,19 @@ public:
       {
         continue;
       }
-      if (!level->Operator)
-      {
-        const SweepContext context = { level->TheMedium, level->Tables, level->Phase,
-          level->Cell };
-        level->Operator = this->Factory ? this->Factory(context) : MakeCpuSweep(context);
-      }
+      SweepOperator& sweep = level->GetOperator(this->Factory);
       const double before = static_cast<double>(swept) / this->LeafCount;
       const double share = static_cast<double>(level->Leaves.size()) / this->LeafCount;
       SweepTally levelTally;
-      level->Operator->SetReceivers(level->Leaves);
-      level->Operator->LoadFaces(level->Faces);
-      if (!level->Operator->Sweep(
+      sweep.SetReceivers(level->Leaves);
+      sweep.LoadFaces(level->Faces);
+      if (!sweep.Sweep(
             [&](double fraction) { return !progress || progress(before + share * fraction); },
             levelTally))
       {
         return false;
       }
-      level->Operator->StoreOutputs(level->Outputs);
+      sweep.StoreOutputs(level->Outputs);
       tally.VoxelSteps += levelTally.VoxelSteps;
       swept += level->Leaves.size();
     }
@@ -322,9 +292,10 @@ public:
     return true;
   }
 
-  std::string GetDeviceDescription() const
+  /// The device of the top level's sweeps (every level runs on the same backend).
+  std::string GetDeviceDescription()
   {
-    return this->Levels.back()->Operator->GetDeviceDescription();
+    return this->Levels.back()->GetOperator(this->Factory).GetDeviceDescription();
   }
 
   /// The leaves' faces become their last sweep's, and every level is synchronised.
@@ -340,46 +311,34 @@ private:
   bool RelaxLeaves(int stage, double tolerance, int& steps);
   double StageProgress = 0.0; ///< of the current stage, for the progress bar
 
-  /// Visits every child of @p cell at level @p m >= 1: visit(child index, child offset bits).
+  /**
+   * Visits every child of @p cell at level @p m >= 1: visit(child index, on-parent faces), bit f
+   * of the latter set where the child lies on the side of its parent that face f looks out of (a
+   * parent with one child along an axis has it on both sides).
+   */
   template <typename Visit>
   void ForEachChild(int m, std::size_t cell, Visit&& visit) const
   {
-    const std::array<int, 3>& coarse = this->Levels[m]->TheMedium.GetExtent();
+    const std::array<int, 3> ijk = CellCoordinates(this->Levels[m]->TheMedium.GetExtent(), cell);
     const std::array<int, 3>& fine = this->Levels[m - 1]->TheMedium.GetExtent();
-    const int i = static_cast<int>(cell % coarse[0]);
-    const int j = static_cast<int>((cell / coarse[0]) % coarse[1]);
-    const int k = static_cast<int>(cell / (static_cast<std::size_t>(coarse[0]) * coarse[1]));
     for (int offset = 0; offset < 8; ++offset)
     {
-      const int x = 2 * i + (offset & 1);
-      const int y = 2 * j + ((offset >> 1) & 1);
-      const int z = 2 * k + ((offset >> 2) & 1);
-      if (x < fine[0] && y < fine[1] && z < fine[2])
+      std::array<int, 3> child;
+      unsigned onParent = 0;
+      for (int a = 0; a < 3; ++a)
       {
-        visit((static_cast<std::size_t>(z) * fine[1] + y) * fine[0] + x, offset);
+        const int high = (offset >> a) & 1;
+        child[a] = 2 * ijk[a] + high;
+        const bool alone = 2 * ijk[a] + 1 >= fine[a];
+        onParent |= (high || alone ? 2u : 0u) << (2 * a); // the + face
+        onParent |= (!high ? 1u : 0u) << (2 * a);         // the - face
+      }
+      if (child[0] < fine[0] && child[1] < fine[1] && child[2] < fine[2])
+      {
+        visit((static_cast<std::size_t>(child[2]) * fine[1] + child[1]) * fine[0] + child[0],
+          onParent);
       }
     }
-  }
-
-  /**
-   * Whether a child at @p offset lies on the side of its parent that face @p face looks out of
-   * (a parent with one child along the face's axis has it on both sides).
-   */
-  bool OnParentFace(int m, std::size_t parent, int offset, int face) const
-  {
-    const int axis = face / 2;
-    const bool plus = face % 2 == 1;
-    const bool high = (offset >> axis) & 1;
-    if (high)
-    {
-      return plus;
-    }
-    const std::array<int, 3>& coarse = this->Levels[m]->TheMedium.GetExtent();
-    const std::array<int, 3>& fine = this->Levels[m - 1]->TheMedium.GetExtent();
-    const int index[3] = { static_cast<int>(parent % coarse[0]),
-      static_cast<int>((parent / coarse[0]) % coarse[1]),
-      static_cast<int>(parent / (static_cast<std::size_t>(coarse[0]) * coarse[1])) };
-    return !plus || 2 * index[axis] + 1 >= fine[axis];
   }
 
   /**
@@ -403,15 +362,15 @@ private:
         }
         double faces[FaceCount * 3] = {};
         int onFace[FaceCount] = {};
-        double means[3][3] = {};
+        double means[3][3] = {}; // CellOutputs per channel
         int children = 0;
         this->ForEachChild(m, cell,
-          [&](std::size_t child, int offset)
+          [&](std::size_t child, unsigned onParent)
           {
             ++children;
             for (int f = 0; f < FaceCount; ++f)
             {
-              if (!this->OnParentFace(m, cell, offset, f))
+              if (!(onParent & (1u << f)))
               {
                 continue;
               }
@@ -421,11 +380,12 @@ private:
                 faces[f * channels + c] += finer.Faces[(child * FaceCount + f) * channels + c];
               }
             }
-            for (int c = 0; c < channels; ++c)
+            for (int o = 0; o < 3; ++o)
             {
-              means[0][c] += finer.Radiosity[child * channels + c];
-              means[1][c] += finer.IncidentRadiation[child * channels + c];
-              means[2][c] += finer.AbsorbedPowerDensity[child * channels + c];
+              for (int c = 0; c < channels; ++c)
+              {
+                means[o][c] += (finer.*CellOutputs[o].first)[child * channels + c];
+              }
             }
           });
         for (int f = 0; f < FaceCount; ++f)
@@ -436,12 +396,13 @@ private:
               static_cast<float>(faces[f * channels + c] / onFace[f]);
           }
         }
-        for (int c = 0; c < channels; ++c)
+        for (int o = 0; o < 3; ++o)
         {
-          level.Radiosity[cell * channels + c] = static_cast<float>(means[0][c] / children);
-          level.IncidentRadiation[cell * channels + c] = static_cast<float>(means[1][c] / children);
-          level.AbsorbedPowerDensity[cell * channels + c] =
-            static_cast<float>(means[2][c] / children);
+          for (int c = 0; c < channels; ++c)
+          {
+            (level.*CellOutputs[o].first)[cell * channels + c] =
+              static_cast<float>(means[o][c] / children);
+          }
         }
       }
     }
@@ -456,17 +417,14 @@ private:
           continue;
         }
         this->ForEachChild(m, cell,
-          [&](std::size_t child, int)
+          [&](std::size_t child, unsigned)
           {
             std::copy_n(level.Faces.begin() + cell * FaceCount * channels, FaceCount * channels,
               finer.Faces.begin() + child * FaceCount * channels);
-            for (int c = 0; c < channels; ++c)
+            for (const auto& output : CellOutputs)
             {
-              finer.Radiosity[child * channels + c] = level.Radiosity[cell * channels + c];
-              finer.IncidentRadiation[child * channels + c] =
-                level.IncidentRadiation[cell * channels + c];
-              finer.AbsorbedPowerDensity[child * channels + c] =
-                level.AbsorbedPowerDensity[cell * channels + c];
+              std::copy_n((level.*output.first).begin() + cell * channels, channels,
+                (finer.*output.first).begin() + child * channels);
             }
           });
       }
@@ -532,9 +490,7 @@ private:
     const Level& level = *this->Levels[m];
     const int channels = this->Channels;
     const std::array<int, 3>& extent = level.TheMedium.GetExtent();
-    const std::array<int, 3> ijk = { static_cast<int>(cell % extent[0]),
-      static_cast<int>((cell / extent[0]) % extent[1]),
-      static_cast<int>(cell / (static_cast<std::size_t>(extent[0]) * extent[1])) };
+    const std::array<int, 3> ijk = CellCoordinates(extent, cell);
     const std::size_t stride[3] = { 1, static_cast<std::size_t>(extent[0]),
       static_cast<std::size_t>(extent[0]) * extent[1] };
     const float* own = level.Faces.data() + cell * FaceCount * channels;
@@ -641,14 +597,9 @@ private:
     const double edge = std::min({ h[0], h[1], h[2] });
     const float* parent = level.Faces.data() + cell * FaceCount * channels;
     this->ForEachChild(m, cell,
-      [&](std::size_t child, int offset)
+      [&](std::size_t child, unsigned onParent)
       {
         finer.State[child] = Leaf;
-        unsigned onParent = 0;
-        for (int f = 0; f < FaceCount; ++f)
-        {
-          onParent |= this->OnParentFace(m, cell, offset, f) ? 1u << f : 0u;
-        }
         float opacity[3];
         for (int c = 0; c < channels; ++c)
         {
@@ -687,23 +638,18 @@ private:
   bool FinalGather(SweepOutputs& outputs)
   {
     Level& voxels = *this->Levels[0];
-    if (!voxels.Operator)
-    {
-      const SweepContext context = { voxels.TheMedium, voxels.Tables, voxels.Phase, voxels.Cell };
-      voxels.Operator = this->Factory ? this->Factory(context) : MakeCpuSweep(context);
-    }
+    SweepOperator& sweep = voxels.GetOperator(this->Factory);
     const int top = this->Settings.HierarchyLevels;
     const int gathers = std::max(1, this->Settings.FinalGathers);
     const std::size_t count = voxels.State.size();
-    const std::size_t width = FaceCount * this->Channels;
-    voxels.Operator->SetReceivers({});
+    sweep.SetReceivers({});
     for (int gather = 0; gather < gathers; ++gather)
     {
       const Clock::time_point start = Clock::now();
       SweepTally tally;
-      voxels.Operator->LoadFaces(voxels.Faces);
+      sweep.LoadFaces(voxels.Faces);
       const double share = 0.09 / gathers;
-      if (!voxels.Operator->Sweep(
+      if (!sweep.Sweep(
             [&](double fraction)
             {
               return !this->Progress ||
@@ -713,7 +659,7 @@ private:
       {
         return false;
       }
-      voxels.Operator->StoreOutputs(outputs);
+      sweep.StoreOutputs(outputs);
       RelaxationStep row;
       row.Level = 0;
       row.Step = this->Steps.empty() ? 1 : this->Steps.back().Step + 1;
@@ -722,7 +668,7 @@ private:
       row.VoxelSteps = tally.VoxelSteps;
       const float brightest = *std::max_element(outputs.Faces.begin(), outputs.Faces.end());
       row.MaxUpdate = LargestUpdate(
-        voxels.Faces, outputs.Faces, AllCells{ count }, width, DarkFaces * brightest);
+        voxels.Faces.data(), outputs.Faces.data(), outputs.Faces.size(), DarkFaces * brightest);
       row.Seconds = std::chrono::duration<double>(Clock::now() - start).count();
       this->Steps.push_back(row);
       voxels.Faces = outputs.Faces;
@@ -732,27 +678,13 @@ private:
 
   void Finish(SolverResult& result, SweepOutputs& gathered, bool converged)
   {
-    const int channels = this->Channels;
-    result.Channels = channels;
+    result.TakeOutputs(std::move(gathered), this->Channels);
     result.Device = this->GetDeviceDescription();
-    result.Faces = std::move(gathered.Faces);
-    result.Radiosity = std::move(gathered.Radiosity);
-    result.IncidentRadiation = std::move(gathered.IncidentRadiation);
-    result.AbsorbedPowerDensity = std::move(gathered.AbsorbedPowerDensity);
     result.Steps = std::move(this->Steps);
     result.Iterations = static_cast<int>(result.Steps.size());
     result.Residual = this->Residual;
     result.Converged = converged;
     result.Accelerated = Relaxation::UseKrylov(this->Settings, this->Media.GetMedium(0).Albedo);
-    result.EmittedPower.assign(channels, 0.0);
-    result.AbsorbedPower.assign(channels, 0.0);
-    result.EscapedPower.assign(channels, 0.0);
-    for (std::size_t n = 0; n < gathered.Emitted.size(); ++n)
-    {
-      result.EmittedPower[n % channels] += gathered.Emitted[n];
-      result.AbsorbedPower[n % channels] += gathered.Absorbed[n];
-      result.EscapedPower[n % channels] += gathered.Escaped[n];
-    }
     result.Hierarchy.clear();
     for (const auto& level : this->Levels)
     {

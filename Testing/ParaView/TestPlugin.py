@@ -6,24 +6,12 @@ of the same settings (the wrapped Python package, in the same process).
 """
 import sys
 
-import paraview.simple as pv
 from paraview import servermanager
 from vtkmodules.util.numpy_support import vtk_to_numpy
 
-# LoadPlugin adds the plugin's proxies to the namespace it is given.
-pv.LoadPlugin(sys.argv[1], ns=globals())
+from lounge_pipeline import lounge_radiosity
 
-scene = GlobalCubeScene(  # noqa: F821 (defined by LoadPlugin)
-    SceneName="lounge", Size=12)
-scene.UpdatePipeline()
-radiosity = GlobalCubeRadiosity(Input=scene)  # noqa: F821
-radiosity.SourceArray = ["POINTS", "Source"]
-radiosity.OpacityArray = ["POINTS", "Opacity"]
-radiosity.AlbedoArray = ["POINTS", "Albedo"]
-radiosity.AnisotropyArray = ["POINTS", "(none)"]
-radiosity.FrameBufferSize = 4
-radiosity.HierarchyLevels = 2
-radiosity.Backend = "CPU"
+radiosity = lounge_radiosity(sys.argv[1], size=12, levels=2)
 radiosity.UpdatePipeline()
 hierarchy = servermanager.Fetch(radiosity, idx=1)
 names = [hierarchy.GetMetaData(m).Get(hierarchy.NAME()) for m in range(hierarchy.GetNumberOfBlocks())]

@@ -12,18 +12,10 @@ import paraview.simple as pv
 from vtkmodules.vtkIOImage import vtkPNGReader
 from vtkmodules.vtkTestingRendering import vtkTesting
 
-plugin, baseline, temporary = sys.argv[1:4]
-pv.LoadPlugin(plugin, ns=globals())
+from lounge_pipeline import lounge_radiosity
 
-scene = GlobalCubeScene(SceneName="lounge", Size=16)  # noqa: F821 (defined by LoadPlugin)
-radiosity = GlobalCubeRadiosity(Input=scene)  # noqa: F821
-radiosity.SourceArray = ["POINTS", "Source"]
-radiosity.OpacityArray = ["POINTS", "Opacity"]
-radiosity.AlbedoArray = ["POINTS", "Albedo"]
-radiosity.AnisotropyArray = ["POINTS", "(none)"]
-radiosity.FrameBufferSize = 4
-radiosity.HierarchyLevels = 1
-radiosity.Backend = "CPU"
+plugin, baseline, temporary = sys.argv[1:4]
+radiosity = lounge_radiosity(plugin, size=16, levels=1)
 
 view = pv.CreateRenderView()
 view.ViewSize = [400, 300]
