@@ -3,8 +3,9 @@
  * `globalcube bench albedo`: the acceleration at high albedo (DESIGN.md §5). A homogeneous box of
  * --size^3 voxels of optical thickness 1 each (opacity per voxel 1 - e^-1), Source (1 - a)/pi so
  * that the interior tends to S = e / (1 - a) = 1/pi, solved for each albedo to --tolerance with
- * Jacobi sweeps and with GMRES; iterations, seconds, the difference between the two answers and
- * the centre's S against the interior limit, in one run.
+ * each of --methods (Jacobi sweeps, GMRES, GMRES preconditioned by diffusion); sweeps, seconds,
+ * the difference of each answer to the first method's and the centre's S against the interior
+ * limit, in one run.
  */
 #include "Studies.h"
 
@@ -15,6 +16,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <map>
 #include <sstream>
 
 namespace globalcube
@@ -35,20 +37,38 @@ int BenchAlbedo(const Options& options)
                      "--tolerance in (0, 1)");
   }
   const std::vector<double> albedos = ParseNumbers(options, "--albedos", "0.5,0.9,0.99,0.999");
+  using Acceleration = SolverSettings::AccelerationType;
+  const std::map<std::string, Acceleration> known = { { "jacobi", Acceleration::Jacobi },
+    { "gmres", Acceleration::Krylov }, { "diffusion", Acceleration::Diffusion },
+    { "auto", Acceleration::Auto } };
+  std::vector<std::string> methods;
+  std::istringstream list(options.String("--methods", "jacobi,gmres,diffusion"));
+  for (std::string method; std::getline(list, method, ',');)
+  {
+    if (known.count(method) == 0)
+    {
+      throw UsageError("--methods takes jacobi, gmres, diffusion and auto, not '" + method + "'");
+    }
+    methods.push_back(method);
+  }
   std::printf("bench albedo: homogeneous box %lld^3, optical thickness 1 per voxel (%lld across), "
               "R = %lld, tolerance %g, at most %lld sweeps, CPU backend\n",
     size, size, frameBufferSize, tolerance, iterations);
-  std::printf("%8s %10s %8s %10s %10s %14s %18s\n", "albedo", "method", "sweeps", "seconds",
-    "converged", "vs Jacobi", "centre S / limit");
+  std::printf("%8s %10s %8s %10s %10s %12s %16s %18s\n", "albedo", "method", "sweeps", "seconds",
+    "converged", "residual", "vs first method", "centre S / limit");
   std::ostringstream csv;
-  csv << "albedo,method,sweeps,seconds,converged,difference_to_jacobi,centre_over_limit\n";
+  csv << "albedo,method,sweeps,seconds,converged,residual,difference_to_first_method,"
+         "centre_over_limit\n";
   Plot plot;
   plot.Title = "Sweeps to the tolerance against the albedo";
   plot.XLabel = "1 - albedo";
   plot.YLabel = "sweeps";
   plot.LogX = true;
   plot.LogY = true;
-  plot.Series = { { "Jacobi", {}, {} }, { "GMRES", {}, {} } };
+  for (const std::string& method : methods)
+  {
+    plot.Series.push_back({ method, {}, {} });
+  }
   for (double albedo : albedos)
   {
     if (!(albedo < 1.0))
@@ -59,32 +79,30 @@ int BenchAlbedo(const Options& options)
       { { "beta", static_cast<double>(size) }, { "albedo", albedo } }));
     const std::size_t centre = medium.Index(static_cast<int>(size / 2), static_cast<int>(size / 2),
       static_cast<int>(size / 2));
-    SolverResult jacobi;
-    for (const auto method : { SolverSettings::AccelerationType::Jacobi,
-           SolverSettings::AccelerationType::Krylov })
+    SolverResult first;
+    for (std::size_t n = 0; n < methods.size(); ++n)
     {
       SolverSettings settings;
       settings.FrameBufferSize = static_cast<int>(frameBufferSize);
       settings.ConvergenceTolerance = tolerance;
       settings.MaximumIterations = static_cast<int>(iterations);
-      settings.Acceleration = method;
+      settings.Acceleration = known.at(methods[n]);
       double seconds = 0.0;
       SolverResult result = TimedSolve(medium, settings, seconds);
-      const bool krylov = method == SolverSettings::AccelerationType::Krylov;
-      const double difference =
-        krylov ? RelativeError(result.Radiosity, jacobi.Radiosity) : 0.0;
+      const double difference = n > 0 ? RelativeError(result.Radiosity, first.Radiosity) : 0.0;
       const double limit = result.Radiosity[centre] * M_PI;
-      std::printf("%8g %10s %8d %10.2f %10s %14.3g %18.6f\n", albedo, krylov ? "GMRES" : "Jacobi",
-        result.Iterations, seconds, result.Converged ? "yes" : "no", difference, limit);
+      std::printf("%8g %10s %8d %10.2f %10s %12.3g %16.3g %18.6f\n", albedo, methods[n].c_str(),
+        result.Iterations, seconds, result.Converged ? "yes" : "no", result.Residual, difference,
+        limit);
       std::fflush(stdout);
-      csv << albedo << "," << (krylov ? "gmres" : "jacobi") << "," << result.Iterations << ","
-          << seconds << "," << (result.Converged ? 1 : 0) << "," << difference << "," << limit
-          << "\n";
-      plot.Series[krylov ? 1 : 0].X.push_back(1.0 - albedo);
-      plot.Series[krylov ? 1 : 0].Y.push_back(result.Iterations);
-      if (!krylov)
+      csv << albedo << "," << methods[n] << "," << result.Iterations << "," << seconds << ","
+          << (result.Converged ? 1 : 0) << "," << result.Residual << "," << difference << ","
+          << limit << "\n";
+      plot.Series[n].X.push_back(1.0 - albedo);
+      plot.Series[n].Y.push_back(result.Iterations);
+      if (n == 0)
       {
-        jacobi = std::move(result);
+        first = std::move(result);
       }
     }
   }

@@ -78,7 +78,7 @@ const std::map<std::string, bool>& StudyOptions()
     { "--framebuffer", true }, { "--levels", true }, { "--threshold", true },
     { "--thresholds", true }, { "--sizes", true }, { "--reference", true },
     { "--tolerance", true }, { "--threads", true }, { "--final-gathers", true }, { "--csv", true },
-    { "--plot", true }, { "--albedos", true }, { "--max-iterations", true } };
+    { "--plot", true }, { "--albedos", true }, { "--max-iterations", true }, { "--methods", true } };
   return options;
 }
 

@@ -23,6 +23,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <iostream>
+#include <map>
 #include <sstream>
 #include <utility>
 
@@ -41,7 +42,7 @@ const char* const Usage = R"(usage:
                    [--device auto|software|gpu] [--framebuffer R]
                    [--tolerance T] [--max-iterations N] [--albedo A]
                    [--opacity-unit-distance D] [--threads N] [--memory-limit MIB]
-                   [--acceleration auto|jacobi|krylov] [--json SUMMARY.json]
+                   [--acceleration auto|jacobi|krylov|diffusion] [--json SUMMARY.json]
                    [--levels M] [--emission-threshold E] [--opacity-threshold O]
                    [--radiosity-threshold R] [--level-framebuffer R0,R1,...] [--final-gathers N]
                    [--hierarchy OUT.vtm] [--table OUT.csv] [--table-plot OUT.png]
@@ -58,7 +59,7 @@ const char* const Usage = R"(usage:
                    [--thresholds 0.3,...,0.03] [--csv threshold.csv] [--plot threshold.png]
                    (the studies also take --tolerance T, --threads N, --final-gathers N)
   globalcube bench albedo [--size 48] [--albedos 0.5,0.9,0.99,0.999] [--framebuffer 4]
-                   [--tolerance 1e-6] [--max-iterations 2000] [--csv albedo.csv] [--plot albedo.png]
+                   [--methods jacobi,gmres,diffusion] [--tolerance 1e-6] [--max-iterations 2000] [--csv albedo.csv] [--plot albedo.png]
   globalcube picture IN.vti ARRAY -o OUT.png [--view slice|volume] [--size PIXELS]
                    [--device auto|software|gpu]   rendered headless
                    slice: [--slice K] [--decades D] [--hierarchy H.vtm]  log colour scale,
@@ -230,17 +231,16 @@ int Solve(const std::vector<std::string>& args)
   const std::string output = RequireOutput(options);
   vtkNew<vtkGlobalCubeRadiosity> filter;
   const std::string acceleration = options.String("--acceleration", "auto");
-  if (acceleration == "auto" || acceleration == "jacobi" || acceleration == "krylov")
+  const std::map<std::string, int> accelerations = {
+    { "auto", vtkGlobalCubeRadiosity::AUTO_ACCELERATION },
+    { "jacobi", vtkGlobalCubeRadiosity::JACOBI }, { "krylov", vtkGlobalCubeRadiosity::KRYLOV },
+    { "diffusion", vtkGlobalCubeRadiosity::DIFFUSION } };
+  if (accelerations.count(acceleration) == 0)
   {
-    filter->SetAcceleration(acceleration == "auto"
-        ? vtkGlobalCubeRadiosity::AUTO_ACCELERATION
-        : (acceleration == "jacobi" ? vtkGlobalCubeRadiosity::JACOBI
-                                    : vtkGlobalCubeRadiosity::KRYLOV));
+    throw UsageError(
+      "--acceleration must be auto, jacobi, krylov or diffusion, not '" + acceleration + "'");
   }
-  else
-  {
-    throw UsageError("--acceleration must be auto, jacobi or krylov, not '" + acceleration + "'");
-  }
+  filter->SetAcceleration(accelerations.at(acceleration));
   const std::string backend = options.String("--backend", "auto");
   if (backend == "auto")
   {

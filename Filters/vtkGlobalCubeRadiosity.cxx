@@ -29,6 +29,7 @@
 #include <vtksys/SystemInformation.hxx>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
@@ -183,10 +184,10 @@ int vtkGlobalCubeRadiosity::RequestData(
   settings.ConvergenceTolerance = this->ConvergenceTolerance;
   settings.MaximumIterations = this->MaximumIterations;
   settings.NumberOfThreads = this->NumberOfThreads;
-  settings.Acceleration = this->Acceleration == JACOBI
-    ? globalcube::SolverSettings::AccelerationType::Jacobi
-    : (this->Acceleration == KRYLOV ? globalcube::SolverSettings::AccelerationType::Krylov
-                                    : globalcube::SolverSettings::AccelerationType::Auto);
+  using Acceleration = globalcube::SolverSettings::AccelerationType;
+  constexpr std::array<Acceleration, 4> accelerations = { Acceleration::Auto,
+    Acceleration::Jacobi, Acceleration::Krylov, Acceleration::Diffusion };
+  settings.Acceleration = accelerations[this->Acceleration];
   settings.HierarchyLevels = this->HierarchyLevels;
   settings.EmissionThreshold = this->EmissionThreshold;
   settings.OpacityThreshold = this->OpacityThreshold;
@@ -352,8 +353,7 @@ void vtkGlobalCubeRadiosity::PrintSelf(ostream& os, vtkIndent indent)
     os << " " << size;
   }
   os << "\n";
-  os << indent << "Acceleration: "
-     << (this->Acceleration == JACOBI ? "Jacobi"
-                                      : (this->Acceleration == KRYLOV ? "Krylov" : "Auto"))
-     << "\n";
+  constexpr std::array<const char*, 4> accelerations = { "Auto", "Jacobi", "Krylov",
+    "Diffusion" };
+  os << indent << "Acceleration: " << accelerations[this->Acceleration] << "\n";
 }

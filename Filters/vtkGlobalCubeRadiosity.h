@@ -121,18 +121,21 @@ public:
   /// How the relaxation converges.
   enum AccelerationType
   {
-    AUTO_ACCELERATION = 0, ///< GMRES where some albedo is 0.5 or more, else Jacobi
+    AUTO_ACCELERATION = 0, ///< DIFFUSION where some albedo is 0.5 or more, else JACOBI
     JACOBI = 1,            ///< plain Jacobi sweeps (paper eq. 21)
-    KRYLOV = 2             ///< GMRES with the sweep as its operator
+    KRYLOV = 2,            ///< GMRES with the sweep as its operator
+    DIFFUSION = 3          ///< GMRES preconditioned by diffusion synthetic acceleration
   };
 
   ///@{
   /**
-   * Acceleration of the relaxation (AUTO_ACCELERATION, JACOBI or KRYLOV). Jacobi's error
-   * shrinks by about the albedo per sweep, which stalls in thick media at albedo near 1; GMRES
-   * reaches the same answer in far fewer sweeps there. Default AUTO_ACCELERATION.
+   * Acceleration of the relaxation (AUTO_ACCELERATION, JACOBI, KRYLOV or DIFFUSION). Jacobi's
+   * error shrinks by about the albedo per sweep, which stalls in thick media at albedo near 1;
+   * GMRES reaches the same answer in far fewer sweeps there, and GMRES preconditioned by a
+   * diffusion solve of the slow, smooth error modes (DIFFUSION) in fewer still (docs/benchmarks.md,
+   * bench albedo). Default AUTO_ACCELERATION.
    */
-  vtkSetClampMacro(Acceleration, int, AUTO_ACCELERATION, KRYLOV);
+  vtkSetClampMacro(Acceleration, int, AUTO_ACCELERATION, DIFFUSION);
   vtkGetMacro(Acceleration, int);
   ///@}
 

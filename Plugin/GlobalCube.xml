@@ -127,8 +127,9 @@
           <Entry value="0" text="Auto" />
           <Entry value="1" text="Jacobi" />
           <Entry value="2" text="Krylov" />
+          <Entry value="3" text="Diffusion" />
         </EnumerationDomain>
-        <Documentation>How the relaxation converges: Jacobi sweeps, or GMRES with the sweep as its operator (Auto: GMRES where some albedo is 0.5 or more).</Documentation>
+        <Documentation>How the relaxation converges: Jacobi sweeps; GMRES with the sweep as its operator (Krylov); or GMRES preconditioned by a diffusion solve of the slow, smooth error modes (Diffusion: diffusion synthetic acceleration, the fastest in optically thick media at albedo near 1). Auto: Diffusion where some albedo is 0.5 or more, else Jacobi.</Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="NumberOfThreads" command="SetNumberOfThreads" number_of_elements="1" default_values="0" panel_visibility="advanced">
         <IntRangeDomain name="range" min="0" />

@@ -8,6 +8,7 @@ set(_gc_core
   CellModel
   PhaseTables
   Medium
+  DiffusionPreconditioner
   Relaxation
   FlatSolver
   CpuSweep

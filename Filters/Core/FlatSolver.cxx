@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "FlatSolver.h"
 
+#include "DiffusionPreconditioner.h"
 #include "Discretisation.h"
 #include "Relaxation.h"
 #include "VoxelTraversal.h"
@@ -10,6 +11,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <memory>
 
 namespace globalcube
 {
@@ -42,8 +44,14 @@ public:
     row.Elements = voxels;
     row.Rays = voxels * this->Grid.Tables.GetNumberOfPixels();
     Relaxation relaxation(this->Operator, faces, this->Settings, this->Progress, row);
-    const bool krylov = Relaxation::UseKrylov(this->Settings, medium.Albedo);
-    if (!relaxation.Run(std::move(faces), krylov))
+    const Relaxation::Method method = Relaxation::Choose(this->Settings);
+    std::unique_ptr<DiffusionPreconditioner> diffusion;
+    if (method != Relaxation::Method::Jacobi && Relaxation::UsesDiffusion(this->Settings))
+    {
+      diffusion = std::make_unique<DiffusionPreconditioner>(medium, this->Grid.Cell);
+      relaxation.SetPreconditioner(diffusion.get());
+    }
+    if (!relaxation.Run(std::move(faces), method))
     {
       return false;
     }
@@ -55,7 +63,8 @@ public:
     result.Iterations = static_cast<int>(result.Steps.size());
     result.Residual = relaxation.GetResidual();
     result.Converged = result.Residual < this->Settings.ConvergenceTolerance;
-    result.Accelerated = krylov;
+    result.Accelerated = relaxation.UsedGmres();
+    result.Preconditioned = result.Accelerated && diffusion;
     HierarchyLevel cells;
     cells.Extent = medium.GetExtent();
     cells.Spacing = medium.GetSpacing();

@@ -29,12 +29,15 @@ struct SolverSettings
   int NumberOfThreads = 0;            ///< 0: all cores
   /// How the relaxation converges. Jacobi: plain sweeps, the error shrinks by about the albedo
   /// per sweep. Krylov: GMRES(KrylovDimension) with the sweep as its operator, for high albedo.
-  /// Auto: Krylov where some albedo is 0.5 or more, else Jacobi.
+  /// Diffusion: the same GMRES preconditioned by diffusion synthetic acceleration
+  /// (DiffusionPreconditioner.h), for high albedo in optically thick media. Auto: Diffusion where
+  /// some albedo is 0.5 or more, else Jacobi.
   enum class AccelerationType
   {
     Auto,
     Jacobi,
-    Krylov
+    Krylov,
+    Diffusion
   };
   AccelerationType Acceleration = AccelerationType::Auto;
   int KrylovDimension = 20;
@@ -107,7 +110,8 @@ struct SolverResult
   int Iterations = 0;
   double Residual = 0.0;
   bool Converged = false;
-  bool Accelerated = false; ///< GMRES was used
+  bool Accelerated = false;   ///< GMRES was used
+  bool Preconditioned = false; ///< by diffusion synthetic acceleration
   double Seconds = 0.0;
   /// Energy balance per channel: emitted = absorbed + escaped up to the discretisation.
   std::vector<double> EmittedPower;

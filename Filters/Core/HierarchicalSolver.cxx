@@ -684,7 +684,7 @@ private:
     result.Iterations = static_cast<int>(result.Steps.size());
     result.Residual = this->Residual;
     result.Converged = converged;
-    result.Accelerated = Relaxation::UseKrylov(this->Settings, this->Media.GetMedium(0).Albedo);
+    result.Accelerated = this->UsedGmres;
     result.Hierarchy.clear();
     for (const auto& level : this->Levels)
     {
@@ -708,6 +708,7 @@ private:
   std::vector<std::unique_ptr<Level>> Levels;
   std::size_t LeafCount = 0;
   std::vector<RelaxationStep> Steps;
+  bool UsedGmres = false; ///< some relaxation ran GMRES
   double Residual = INFINITY;
 };
 
@@ -776,11 +777,12 @@ bool Hierarchy::RelaxLeaves(int stage, double tolerance, int& steps)
   { return level.Emission; };
   LeafSweep sweep(*this);
   Relaxation relaxation(sweep, this->Pack(leafEmission), settings, progress, row, steps);
-  if (!relaxation.Run(
-        this->Pack(leafFaces), Relaxation::UseKrylov(settings, this->Media.GetMedium(0).Albedo)))
+  // The leaves of several levels are no grid to diffuse on: GMRES runs without preconditioner.
+  if (!relaxation.Run(this->Pack(leafFaces), Relaxation::Choose(settings)))
   {
     return false;
   }
+  this->UsedGmres = this->UsedGmres || relaxation.UsedGmres();
   SweepOutputs outputs;
   sweep.StoreOutputs(outputs);
   this->ChainLeafFaces();

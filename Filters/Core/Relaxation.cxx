@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "Relaxation.h"
 
+#include "DiffusionPreconditioner.h"
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -11,9 +13,8 @@ namespace
 {
 using Clock = std::chrono::steady_clock;
 
-/// Largest albedo from which Auto acceleration uses GMRES: below it Jacobi converges in a few
-/// sweeps (the error shrinks by about the albedo per sweep).
-constexpr float KrylovAlbedo = 0.5f;
+/// Largest relative updates above this are light reaching faces for the first time.
+constexpr double SpreadingUpdate = 0.9;
 
 double Dot(const std::vector<double>& a, const std::vector<double>& b)
 {
@@ -53,23 +54,47 @@ Relaxation::Relaxation(SweepOperator& sweep, std::vector<float> emission,
 {
 }
 
-bool Relaxation::UseKrylov(const SolverSettings& settings, const std::vector<float>& albedo)
+Relaxation::Method Relaxation::Choose(const SolverSettings& settings)
 {
   switch (settings.Acceleration)
   {
     case SolverSettings::AccelerationType::Jacobi:
-      return false;
+      return Method::Jacobi;
     case SolverSettings::AccelerationType::Krylov:
-      return true;
+    case SolverSettings::AccelerationType::Diffusion:
+      return Method::Gmres;
     default:
-      return !albedo.empty() && *std::max_element(albedo.begin(), albedo.end()) >= KrylovAlbedo;
+      return Method::JacobiThenGmres;
   }
 }
 
-bool Relaxation::Run(std::vector<float> faces, bool krylov)
+bool Relaxation::UsesDiffusion(const SolverSettings& settings)
+{
+  return settings.Acceleration == SolverSettings::AccelerationType::Diffusion ||
+    settings.Acceleration == SolverSettings::AccelerationType::Auto;
+}
+
+bool Relaxation::Run(std::vector<float> faces, Method method)
 {
   this->Operator.LoadFaces(faces);
-  return krylov ? this->Gmres(faces) : this->Jacobi();
+  if (method == Method::Jacobi)
+  {
+    return this->Jacobi();
+  }
+  if (method == Method::JacobiThenGmres)
+  {
+    if (!this->Jacobi(true))
+    {
+      return false;
+    }
+    if (!this->SwitchToGmres)
+    {
+      return true;
+    }
+    this->Operator.StoreFaces(faces);
+  }
+  this->RanGmres = true;
+  return this->Gmres(faces);
 }
 
 /**
@@ -119,9 +144,10 @@ void Relaxation::EstimateSweeps(double previous, double current)
 }
 
 /// Jacobi sweeps from the loaded faces; the operator keeps the faces between them.
-bool Relaxation::Jacobi()
+bool Relaxation::Jacobi(bool untilSlow)
 {
   double previous = INFINITY;
+  double beforePrevious = INFINITY;
   while (static_cast<int>(this->Steps.size()) < this->Settings.MaximumIterations)
   {
     if (!this->Sweep(this->Residual))
@@ -129,10 +155,20 @@ bool Relaxation::Jacobi()
       return false;
     }
     this->EstimateSweeps(previous, this->Residual);
+    // Judged over two sweeps (the ratios of consecutive ones oscillate) once light has reached
+    // every face (while it spreads, faces lit for the first time change by 100%).
+    const bool slow = untilSlow && beforePrevious < SpreadingUpdate &&
+      this->Residual > AutoContraction * AutoContraction * beforePrevious;
+    beforePrevious = previous;
     previous = this->Residual;
     if (this->Residual < this->Settings.ConvergenceTolerance ||
       static_cast<int>(this->Steps.size()) >= this->Settings.MaximumIterations)
     {
+      break;
+    }
+    if (slow)
+    {
+      this->SwitchToGmres = true;
       break;
     }
     this->Operator.ChainFaces();
@@ -142,7 +178,7 @@ bool Relaxation::Jacobi()
 
 /**
  * GMRES(m) on (I - K) S = Q e, where K is the linear part of a sweep (one sweep per Krylov
- * vector). Each cycle ends with a Jacobi sweep from its solution: that sweep's largest relative
+ * vector), right-preconditioned (flexible GMRES) where there is a preconditioner. Each cycle ends with a Jacobi sweep from its solution: that sweep's largest relative
  * update is the convergence measure of the Jacobi path, and it leaves consistent outputs.
  */
 bool Relaxation::Gmres(std::vector<float>& faces)
@@ -157,6 +193,9 @@ bool Relaxation::Gmres(std::vector<float>& faces)
   sourceNorm = std::sqrt(sourceNorm);
   const int m = std::max(1, this->Settings.KrylovDimension);
   std::vector<std::vector<double>> basis(m + 1, std::vector<double>(size));
+  // Flexible GMRES: the preconditioned basis vectors z_j = M v_j (M varies: its diffusion solve
+  // is inexact), which the solution is built from; without a preconditioner z_j = v_j.
+  std::vector<std::vector<double>> preconditioned(this->Preconditioner ? m : 0);
   std::vector<float> argument(size);
   std::vector<float> swept(size);
   double innerTolerance = 0.1 * this->Settings.ConvergenceTolerance;
@@ -207,8 +246,13 @@ bool Relaxation::Gmres(std::vector<float>& faces)
     int j = 0;
     for (; j < m && static_cast<int>(this->Steps.size()) < this->Settings.MaximumIterations;)
     {
-      // w = (I - K) v_j
-      std::copy(basis[j].begin(), basis[j].end(), argument.begin());
+      // w = (I - K) z_j
+      if (this->Preconditioner)
+      {
+        this->Preconditioner->Apply(basis[j], preconditioned[j]);
+      }
+      const std::vector<double>& z = this->Preconditioner ? preconditioned[j] : basis[j];
+      std::copy(z.begin(), z.end(), argument.begin());
       std::vector<double>& w = basis[j + 1];
       if (!this->ApplyK(argument, swept, w))
       {
@@ -216,7 +260,7 @@ bool Relaxation::Gmres(std::vector<float>& faces)
       }
       for (std::size_t n = 0; n < size; ++n)
       {
-        w[n] = basis[j][n] - w[n];
+        w[n] = static_cast<double>(argument[n]) - w[n];
       }
       for (int i = 0; i <= j; ++i) // modified Gram-Schmidt
       {
@@ -248,7 +292,7 @@ bool Relaxation::Gmres(std::vector<float>& faces)
         break;
       }
     }
-    // x += V y with H y = g (upper triangular).
+    // x += Z y with H y = g (upper triangular).
     std::vector<double> y(j, 0.0);
     for (int i = j - 1; i >= 0; --i)
     {
@@ -261,7 +305,7 @@ bool Relaxation::Gmres(std::vector<float>& faces)
     }
     for (int i = 0; i < j; ++i)
     {
-      Axpy(y[i], basis[i], x);
+      Axpy(y[i], this->Preconditioner ? preconditioned[i] : basis[i], x);
     }
     innerTolerance *= 0.1;
   }

@@ -3,7 +3,8 @@
  * @file Relaxation.h
  * The relaxation of the global cube's fixed point S = Q e + K S over a sweep operator (one sweep
  * computes the right-hand side): Jacobi sweeps (paper eq. 21), or GMRES(m) on (I - K) S = Q e
- * with the sweep as its operator. The flat solver relaxes the voxels, the hierarchical solver its
+ * with the sweep as its operator, optionally preconditioned by diffusion synthetic acceleration
+ * (DiffusionPreconditioner.h). The flat solver relaxes the voxels, the hierarchical solver its
  * leaf elements after each refinement.
  */
 #ifndef globalcube_Relaxation_h
@@ -15,6 +16,7 @@
 
 namespace globalcube
 {
+class DiffusionPreconditioner;
 
 class Relaxation
 {
@@ -27,12 +29,35 @@ public:
   Relaxation(SweepOperator& sweep, std::vector<float> emission, const SolverSettings& settings,
     const FlatSolver::ProgressCallback& progress, const RelaxationStep& row, int firstStep = 0);
 
+  /// Precondition GMRES with @p preconditioner (null: none; it must outlive the relaxation).
+  void SetPreconditioner(const DiffusionPreconditioner* preconditioner)
+  {
+    this->Preconditioner = preconditioner;
+  }
+
+  /// How a relaxation runs.
+  enum class Method
+  {
+    Jacobi,
+    Gmres,
+    /// Jacobi sweeps while each shrinks the update by AutoContraction or more, then GMRES from
+    /// where they got (Auto acceleration: Jacobi is the fastest where it converges quickly).
+    JacobiThenGmres
+  };
+  /// The method of @p settings' acceleration.
+  static Method Choose(const SolverSettings& settings);
+  /// Whether @p settings' acceleration preconditions GMRES by diffusion where it can.
+  static bool UsesDiffusion(const SolverSettings& settings);
+  /// The largest update ratio of consecutive Jacobi sweeps that Auto keeps sweeping at: Jacobi
+  /// then gains a decade in 3.3 sweeps, about what diffusion-preconditioned GMRES needs in thick
+  /// media (bench albedo).
+  static constexpr double AutoContraction = 0.5;
+
   /// Relax from @p faces until the update is below the tolerance (or MaximumIterations sweeps);
   /// false when aborted. The operator then holds the last sweep's outputs.
-  bool Run(std::vector<float> faces, bool krylov);
-
-  /// Whether Auto acceleration uses GMRES for this albedo (per voxel and channel).
-  static bool UseKrylov(const SolverSettings& settings, const std::vector<float>& albedo);
+  bool Run(std::vector<float> faces, Method method);
+  /// Whether the relaxation ran GMRES.
+  bool UsedGmres() const { return this->RanGmres; }
 
   std::vector<RelaxationStep>& GetSteps() { return this->Steps; }
   /// The last sweep's largest relative update.
@@ -41,11 +66,13 @@ public:
 private:
   bool Sweep(double& maxUpdate);
   void EstimateSweeps(double previous, double current);
-  bool Jacobi();
+  /// Jacobi sweeps; with @p untilSlow, only while they converge fast (then SwitchToGmres is set).
+  bool Jacobi(bool untilSlow = false);
   bool Gmres(std::vector<float>& faces);
   bool ApplyK(const std::vector<float>& v, std::vector<float>& swept, std::vector<double>& out);
 
   SweepOperator& Operator;
+  const DiffusionPreconditioner* Preconditioner = nullptr;
   const std::vector<float> Emission; ///< Q e per face, for ApplyK
   const SolverSettings& Settings;
   const FlatSolver::ProgressCallback& Progress;
@@ -53,6 +80,8 @@ private:
   const int FirstStep;
   std::vector<RelaxationStep> Steps;
   double Residual = INFINITY;
+  bool RanGmres = false;
+  bool SwitchToGmres = false;
   double ExpectedSweeps = 1.0;
 };
 
