@@ -7,7 +7,9 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cstdio>
 #include <iostream>
+#include <string>
 
 using namespace globalcube;
 
@@ -173,6 +175,113 @@ TEST(Invariants, KrylovAccelerationReachesTheJacobiAnswerInFewerSweeps)
   for (std::size_t s = 3; s < jacobi.Steps.size(); ++s)
   {
     EXPECT_LE(jacobi.Steps[s].MaxUpdate, jacobi.Steps[s - 1].MaxUpdate * (1.0 + 1e-6)) << s;
+  }
+}
+
+namespace
+{
+/// The largest balance error measured in the thick boxes below (docs/method.md §6: 4% at one mean
+/// free path per voxel, 19% and 58% at 10 and 16).
+constexpr double MeasuredThickImbalance = 0.6;
+
+/// What every high-albedo run must show: converged, finite, non-negative, nothing created.
+void ExpectStable(const SolverResult& result, const std::string& what)
+{
+  ASSERT_TRUE(result.Converged) << what;
+  for (const std::vector<float>* values : { &result.Faces, &result.IncidentRadiation })
+  {
+    for (float value : *values)
+    {
+      ASSERT_TRUE(std::isfinite(value) && value >= 0.0f) << what;
+    }
+  }
+  // Nothing is absorbed that was not emitted. The global balance emitted = absorbed + escaped
+  // misses by a few per cent here: at albedo near 1 the escape is a small difference of large
+  // powers in transit, and its tally counts the faces of thick voxels that their neighbours hide
+  // (docs/method.md §6). The solution itself does not depend on the tally.
+  EXPECT_LE(result.AbsorbedPower[0], result.EmittedPower[0] * (1.0 + 1e-3)) << what;
+  EXPECT_LT(test::EnergyImbalance(result), MeasuredThickImbalance) << what;
+}
+
+SolverResult SolveWith(
+  const Medium& medium, SolverSettings::AccelerationType acceleration, int frameBufferSize)
+{
+  SolverSettings settings;
+  settings.FrameBufferSize = frameBufferSize;
+  settings.ConvergenceTolerance = 1e-6;
+  settings.MaximumIterations = 5000;
+  settings.Acceleration = acceleration;
+  SolverResult result;
+  EXPECT_TRUE(
+    FlatSolver(medium, settings).Solve(result, FlatSolver::ProgressCallback(), test::TestBackend()));
+  return result;
+}
+} // namespace
+
+TEST(Invariants, AlbedoNearOneInAThickBoxReachesTheJacobiAnswerWithDiffusionAcceleration)
+{
+  // 16 mean free paths across (one per voxel): at albedo 0.99 and 0.999 Jacobi needs hundreds of
+  // sweeps; GMRES preconditioned by diffusion reaches the same fixed point in a few tens.
+  for (double albedo : { 0.99, 0.999 })
+  {
+    const std::string what = "albedo " + std::to_string(albedo);
+    const Medium medium = ToMedium(
+      SceneLibrary::Make("scattering-cube", 16, { { "beta", 16.0 }, { "albedo", albedo } }));
+    const SolverResult jacobi = SolveWith(medium, SolverSettings::AccelerationType::Jacobi, 2);
+    const SolverResult diffusion =
+      SolveWith(medium, SolverSettings::AccelerationType::Diffusion, 2);
+    ExpectStable(jacobi, what + " Jacobi");
+    ExpectStable(diffusion, what + " diffusion");
+    EXPECT_TRUE(diffusion.Preconditioned) << what;
+    EXPECT_LE(diffusion.Iterations, 20) << what;
+    EXPECT_LT(diffusion.Iterations * 5, jacobi.Iterations) << what;
+    // Jacobi stops when a sweep changes nothing by 1e-6; its error is then about
+    // 1e-6 rho / (1 - rho) for its measured contraction rho per sweep.
+    const std::size_t last = jacobi.Steps.size() - 1;
+    const double rho = jacobi.Steps[last].MaxUpdate / jacobi.Steps[last - 1].MaxUpdate;
+    ASSERT_LT(rho, 1.0) << what;
+    const double bound = 2e-6 / (1.0 - rho) + 1e-5; // and single-precision sweeps
+    double worst = 0.0;
+    for (std::size_t n = 0; n < jacobi.Faces.size(); ++n)
+    {
+      worst = std::max<double>(
+        worst, std::fabs(diffusion.Faces[n] - jacobi.Faces[n]) / jacobi.Faces[n]);
+    }
+    EXPECT_LT(worst, bound) << what << ", Jacobi's contraction " << rho;
+    // Jacobi's update shrinks monotonically after the first sweeps.
+    for (std::size_t n = 3; n < jacobi.Steps.size(); ++n)
+    {
+      EXPECT_LE(jacobi.Steps[n].MaxUpdate, jacobi.Steps[n - 1].MaxUpdate * (1.0 + 1e-6)) << n;
+    }
+    std::printf("albedo %g: Jacobi %d sweeps, diffusion-preconditioned GMRES %d, largest "
+                "difference %.2e (bound %.2e)\n",
+      albedo, jacobi.Iterations, diffusion.Iterations, worst, bound);
+  }
+}
+
+TEST(Invariants, DeepInsideAVeryThickBoxAtAlbedoNearOneSourceIsEmissionOverOneMinusAlbedo)
+{
+  // The centre lies 80 (albedo 0.99) and 192 (0.999) mean free paths from the boundary, about 14
+  // and 10 diffusion lengths 1 / sqrt(3 (1 - a)): S there is the infinite-medium e / (1 - a).
+  // (Opacity is single precision: 16 mean free paths per voxel is about the most it resolves.)
+  const std::array<std::array<double, 3>, 2> cases = { { { 0.99, 16, 10 }, { 0.999, 24, 16 } } };
+  for (const auto& c : cases)
+  {
+    const double albedo = c[0];
+    const int size = static_cast<int>(c[1]);
+    const std::string what = "albedo " + std::to_string(albedo);
+    const Medium medium = ToMedium(SceneLibrary::Make(
+      "scattering-cube", size, { { "beta", size * c[2] }, { "albedo", albedo } }));
+    const SolverResult result = SolveWith(medium, SolverSettings::AccelerationType::Auto, 2);
+    ExpectStable(result, what);
+    const double e = (1.0 - albedo) / M_PI;
+    const double S =
+      test::BoxMean(medium, result.Radiosity, { 0.45, 0.55, 0.45, 0.55, 0.45, 0.55 });
+    EXPECT_NEAR(S, e / (1.0 - albedo), 1e-3 * e / (1.0 - albedo)) << what;
+    std::printf("albedo %g, %g mean free paths per voxel: %d sweeps (%s), centre S (1 - a) / e "
+                "= %.6f\n",
+      albedo, c[2], result.Iterations, result.Accelerated ? "GMRES" : "Jacobi",
+      S * (1.0 - albedo) / e);
   }
 }
 
