@@ -32,7 +32,7 @@ find_package(MPI COMPONENTS C)
 find_package(ParaView REQUIRED COMPONENTS RemotingCore RemotingServerManager RemotingViews)
 find_package(VTK REQUIRED COMPONENTS
   CommonCore CommonDataModel CommonExecutionModel CommonSystem IOXML
-  RenderingCore RenderingOpenGL2 glew FiltersSources IOImage TestingRendering
+  RenderingCore RenderingOpenGL2 glew FiltersSources IOImage ImagingCore TestingRendering
   RenderingAnnotation RenderingFreeType ChartsCore ViewsContext2D RenderingContext2D
   RenderingContextOpenGL2 RenderingVolume RenderingVolumeOpenGL2 Python)
 # The Python wrapping builds against the system Python that ParaView's VTK was built for.

@@ -25,7 +25,7 @@ foreach (_gc_test IN LISTS _gc_unit_tests _gc_physics_tests _gc_hierarchy_tests 
   add_executable(${_gc_test} ${_gc_test}.cxx)
   target_link_libraries(${_gc_test} PRIVATE GlobalCube::GlobalCube VTK::CommonCore
     VTK::CommonDataModel VTK::CommonExecutionModel VTK::RenderingCore VTK::RenderingOpenGL2
-    VTK::FiltersSources GTest::gtest GTest::gtest_main)
+    VTK::FiltersSources VTK::ImagingCore GTest::gtest GTest::gtest_main)
   vtk_module_autoinit(TARGETS ${_gc_test} MODULES VTK::RenderingOpenGL2)
   target_compile_definitions(${_gc_test} PRIVATE
     GLOBALCUBE_REFERENCE_DIR="${GLOBALCUBE_REFERENCE_DIR}")

@@ -7,6 +7,7 @@
 #include <vtkCellData.h>
 #include <vtkCommand.h>
 #include <vtkDataArray.h>
+#include <vtkExtractVOI.h>
 #include <vtkFieldData.h>
 #include <vtkFloatArray.h>
 #include <vtkImageData.h>
@@ -121,6 +122,52 @@ TEST(RadiosityFilter, CellDataGivesTheSameAnswerAsPointData)
   for (vtkIdType v = 0; v < ga->GetNumberOfTuples(); ++v)
   {
     EXPECT_EQ(ga->GetComponent(v, 0), gb->GetComponent(v, 0));
+  }
+}
+
+TEST(RadiosityFilter, OriginAndExtentOnlyPlaceTheAnswer)
+{
+  // The same voxels with a non-zero origin and an extent that does not start at 0 -- as a sub-extent
+  // cut out by vtkExtractVOI arrives -- give the same values, placed where the input was.
+  vtkSmartPointer<vtkImageData> whole = Scene("haze-block", 9);
+  vtkNew<vtkExtractVOI> cut;
+  cut->SetInputData(whole);
+  cut->SetVOI(2, 7, 1, 6, 3, 8);
+  cut->Update();
+  vtkImageData* sub = cut->GetOutput();
+  ASSERT_EQ(sub->GetExtent()[0], 2);
+  vtkNew<vtkImageData> zeroBased;
+  zeroBased->DeepCopy(sub);
+  zeroBased->SetExtent(0, 5, 0, 5, 0, 5);
+  vtkNew<vtkImageData> moved;
+  moved->DeepCopy(sub);
+  moved->SetOrigin(-3.5, 1e3, 7.25);
+  vtkNew<vtkGlobalCubeRadiosity> reference;
+  ASSERT_EQ(RunFilter(reference, zeroBased), "");
+  for (vtkImageData* input : { sub, static_cast<vtkImageData*>(moved) })
+  {
+    vtkNew<vtkGlobalCubeRadiosity> filter;
+    ASSERT_EQ(RunFilter(filter, input), "");
+    vtkImageData* output = filter->GetOutput();
+    for (int a = 0; a < 6; ++a)
+    {
+      EXPECT_EQ(output->GetExtent()[a], input->GetExtent()[a]);
+    }
+    for (int a = 0; a < 3; ++a)
+    {
+      EXPECT_EQ(output->GetOrigin()[a], input->GetOrigin()[a]);
+    }
+    vtkDataArray* expected = reference->GetOutput()->GetPointData()->GetArray("RadiosityFaces");
+    vtkDataArray* got = output->GetPointData()->GetArray("RadiosityFaces");
+    ASSERT_NE(got, nullptr);
+    ASSERT_EQ(got->GetNumberOfTuples(), expected->GetNumberOfTuples());
+    for (vtkIdType t = 0; t < got->GetNumberOfTuples(); ++t)
+    {
+      for (int c = 0; c < 6; ++c)
+      {
+        ASSERT_EQ(got->GetComponent(t, c), expected->GetComponent(t, c)) << t;
+      }
+    }
   }
 }
 
