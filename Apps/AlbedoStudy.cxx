@@ -3,9 +3,10 @@
  * `globalcube bench albedo`: the acceleration at high albedo (DESIGN.md §5). A homogeneous box of
  * --size^3 voxels of optical thickness 1 each (opacity per voxel 1 - e^-1), Source (1 - a)/pi so
  * that the interior tends to S = e / (1 - a) = 1/pi, solved for each albedo to --tolerance with
- * each of --methods (Jacobi sweeps, GMRES, GMRES preconditioned by diffusion); sweeps, seconds,
- * the difference of each answer to the first method's and the centre's S against the interior
- * limit, in one run.
+ * each of --methods (Jacobi sweeps, GMRES, GMRES preconditioned by diffusion, Auto); sweeps,
+ * seconds, the difference of each answer to the first method's and the centre's S against the
+ * interior limit, in one run. R defaults to 2: the sweep counts are the operator's, and Jacobi's
+ * hundreds of sweeps at albedo near 1 stay affordable.
  */
 #include "Studies.h"
 
@@ -27,7 +28,7 @@ namespace cli
 int BenchAlbedo(const Options& options)
 {
   const long long size = options.Integer("--size", 48);
-  const long long frameBufferSize = options.Integer("--framebuffer", 4);
+  const long long frameBufferSize = options.Integer("--framebuffer", 2);
   const long long iterations = options.Integer("--max-iterations", 2000);
   const double tolerance = options.Number("--tolerance", 1e-6);
   if (size < 1 || size > 1024 || frameBufferSize < 1 || frameBufferSize > 1024 || iterations < 1 ||
@@ -42,7 +43,7 @@ int BenchAlbedo(const Options& options)
     { "gmres", Acceleration::Krylov }, { "diffusion", Acceleration::Diffusion },
     { "auto", Acceleration::Auto } };
   std::vector<std::string> methods;
-  std::istringstream list(options.String("--methods", "jacobi,gmres,diffusion"));
+  std::istringstream list(options.String("--methods", "jacobi,gmres,diffusion,auto"));
   for (std::string method; std::getline(list, method, ',');)
   {
     if (known.count(method) == 0)

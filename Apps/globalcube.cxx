@@ -58,8 +58,8 @@ const char* const Usage = R"(usage:
   globalcube bench threshold [--scene lounge] [--size 32] [--framebuffer 8] [--levels 2]
                    [--thresholds 0.3,...,0.03] [--csv threshold.csv] [--plot threshold.png]
                    (the studies also take --tolerance T, --threads N, --final-gathers N)
-  globalcube bench albedo [--size 48] [--albedos 0.5,0.9,0.99,0.999] [--framebuffer 4]
-                   [--methods jacobi,gmres,diffusion] [--tolerance 1e-6] [--max-iterations 2000] [--csv albedo.csv] [--plot albedo.png]
+  globalcube bench albedo [--size 48] [--albedos 0.5,0.9,0.99,0.999] [--framebuffer 2]
+                   [--methods jacobi,gmres,diffusion,auto] [--tolerance 1e-6] [--max-iterations 2000] [--csv albedo.csv] [--plot albedo.png]
   globalcube picture IN.vti ARRAY -o OUT.png [--view slice|volume] [--size PIXELS]
                    [--device auto|software|gpu]   rendered headless
                    slice: [--slice K] [--decades D] [--hierarchy H.vtm]  log colour scale,

@@ -17,6 +17,22 @@ vtkStandardNewMacro(vtkGlobalCubeMonteCarlo);
 vtkGlobalCubeMonteCarlo::vtkGlobalCubeMonteCarlo() = default;
 vtkGlobalCubeMonteCarlo::~vtkGlobalCubeMonteCarlo() = default;
 
+std::string vtkGlobalCubeMonteCarlo::CheckProperties() const
+{
+  for (const std::string& problem :
+    { RangeProblem("Histories", static_cast<double>(this->Histories), this->Histories >= 1, ">= 1"),
+      RangeProblem("Batches", this->Batches, this->Batches >= 2 && this->Batches <= 100000,
+        "between 2 and 100000"),
+      this->Superclass::CheckProperties() })
+  {
+    if (!problem.empty())
+    {
+      return problem;
+    }
+  }
+  return std::string();
+}
+
 int vtkGlobalCubeMonteCarlo::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {

@@ -25,9 +25,9 @@ public:
 
   ///@{
   /**
-   * Photon bundles per channel. Default 1e6.
+   * Photon bundles per channel (>= 1). Default 1e6.
    */
-  vtkSetClampMacro(Histories, vtkTypeInt64, 1, VTK_TYPE_INT64_MAX);
+  vtkSetMacro(Histories, vtkTypeInt64);
   vtkGetMacro(Histories, vtkTypeInt64);
   ///@}
 
@@ -42,9 +42,9 @@ public:
   ///@{
   /**
    * Independent batches the histories are split into; their spread gives the standard error.
-   * Default 16.
+   * 2 to 100000; default 16.
    */
-  vtkSetClampMacro(Batches, int, 2, 100000);
+  vtkSetMacro(Batches, int);
   vtkGetMacro(Batches, int);
   ///@}
 
@@ -53,6 +53,7 @@ protected:
   ~vtkGlobalCubeMonteCarlo() override;
 
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  std::string CheckProperties() const override;
 
   vtkTypeInt64 Histories = 1000000;
   vtkTypeUInt64 Seed = 1;

@@ -164,6 +164,53 @@ int vtkGlobalCubeRadiosity::FillOutputPortInformation(int port, vtkInformation* 
   }
 }
 
+std::string vtkGlobalCubeRadiosity::CheckProperties() const
+{
+  const auto finiteNonNegative = [](double value) { return std::isfinite(value) && value >= 0.0; };
+  for (const std::string& problem : { RangeProblem("FrameBufferSize", this->FrameBufferSize,
+                                        this->FrameBufferSize >= 1 && this->FrameBufferSize <= 1024,
+                                        "between 1 and 1024"),
+         RangeProblem("ConvergenceTolerance", this->ConvergenceTolerance,
+           this->ConvergenceTolerance > 0.0 && this->ConvergenceTolerance < 1.0, "in (0, 1)"),
+         RangeProblem("MaximumIterations", this->MaximumIterations, this->MaximumIterations >= 1,
+           ">= 1"),
+         RangeProblem("Backend", this->Backend, this->Backend >= AUTO && this->Backend <= CPU,
+           "AUTO (0), OPENGL (1) or CPU (2)"),
+         RangeProblem("Device", this->Device,
+           this->Device >= AUTO_DEVICE && this->Device <= GPU,
+           "AUTO_DEVICE (0), SOFTWARE (1) or GPU (2)"),
+         RangeProblem("Acceleration", this->Acceleration,
+           this->Acceleration >= AUTO_ACCELERATION && this->Acceleration <= DIFFUSION,
+           "AUTO_ACCELERATION (0), JACOBI (1), KRYLOV (2) or DIFFUSION (3)"),
+         RangeProblem("HierarchyLevels", this->HierarchyLevels, this->HierarchyLevels >= 0, ">= 0"),
+         RangeProblem("EmissionThreshold", this->EmissionThreshold,
+           finiteNonNegative(this->EmissionThreshold), "finite and >= 0"),
+         RangeProblem("OpacityThreshold", this->OpacityThreshold,
+           finiteNonNegative(this->OpacityThreshold), "finite and >= 0"),
+         RangeProblem("RadiosityThreshold", this->RadiosityThreshold,
+           finiteNonNegative(this->RadiosityThreshold), "finite and >= 0"),
+         RangeProblem("FinalGathers", this->FinalGathers,
+           this->FinalGathers >= 1 && this->FinalGathers <= 100, "between 1 and 100"),
+         RangeProblem("MemoryLimit", this->MemoryLimit, finiteNonNegative(this->MemoryLimit),
+           "finite and >= 0 (0: the available memory)"),
+         this->Superclass::CheckProperties() })
+  {
+    if (!problem.empty())
+    {
+      return problem;
+    }
+  }
+  for (std::size_t level = 0; level < this->LevelFrameBufferSizes.size(); ++level)
+  {
+    if (this->LevelFrameBufferSizes[level] > 1024)
+    {
+      return "the FrameBufferSize of level " + std::to_string(level) + ", " +
+        std::to_string(this->LevelFrameBufferSizes[level]) + ", must be at most 1024";
+    }
+  }
+  return std::string();
+}
+
 int vtkGlobalCubeRadiosity::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {

@@ -58,26 +58,26 @@ public:
   ///@{
   /**
    * Pixels along each edge of a global cube face, R (the paper's frame-buffer size).
-   * Every receiver gathers 6 R^2 rays. Default 16.
+   * Every receiver gathers 6 R^2 rays. 1 to 1024; default 16.
    */
-  vtkSetClampMacro(FrameBufferSize, int, 1, 1024);
+  vtkSetMacro(FrameBufferSize, int);
   vtkGetMacro(FrameBufferSize, int);
   ///@}
 
   ///@{
   /**
    * Relaxation stops when the largest relative change of a face radiance in one step is below this
-   * value. Default 1e-4.
+   * value. In (0, 1); default 1e-4.
    */
-  vtkSetClampMacro(ConvergenceTolerance, double, 0.0, 1.0);
+  vtkSetMacro(ConvergenceTolerance, double);
   vtkGetMacro(ConvergenceTolerance, double);
   ///@}
 
   ///@{
   /**
-   * Relaxation steps at most. A run that stops here reports Converged = 0. Default 1000.
+   * Relaxation steps at most (>= 1). A run that stops here reports Converged = 0. Default 1000.
    */
-  vtkSetClampMacro(MaximumIterations, int, 1, VTK_INT_MAX);
+  vtkSetMacro(MaximumIterations, int);
   vtkGetMacro(MaximumIterations, int);
   ///@}
 
@@ -91,7 +91,7 @@ public:
    * OpenGL path failed). OPENGL runs on the context of Device whatever it is, and fails with an
    * error when it cannot.
    */
-  vtkSetClampMacro(Backend, int, AUTO, CPU);
+  vtkSetMacro(Backend, int);
   vtkGetMacro(Backend, int);
   void SetBackendToAuto() { this->SetBackend(AUTO); }
   void SetBackendToOpenGL() { this->SetBackend(OPENGL); }
@@ -111,7 +111,7 @@ public:
    * Where the OpenGL backend's headless context comes from (AUTO_DEVICE, SOFTWARE, GPU).
    * Default AUTO_DEVICE. No X server or DISPLAY is needed for any of them.
    */
-  vtkSetClampMacro(Device, int, AUTO_DEVICE, GPU);
+  vtkSetMacro(Device, int);
   vtkGetMacro(Device, int);
   void SetDeviceToAuto() { this->SetDevice(AUTO_DEVICE); }
   void SetDeviceToSoftware() { this->SetDevice(SOFTWARE); }
@@ -135,7 +135,7 @@ public:
    * diffusion solve of the slow, smooth error modes (DIFFUSION) in fewer still (docs/benchmarks.md,
    * bench albedo). Default AUTO_ACCELERATION.
    */
-  vtkSetClampMacro(Acceleration, int, AUTO_ACCELERATION, DIFFUSION);
+  vtkSetMacro(Acceleration, int);
   vtkGetMacro(Acceleration, int);
   ///@}
 
@@ -146,7 +146,7 @@ public:
    * level, down to the voxels. 0 (the default) is the flat global cube. At most
    * ceil(log2(largest extent)).
    */
-  vtkSetClampMacro(HierarchyLevels, int, 0, 30);
+  vtkSetMacro(HierarchyLevels, int);
   vtkGetMacro(HierarchyLevels, int);
   ///@}
 
@@ -154,11 +154,12 @@ public:
   /**
    * The static oracle: a cluster is refined where a Haar detail coefficient inside it exceeds
    * EmissionThreshold times the largest Source (emission) or OpacityThreshold (opacity, which is
-   * in [0, 1]). Lower values refine more and approach the flat solve. Default 0.05 each.
+   * in [0, 1]). Lower values refine more and approach the flat solve. Finite and >= 0; default
+   * 0.05 each.
    */
-  vtkSetClampMacro(EmissionThreshold, double, 0.0, VTK_DOUBLE_MAX);
+  vtkSetMacro(EmissionThreshold, double);
   vtkGetMacro(EmissionThreshold, double);
-  vtkSetClampMacro(OpacityThreshold, double, 0.0, VTK_DOUBLE_MAX);
+  vtkSetMacro(OpacityThreshold, double);
   vtkGetMacro(OpacityThreshold, double);
   ///@}
 
@@ -166,9 +167,9 @@ public:
   /**
    * The dynamic oracle: a cluster is refined when its face values differ by more than this
    * fraction of the scene's radiosity range (largest minus smallest face value of the current
-   * elements, per channel), checked after every relaxation step. Default 0.05.
+   * elements, per channel), checked after every relaxation step. Finite and >= 0; default 0.05.
    */
-  vtkSetClampMacro(RadiosityThreshold, double, 0.0, VTK_DOUBLE_MAX);
+  vtkSetMacro(RadiosityThreshold, double);
   vtkGetMacro(RadiosityThreshold, double);
   ///@}
 
@@ -177,9 +178,9 @@ public:
    * Sweeps of every voxel at FrameBufferSize from the hierarchy's converged light, at the end of a
    * hierarchical run (the final gather): voxels inside coarse elements then see the scene at full
    * resolution, and each sweep brings the answer about 5x closer to the flat solve's (lounge 32^3:
-   * 1.1% RMS with one, 0.2% with two; docs/benchmarks.md). Default 2.
+   * 1.1% RMS with one, 0.2% with two; docs/benchmarks.md). 1 to 100; default 2.
    */
-  vtkSetClampMacro(FinalGathers, int, 1, 100);
+  vtkSetMacro(FinalGathers, int);
   vtkGetMacro(FinalGathers, int);
   ///@}
 
@@ -199,7 +200,7 @@ public:
    * Refuse runs whose memory estimate exceeds this many MiB; 0 (the default) means the physical
    * memory available when the run starts.
    */
-  vtkSetClampMacro(MemoryLimit, double, 0.0, VTK_DOUBLE_MAX);
+  vtkSetMacro(MemoryLimit, double);
   vtkGetMacro(MemoryLimit, double);
   ///@}
 
@@ -214,6 +215,7 @@ protected:
 
   int FillOutputPortInformation(int port, vtkInformation* info) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  std::string CheckProperties() const override;
 
   int FrameBufferSize = 16;
   double ConvergenceTolerance = 1e-4;

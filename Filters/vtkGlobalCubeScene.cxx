@@ -56,6 +56,11 @@ int vtkGlobalCubeScene::RequestInformation(
   vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
 {
   int size = this->Size;
+  if (size < 0 || size > 1024)
+  {
+    vtkErrorMacro(<< "Size " << size << " must be between 0 and 1024 (0: the scene's default)");
+    return 0;
+  }
   try
   {
     if (size == 0)

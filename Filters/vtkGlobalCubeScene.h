@@ -34,9 +34,9 @@ public:
 
   ///@{
   /**
-   * Voxels along each axis; 0 (the default) uses the scene's own default size.
+   * Voxels along each axis, up to 1024; 0 (the default) uses the scene's own default size.
    */
-  vtkSetClampMacro(Size, int, 0, 1024);
+  vtkSetMacro(Size, int);
   vtkGetMacro(Size, int);
   ///@}
 

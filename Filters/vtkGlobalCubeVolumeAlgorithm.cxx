@@ -8,6 +8,9 @@
 #include <vtkInformationVector.h>
 #include <vtkStreamingDemandDrivenPipeline.h>
 
+#include <cmath>
+#include <sstream>
+
 vtkGlobalCubeVolumeAlgorithm::vtkGlobalCubeVolumeAlgorithm()
 {
   const char* const names[] = { "Source", "Opacity", "Albedo", "Anisotropy" };
@@ -51,9 +54,46 @@ int vtkGlobalCubeVolumeAlgorithm::RequestUpdateExtent(
   return 1;
 }
 
+std::string vtkGlobalCubeVolumeAlgorithm::RangeProblem(
+  const char* name, double value, bool valid, const char* requirement)
+{
+  if (valid)
+  {
+    return std::string();
+  }
+  std::ostringstream text;
+  text << name << " " << value << " must be " << requirement;
+  return text.str();
+}
+
+std::string vtkGlobalCubeVolumeAlgorithm::CheckProperties() const
+{
+  for (const std::string& problem :
+    { RangeProblem("OpacityUnitDistance", this->OpacityUnitDistance,
+        std::isfinite(this->OpacityUnitDistance) && this->OpacityUnitDistance >= 0.0,
+        "finite and >= 0 (0: the mean voxel spacing)"),
+      RangeProblem("Albedo", this->Albedo, this->Albedo >= 0.0 && this->Albedo <= 1.0,
+        "in [0, 1]"),
+      RangeProblem("NumberOfThreads", this->NumberOfThreads, this->NumberOfThreads >= 0,
+        ">= 0 (0: every core)") })
+  {
+    if (!problem.empty())
+    {
+      return problem;
+    }
+  }
+  return std::string();
+}
+
 bool vtkGlobalCubeVolumeAlgorithm::ReadMedium(
   vtkInformationVector** inputVector, globalcube::Medium& medium, vtkGlobalCubeInputLayout& layout)
 {
+  const std::string invalid = this->CheckProperties();
+  if (!invalid.empty())
+  {
+    vtkErrorMacro(<< invalid);
+    return false;
+  }
   vtkGlobalCubeInputArrays arrays;
   arrays.Source = this->GetInputArrayToProcess(0, inputVector, arrays.SourceAssociation);
   arrays.Opacity = this->GetInputArrayToProcess(1, inputVector, arrays.OpacityAssociation);

@@ -15,6 +15,8 @@
 #include "vtkGlobalCubeModule.h" // For export macro
 #include "vtkImageAlgorithm.h"
 
+#include <string>
+
 namespace globalcube
 {
 class Medium;
@@ -33,7 +35,7 @@ public:
    * sigma_t = -ln(1 - alpha) / OpacityUnitDistance (VTK's ScalarOpacityUnitDistance convention).
    * 0 (the default) means the mean voxel spacing, i.e. opacity per voxel.
    */
-  vtkSetClampMacro(OpacityUnitDistance, double, 0.0, VTK_DOUBLE_MAX);
+  vtkSetMacro(OpacityUnitDistance, double);
   vtkGetMacro(OpacityUnitDistance, double);
   ///@}
 
@@ -41,7 +43,7 @@ public:
   /**
    * Single-scattering albedo used where the input has no Albedo array. Default 0.5.
    */
-  vtkSetClampMacro(Albedo, double, 0.0, 1.0);
+  vtkSetMacro(Albedo, double);
   vtkGetMacro(Albedo, double);
   ///@}
 
@@ -49,7 +51,7 @@ public:
   /**
    * Threads of the CPU computation; 0 (the default) uses every core.
    */
-  vtkSetClampMacro(NumberOfThreads, int, 0, 4096);
+  vtkSetMacro(NumberOfThreads, int);
   vtkGetMacro(NumberOfThreads, int);
   ///@}
 
@@ -60,7 +62,18 @@ protected:
   int RequestInformation(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
   int RequestUpdateExtent(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
-  /// Read and check the medium; on bad input report the error and return false.
+  /**
+   * The first property outside its range, as one sentence naming it, its value and the range;
+   * empty when all are valid. (Properties are not clamped when set: a value out of range is the
+   * caller's mistake, reported when the filter runs.) Subclasses add theirs.
+   */
+  virtual std::string CheckProperties() const;
+  /// "@p name @p value must be @p requirement" unless @p valid; else empty.
+  static std::string RangeProblem(
+    const char* name, double value, bool valid, const char* requirement);
+
+  /// Check the properties, read and check the medium; on bad input report the error and return
+  /// false.
   bool ReadMedium(vtkInformationVector** inputVector, globalcube::Medium& medium,
     vtkGlobalCubeInputLayout& layout);
 

@@ -60,13 +60,14 @@ grep -qF '"HierarchyLevels": 2' lh.json || fail "the summary does not give the h
 head -1 lh.csv | grep -qF 'Level,Step,Elements,Rays' || fail "the convergence CSV has no header"
 [ "$(cut -d, -f1 lh.csv | sort -u | tr '\n' ' ')" = "0 1 2 Level " ] || fail "the table lacks levels: $(cut -d, -f1 lh.csv | sort -u)"
 
-# The albedo study, tiny: both methods, CSV and plot.
+# The albedo study, tiny: the four methods, CSV and plot.
 "$globalcube" bench albedo --size 4 --albedos 0.5 --csv albedo.csv --plot albedo.png >/dev/null 2>&1 || fail "bench albedo"
-[ "$(wc -l <albedo.csv)" -eq 3 ] && head -1 albedo.csv | grep -qF 'albedo,method,sweeps' || fail "bench albedo wrote no table"
+[ "$(wc -l <albedo.csv)" -eq 5 ] && head -1 albedo.csv | grep -qF 'albedo,method,sweeps' || fail "bench albedo wrote no table"
 [ "$(head -c 4 albedo.png | tail -c 3)" = "PNG" ] || fail "bench albedo wrote no plot"
 
 # Bad input.
 expect_error "albedo 1 in the study" "--albedos must be below 1" "$globalcube" bench albedo --size 4 --albedos 1
+expect_error "unknown method" "--methods takes jacobi, gmres, diffusion and auto, not 'sor'" "$globalcube" bench albedo --size 4 --methods jacobi,sor
 expect_error "too many levels" "HierarchyLevels 9 is more than the 4 levels" "$globalcube" solve lounge.vti -o out.vti --levels 9 --json summary.json
 expect_error "negative threshold" "--radiosity-threshold must be a finite number >= 0" "$globalcube" solve lounge.vti -o out.vti --levels 1 --radiosity-threshold -1
 expect_error "bad level framebuffer" "--level-framebuffer needs sizes" "$globalcube" solve lounge.vti -o out.vti --levels 1 --level-framebuffer 8,x

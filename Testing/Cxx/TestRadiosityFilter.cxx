@@ -21,7 +21,10 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <functional>
 #include <string>
+#include <utility>
+#include <vector>
 
 namespace
 {
@@ -235,6 +238,34 @@ TEST(RadiosityFilter, BadInputGivesOneClearErrorAndNoOutput)
     filter->SetMemoryLimit(0.001);
     const std::string message = RunFilter(filter, Scene("haze-block", 8));
     EXPECT_NE(message.find("needs an estimated"), std::string::npos) << message;
+    EXPECT_EQ(filter->GetOutput()->GetNumberOfPoints(), 0);
+  }
+  // Properties out of range are not clamped: the run says which and refuses.
+  const std::vector<std::pair<std::function<void(vtkGlobalCubeRadiosity*)>, std::string>>
+    properties = {
+      { [](vtkGlobalCubeRadiosity* f) { f->SetFrameBufferSize(0); },
+        "FrameBufferSize 0 must be between 1 and 1024" },
+      { [](vtkGlobalCubeRadiosity* f) { f->SetFrameBufferSize(5000); },
+        "FrameBufferSize 5000 must be between 1 and 1024" },
+      { [](vtkGlobalCubeRadiosity* f) { f->SetConvergenceTolerance(0.0); },
+        "ConvergenceTolerance 0 must be in (0, 1)" },
+      { [](vtkGlobalCubeRadiosity* f) { f->SetAcceleration(7); }, "Acceleration 7 must be" },
+      { [](vtkGlobalCubeRadiosity* f) { f->SetAlbedo(1.5); }, "Albedo 1.5 must be in [0, 1]" },
+      { [](vtkGlobalCubeRadiosity* f) { f->SetRadiosityThreshold(NAN); },
+        "RadiosityThreshold nan must be finite and >= 0" },
+      { [](vtkGlobalCubeRadiosity* f) { f->SetLevelFrameBufferSize(1, 2048); },
+        "the FrameBufferSize of level 1, 2048, must be at most 1024" },
+    };
+  for (const auto& property : properties)
+  {
+    vtkNew<vtkGlobalCubeRadiosity> filter;
+    vtkNew<ErrorObserver> observer;
+    filter->AddObserver(vtkCommand::ErrorEvent, observer);
+    filter->SetInputData(Scene("haze-block", 4));
+    property.first(filter);
+    filter->Update();
+    EXPECT_NE(observer->Message.find(property.second), std::string::npos)
+      << "got: " << observer->Message;
     EXPECT_EQ(filter->GetOutput()->GetNumberOfPoints(), 0);
   }
 }
