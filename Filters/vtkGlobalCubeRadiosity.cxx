@@ -364,7 +364,7 @@ int vtkGlobalCubeRadiosity::RequestData(
   summary.BackendChoice = backendNote;
   summary.Device =
     ranOpenGL ? result.Device : vtkGlobalCubeSummary::DescribeCPU(this->NumberOfThreads);
-  summary.Effects = vtkGlobalCubeSummary::DescribeEffects(medium, result.Accelerated);
+  summary.Effects = vtkGlobalCubeSummary::DescribeEffects(medium, result);
   summary.FrameBufferSize = this->FrameBufferSize;
   summary.SetFromResult(result);
   summary.AddToFieldData(output->GetFieldData());

@@ -121,7 +121,7 @@ public:
   /// How the relaxation converges.
   enum AccelerationType
   {
-    AUTO_ACCELERATION = 0, ///< DIFFUSION where some albedo is 0.5 or more, else JACOBI
+    AUTO_ACCELERATION = 0, ///< JACOBI while it converges fast, then DIFFUSION
     JACOBI = 1,            ///< plain Jacobi sweeps (paper eq. 21)
     KRYLOV = 2,            ///< GMRES with the sweep as its operator
     DIFFUSION = 3          ///< GMRES preconditioned by diffusion synthetic acceleration

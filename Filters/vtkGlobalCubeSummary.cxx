@@ -110,7 +110,7 @@ std::string vtkGlobalCubeSummary::DescribeCPU(int requestedThreads)
 }
 
 std::string vtkGlobalCubeSummary::DescribeEffects(
-  const globalcube::Medium& medium, bool accelerated)
+  const globalcube::Medium& medium, const globalcube::SolverResult& result)
 {
   const std::array<double, 3>& h = medium.GetSpacing();
   const double size = (h[0] + h[1] + h[2]) / 3.0;
@@ -140,7 +140,10 @@ std::string vtkGlobalCubeSummary::DescribeEffects(
       text << "isotropic scattering";
     }
     text << " (largest albedo " << maximumAlbedo
-         << "): " << (accelerated ? "GMRES-accelerated relaxation" : "Jacobi relaxation");
+         << "): "
+         << (result.Preconditioned
+                ? "GMRES relaxation preconditioned by diffusion synthetic acceleration"
+                : (result.Accelerated ? "GMRES relaxation" : "Jacobi relaxation"));
   }
   else
   {

@@ -41,7 +41,8 @@ struct vtkGlobalCubeSummary
   /// "CPU, N threads (STDThread)"
   static std::string DescribeCPU(int requestedThreads);
   /// What the run simulates for this medium, and why.
-  static std::string DescribeEffects(const globalcube::Medium& medium, bool accelerated);
+  static std::string DescribeEffects(
+    const globalcube::Medium& medium, const globalcube::SolverResult& result);
   static void FillConvergenceTable(
     vtkTable* table, const std::vector<globalcube::RelaxationStep>& steps);
 };

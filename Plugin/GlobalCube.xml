@@ -129,7 +129,7 @@
           <Entry value="2" text="Krylov" />
           <Entry value="3" text="Diffusion" />
         </EnumerationDomain>
-        <Documentation>How the relaxation converges: Jacobi sweeps; GMRES with the sweep as its operator (Krylov); or GMRES preconditioned by a diffusion solve of the slow, smooth error modes (Diffusion: diffusion synthetic acceleration, the fastest in optically thick media at albedo near 1). Auto: Diffusion where some albedo is 0.5 or more, else Jacobi.</Documentation>
+        <Documentation>How the relaxation converges: Jacobi sweeps; GMRES with the sweep as its operator (Krylov); or GMRES preconditioned by a diffusion solve of the slow, smooth error modes (Diffusion: diffusion synthetic acceleration, the fastest in optically thick media at albedo near 1). Auto: Jacobi while it converges fast, then Diffusion.</Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="NumberOfThreads" command="SetNumberOfThreads" number_of_elements="1" default_values="0" panel_visibility="advanced">
         <IntRangeDomain name="range" min="0" />

@@ -30,8 +30,8 @@ struct SolverSettings
   /// How the relaxation converges. Jacobi: plain sweeps, the error shrinks by about the albedo
   /// per sweep. Krylov: GMRES(KrylovDimension) with the sweep as its operator, for high albedo.
   /// Diffusion: the same GMRES preconditioned by diffusion synthetic acceleration
-  /// (DiffusionPreconditioner.h), for high albedo in optically thick media. Auto: Diffusion where
-  /// some albedo is 0.5 or more, else Jacobi.
+  /// (DiffusionPreconditioner.h), for high albedo in optically thick media. Auto: Jacobi while
+  /// it converges fast, then Diffusion (Relaxation::Method::JacobiThenGmres).
   enum class AccelerationType
   {
     Auto,
