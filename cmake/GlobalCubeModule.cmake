@@ -11,6 +11,7 @@ set(_gc_core
   DiffusionPreconditioner
   Relaxation
   FlatSolver
+  AccuracyPresets
   CpuSweep
   HaarPyramid
   MediumHierarchy

@@ -1,0 +1,77 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "AccuracyPresets.h"
+
+#include "Medium.h"
+
+#include <algorithm>
+#include <array>
+
+namespace globalcube
+{
+namespace
+{
+constexpr std::array<const char*, 5> Names = { "custom", "draft", "balanced", "precise",
+  "reference" };
+
+/// Grids from this many voxels along their longest axis run hierarchically in the faster presets:
+/// below it the flat solve is as fast (docs/accuracy.md).
+constexpr int HierarchyExtent = 32;
+} // namespace
+
+SolverSettings ApplyAccuracy(Accuracy accuracy, const Medium& medium, SolverSettings settings)
+{
+  const std::array<int, 3>& extent = medium.GetExtent();
+  const bool large = *std::max_element(extent.begin(), extent.end()) >= HierarchyExtent;
+  switch (accuracy)
+  {
+    case Accuracy::Custom:
+      return settings;
+    case Accuracy::Draft:
+      settings.FrameBufferSize = 4;
+      settings.ConvergenceTolerance = 1e-2;
+      settings.HierarchyLevels = large ? 2 : 0;
+      settings.RadiosityThreshold = 0.3;
+      settings.FinalGathers = 1;
+      break;
+    case Accuracy::Balanced:
+      settings.FrameBufferSize = 8;
+      settings.ConvergenceTolerance = 1e-3;
+      settings.HierarchyLevels = large ? 2 : 0;
+      settings.RadiosityThreshold = 0.1;
+      settings.FinalGathers = 2;
+      break;
+    case Accuracy::Precise:
+      settings.FrameBufferSize = 16;
+      settings.ConvergenceTolerance = 1e-4;
+      settings.HierarchyLevels = 0;
+      break;
+    case Accuracy::Reference:
+      settings.FrameBufferSize = 64;
+      settings.ConvergenceTolerance = 1e-6;
+      settings.HierarchyLevels = 0;
+      break;
+  }
+  settings.Acceleration = SolverSettings::AccelerationType::Auto;
+  settings.EmissionThreshold = 0.05;
+  settings.OpacityThreshold = 0.05;
+  settings.LevelFrameBufferSizes.clear();
+  return settings;
+}
+
+const char* GetAccuracyName(Accuracy accuracy)
+{
+  return Names[static_cast<int>(accuracy)];
+}
+
+bool ParseAccuracy(const std::string& name, Accuracy& accuracy)
+{
+  const auto found = std::find(Names.begin(), Names.end(), name);
+  if (found == Names.end())
+  {
+    return false;
+  }
+  accuracy = static_cast<Accuracy>(found - Names.begin());
+  return true;
+}
+
+} // namespace globalcube

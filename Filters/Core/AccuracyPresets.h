@@ -1,0 +1,38 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @file AccuracyPresets.h
+ * The accuracy presets: settings that trade accuracy for time, chosen from the Pareto front of
+ * `globalcube bench accuracy` (docs/accuracy.md gives each preset's measured error and cost).
+ * A preset fixes the frame-buffer size, the convergence tolerance, the hierarchy and the final
+ * gathers; Custom leaves the settings as they were set by hand.
+ */
+#ifndef globalcube_AccuracyPresets_h
+#define globalcube_AccuracyPresets_h
+
+#include "FlatSolver.h"
+
+#include <string>
+
+namespace globalcube
+{
+
+enum class Accuracy
+{
+  Custom,
+  Draft,
+  Balanced,
+  Precise,
+  Reference
+};
+
+/// @p settings with the choices of @p accuracy for @p medium (Custom: unchanged).
+SolverSettings ApplyAccuracy(Accuracy accuracy, const Medium& medium, SolverSettings settings);
+
+/// "custom", "draft", "balanced", "precise", "reference".
+const char* GetAccuracyName(Accuracy accuracy);
+/// The preset of @p name (one of the above); false if there is none.
+bool ParseAccuracy(const std::string& name, Accuracy& accuracy);
+
+} // namespace globalcube
+
+#endif
