@@ -26,3 +26,13 @@ add_test(NAME ParaView.RenderViewScreenshot
     "${CMAKE_BINARY_DIR}/Testing/Temporary")
 set_tests_properties(ParaView.RenderViewScreenshot PROPERTIES
   TIMEOUT 300 LABELS "paraview;image" PASS_REGULAR_EXPRESSION "render view OK")
+# Bad input through the plugin in pvpython: one clear error per case and empty outputs, also right
+# after a good run; the error watcher is Testing/Python/error_reports.py.
+add_test(NAME ParaView.BadInput
+  COMMAND "${GLOBALCUBE_PVPYTHON}" --force-offscreen-rendering
+    "${CMAKE_CURRENT_SOURCE_DIR}/TestBadInput.py" "${_gc_plugin_dir}/GlobalCubePlugin.so"
+    "${CMAKE_CURRENT_BINARY_DIR}/BadInput")
+set_tests_properties(ParaView.BadInput PROPERTIES
+  TIMEOUT 60 LABELS paraview PASS_REGULAR_EXPRESSION "bad input OK"
+  ENVIRONMENT "PYTHONPATH=${CMAKE_SOURCE_DIR}/Testing/Python"
+  ENVIRONMENT_MODIFICATION "DISPLAY=unset:")

@@ -23,3 +23,9 @@ add_test(NAME Python.InstalledPackage
 set_tests_properties(Python.InstalledPackage PROPERTIES
   PASS_REGULAR_EXPRESSION "vtkGlobalCubeRadiosity.*installed plugin 216" TIMEOUT 120 LABELS python
   ENVIRONMENT_MODIFICATION "DISPLAY=unset:")
+# Bad input through the Python package: one clear error per case and empty outputs, also right
+# after a good run (the cases of the C++ RadiosityFilter.BadInputGivesOneClearErrorAndNoOutput).
+add_test(NAME Python.BadInput
+  COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/TestBadInput.py")
+set_tests_properties(Python.BadInput PROPERTIES
+  TIMEOUT 60 LABELS python PASS_REGULAR_EXPRESSION "bad input OK" ${_gc_python_environment})
