@@ -16,6 +16,7 @@ packages=(
   libegl-dev libgl1-mesa-dri libglew-dev  # headless OpenGL (EGL + llvmpipe) for the rendering path
   libgtest-dev                            # GoogleTest
   xvfb xauth                              # an X server for the ParaView render-view test only
+  clang-14 libclang-rt-14-dev             # clang and libFuzzer for Fuzz.ImageInput (Testing/Fuzz)
 )
 missing=()
 for package in "${packages[@]}"; do

@@ -1,0 +1,67 @@
+# Fuzz.ImageInput: libFuzzer over the command line's .vti input path (FuzzImageInput.cxx).
+#
+# libFuzzer needs clang, and this project is compiled by g++ (one compiler per language per
+# project), so the fuzz target is a separate small CMake project (Project/) that the test
+# configures and builds with clang++ in ${CMAKE_CURRENT_BINARY_DIR}/build, then runs on a copy of
+# the seed corpus (RunFuzz.cmake). Without clang++ or its fuzzer runtime there is no test.
+find_program(GLOBALCUBE_FUZZ_CXX_COMPILER NAMES clang++-14 clang++
+  DOC "clang++ for the libFuzzer target (no fuzz test without it)")
+find_program(GLOBALCUBE_FUZZ_C_COMPILER NAMES clang-14 clang
+  DOC "clang for the libFuzzer target's project (FindMPI's C check)")
+if (NOT GLOBALCUBE_FUZZ_CXX_COMPILER OR NOT GLOBALCUBE_FUZZ_C_COMPILER)
+  message(STATUS "Fuzz.ImageInput: no clang++ (Debian: clang-14), no fuzz test")
+  return ()
+endif ()
+execute_process(COMMAND "${GLOBALCUBE_FUZZ_CXX_COMPILER}" --print-runtime-dir
+  OUTPUT_VARIABLE _gc_fuzz_runtime_dir OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+if (NOT EXISTS "${_gc_fuzz_runtime_dir}/libclang_rt.fuzzer-x86_64.a")
+  message(STATUS "Fuzz.ImageInput: no libFuzzer runtime in '${_gc_fuzz_runtime_dir}' "
+    "(Debian: libclang-rt-14-dev), no fuzz test")
+  return ()
+endif ()
+# AddressSanitizer on the fuzz target's own code, where its runtime is there too.
+if (EXISTS "${_gc_fuzz_runtime_dir}/libclang_rt.asan-x86_64.a")
+  set(_gc_fuzz_sanitizers "fuzzer,address")
+else ()
+  set(_gc_fuzz_sanitizers "fuzzer")
+endif ()
+set(GLOBALCUBE_FUZZ_SANITIZERS "${_gc_fuzz_sanitizers}" CACHE STRING
+  "-fsanitize= list of the fuzz target (fuzzer, or fuzzer,address)")
+
+# What the clang project needs from this build, read off the module's target at generate time so
+# that a source file added to the module is fuzzed too: the module is compiled again with
+# clang's coverage instrumentation (libFuzzer's feedback), not linked as the g++-built library.
+# FORCE: every run of the test reconfigures the clang project with what this build has now.
+set(_gc_fuzz_dir "${CMAKE_CURRENT_BINARY_DIR}")
+set(_gc_fuzz_module "GlobalCube::GlobalCube")
+file(GENERATE OUTPUT "${_gc_fuzz_dir}/InitialCache.cmake" CONTENT "\
+set(CMAKE_BUILD_TYPE Release CACHE STRING \"\")
+set(CMAKE_CXX_COMPILER \"${GLOBALCUBE_FUZZ_CXX_COMPILER}\" CACHE FILEPATH \"\")
+set(CMAKE_C_COMPILER \"${GLOBALCUBE_FUZZ_C_COMPILER}\" CACHE FILEPATH \"\")
+set(CMAKE_MAKE_PROGRAM \"${CMAKE_MAKE_PROGRAM}\" CACHE FILEPATH \"\")
+set(CMAKE_CXX_COMPILER_LAUNCHER \"${CMAKE_CXX_COMPILER_LAUNCHER}\" CACHE STRING \"\")
+set(VTK_DIR \"${VTK_DIR}\" CACHE PATH \"\")
+set(GLOBALCUBE_FUZZ_SANITIZERS \"${GLOBALCUBE_FUZZ_SANITIZERS}\" CACHE STRING \"\" FORCE)
+set(GLOBALCUBE_FUZZ_MODULE_SOURCES \"$<TARGET_PROPERTY:${_gc_fuzz_module},SOURCES>\" CACHE STRING \"\" FORCE)
+set(GLOBALCUBE_FUZZ_MODULE_INCLUDE_DIRS \"$<TARGET_PROPERTY:${_gc_fuzz_module},INCLUDE_DIRECTORIES>\" CACHE STRING \"\" FORCE)
+set(GLOBALCUBE_FUZZ_MODULE_LIBRARIES \"$<TARGET_PROPERTY:${_gc_fuzz_module},LINK_LIBRARIES>\" CACHE STRING \"\" FORCE)
+set(GLOBALCUBE_FUZZ_APPS_DIR \"${CMAKE_SOURCE_DIR}/Apps\" CACHE PATH \"\" FORCE)
+")
+
+set(_gc_fuzz_run
+  -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}
+  -DBINARY_DIR=${_gc_fuzz_dir}
+  -DGENERATOR=${CMAKE_GENERATOR})
+# Bounded runs: a minute (with the clang build of the module, 1.5 to 2.5 minutes on two cores),
+# and a quarter of an hour under label long.
+add_test(NAME Fuzz.ImageInput
+  COMMAND "${CMAKE_COMMAND}" ${_gc_fuzz_run} -DNAME=short -DSECONDS=60
+    -P "${CMAKE_CURRENT_SOURCE_DIR}/RunFuzz.cmake")
+add_test(NAME Fuzz.ImageInput.Long
+  COMMAND "${CMAKE_COMMAND}" ${_gc_fuzz_run} -DNAME=long -DSECONDS=900
+    -P "${CMAKE_CURRENT_SOURCE_DIR}/RunFuzz.cmake")
+# Both build the same clang project: never at the same time.
+set_tests_properties(Fuzz.ImageInput PROPERTIES TIMEOUT 600 LABELS fuzz
+  RESOURCE_LOCK globalcube_fuzz_build ENVIRONMENT_MODIFICATION "DISPLAY=unset:")
+set_tests_properties(Fuzz.ImageInput.Long PROPERTIES TIMEOUT 1500 LABELS "fuzz;long"
+  RESOURCE_LOCK globalcube_fuzz_build ENVIRONMENT_MODIFICATION "DISPLAY=unset:")
