@@ -78,8 +78,8 @@ int BenchAlbedo(const Options& options)
     }
     const Medium medium = ToMedium(SceneLibrary::Make("scattering-cube", static_cast<int>(size),
       { { "beta", static_cast<double>(size) }, { "albedo", albedo } }));
-    const std::size_t centre = medium.Index(static_cast<int>(size / 2), static_cast<int>(size / 2),
-      static_cast<int>(size / 2));
+    const std::size_t centre = medium.Index(
+      static_cast<int>(size / 2), static_cast<int>(size / 2), static_cast<int>(size / 2));
     SolverResult first;
     for (std::size_t n = 0; n < methods.size(); ++n)
     {

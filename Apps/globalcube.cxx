@@ -11,6 +11,7 @@
 #include "vtkGlobalCubeRadiosity.h"
 #include "vtkGlobalCubeScene.h"
 
+#include "AccuracyPresets.h"
 #include "SceneLibrary.h"
 
 #include <vtkImageData.h>
@@ -46,6 +47,8 @@ const char* const Usage = R"(usage:
                    [--levels M] [--emission-threshold E] [--opacity-threshold O]
                    [--radiosity-threshold R] [--level-framebuffer R0,R1,...] [--final-gathers N]
                    [--hierarchy OUT.vtm] [--table OUT.csv] [--table-plot OUT.png]
+                   [--accuracy draft|balanced|precise|reference|custom]
+                   [--incident-radiation everywhere|non-empty]
   globalcube montecarlo IN.vti -o OUT.vti --histories N [--seed S] [--batches B]
                    [--albedo A] [--opacity-unit-distance D] [--threads N] [--json SUMMARY.json]
   globalcube bench flat [--sizes 32,64] [--framebuffer R] [--steps N] [--threads N]
@@ -60,6 +63,13 @@ const char* const Usage = R"(usage:
                    (the studies also take --tolerance T, --threads N, --final-gathers N)
   globalcube bench albedo [--size 48] [--albedos 0.5,0.9,0.99,0.999] [--framebuffer 2]
                    [--methods jacobi,gmres,diffusion,auto] [--tolerance 1e-6] [--max-iterations 2000] [--csv albedo.csv] [--plot albedo.png]
+  globalcube bench accuracy [--scenes haze-block:8,wall:8,lounge:16:64] (NAME:SIZE[:R])
+                   [--reference 128] [--groups framebuffer,tolerance,acceleration,hierarchy,
+                   backend,preset] [--framebuffers 2,...,64] [--framebuffer 16]
+                   [--tolerances 1e-2,...,1e-6] [--tolerance 1e-4] [--methods jacobi,auto,diffusion]
+                   [--levels-list 1,2,3] [--thresholds 0.3,0.1,0.03] [--final-gathers 1,2]
+                   [--device auto|software|gpu] [--monte-carlo NAME:HISTORIES] [--threads N]
+                   [--csv accuracy.csv] [--plot accuracy.png]
   globalcube picture IN.vti ARRAY -o OUT.png [--view slice|volume] [--size PIXELS]
                    [--device auto|software|gpu]   rendered headless
                    slice: [--slice K] [--decades D] [--hierarchy H.vtm]  log colour scale,
@@ -210,10 +220,43 @@ void SetHierarchyOptions(const Options& options, vtkGlobalCubeRadiosity* filter)
     if (size.empty() || *end != '\0' || value < 1 || value > 1024)
     {
       throw UsageError("--level-framebuffer needs sizes between 1 and 1024 per level, "
-                       "finest first (e.g. 64,32,16), not '" + size + "'");
+                       "finest first (e.g. 64,32,16), not '" +
+        size + "'");
     }
     filter->SetLevelFrameBufferSize(level, static_cast<int>(value));
   }
+}
+
+/// --accuracy (a preset fixes what the hand-set options would) and --incident-radiation.
+void SetAccuracyOptions(const Options& options, vtkGlobalCubeRadiosity* filter)
+{
+  const std::string name = options.String("--accuracy", "custom");
+  globalcube::Accuracy accuracy = globalcube::Accuracy::Custom;
+  if (!globalcube::ParseAccuracy(name, accuracy))
+  {
+    throw UsageError(
+      "--accuracy must be draft, balanced, precise, reference or custom, not '" + name + "'");
+  }
+  if (accuracy != globalcube::Accuracy::Custom)
+  {
+    for (const char* fixed :
+      { "--framebuffer", "--tolerance", "--acceleration", "--levels", "--emission-threshold",
+        "--opacity-threshold", "--radiosity-threshold", "--level-framebuffer", "--final-gathers" })
+    {
+      if (options.Has(fixed))
+      {
+        throw UsageError(std::string(fixed) + " is set by --accuracy " + name +
+          "; use --accuracy custom to set it by hand");
+      }
+    }
+  }
+  filter->SetAccuracy(static_cast<int>(accuracy));
+  const std::string where = options.String("--incident-radiation", "everywhere");
+  if (where != "everywhere" && where != "non-empty")
+  {
+    throw UsageError("--incident-radiation must be everywhere or non-empty, not '" + where + "'");
+  }
+  filter->SetIncidentRadiationEverywhere(where == "everywhere");
 }
 
 int Solve(const std::vector<std::string>& args)
@@ -223,16 +266,16 @@ int Solve(const std::vector<std::string>& args)
       { "--max-iterations", true }, { "--albedo", true }, { "--opacity-unit-distance", true },
       { "--threads", true }, { "--memory-limit", true }, { "--json", true },
       { "--acceleration", true }, { "--device", true }, { "--levels", true },
-      { "--emission-threshold", true }, { "--opacity-threshold", true },
-      { "--radiosity-threshold", true }, { "--level-framebuffer", true },
-      { "--hierarchy", true }, { "--table", true }, { "--table-plot", true },
-      { "--final-gathers", true } });
+      { "--accuracy", true }, { "--incident-radiation", true }, { "--emission-threshold", true },
+      { "--opacity-threshold", true }, { "--radiosity-threshold", true },
+      { "--level-framebuffer", true }, { "--hierarchy", true }, { "--table", true },
+      { "--table-plot", true }, { "--final-gathers", true } });
   const std::string input = RequireOneInput(options, "input .vti file");
   const std::string output = RequireOutput(options);
   vtkNew<vtkGlobalCubeRadiosity> filter;
   const std::string acceleration = options.String("--acceleration", "auto");
-  const std::map<std::string, int> accelerations = {
-    { "auto", vtkGlobalCubeRadiosity::AUTO_ACCELERATION },
+  const std::map<std::string, int> accelerations = { { "auto",
+                                                       vtkGlobalCubeRadiosity::AUTO_ACCELERATION },
     { "jacobi", vtkGlobalCubeRadiosity::JACOBI }, { "krylov", vtkGlobalCubeRadiosity::KRYLOV },
     { "diffusion", vtkGlobalCubeRadiosity::DIFFUSION } };
   if (accelerations.count(acceleration) == 0)
@@ -302,6 +345,7 @@ int Solve(const std::vector<std::string>& args)
   }
   filter->SetMemoryLimit(memory);
   SetHierarchyOptions(options, filter);
+  SetAccuracyOptions(options, filter);
 
   RunOnFile(
     filter, "solve", input, output, options.String("--json"), filter->GetConvergenceOutput());

@@ -11,6 +11,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <sstream>
 
 namespace
@@ -247,3 +248,5 @@ template void vtkGlobalCubeAddVoxelArray<float>(
   vtkDataSetAttributes*, const char*, const std::vector<float>&, int);
 template void vtkGlobalCubeAddVoxelArray<double>(
   vtkDataSetAttributes*, const char*, const std::vector<double>&, int);
+template void vtkGlobalCubeAddVoxelArray<std::uint8_t>(
+  vtkDataSetAttributes*, const char*, const std::vector<std::uint8_t>&, int);

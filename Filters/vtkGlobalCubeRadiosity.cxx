@@ -4,6 +4,7 @@
 #include "vtkGlobalCubeInputConversion.h"
 #include "vtkGlobalCubeSummary.h"
 
+#include "AccuracyPresets.h"
 #include "CubeTables.h"
 #include "HaarPyramid.h"
 #include "HierarchicalSolver.h"
@@ -167,33 +168,35 @@ int vtkGlobalCubeRadiosity::FillOutputPortInformation(int port, vtkInformation* 
 std::string vtkGlobalCubeRadiosity::CheckProperties() const
 {
   const auto finiteNonNegative = [](double value) { return std::isfinite(value) && value >= 0.0; };
-  for (const std::string& problem : { RangeProblem("FrameBufferSize", this->FrameBufferSize,
-                                        this->FrameBufferSize >= 1 && this->FrameBufferSize <= 1024,
-                                        "between 1 and 1024"),
-         RangeProblem("ConvergenceTolerance", this->ConvergenceTolerance,
-           this->ConvergenceTolerance > 0.0 && this->ConvergenceTolerance < 1.0, "in (0, 1)"),
-         RangeProblem("MaximumIterations", this->MaximumIterations, this->MaximumIterations >= 1,
-           ">= 1"),
-         RangeProblem("Backend", this->Backend, this->Backend >= AUTO && this->Backend <= CPU,
-           "AUTO (0), OPENGL (1) or CPU (2)"),
-         RangeProblem("Device", this->Device,
-           this->Device >= AUTO_DEVICE && this->Device <= GPU,
-           "AUTO_DEVICE (0), SOFTWARE (1) or GPU (2)"),
-         RangeProblem("Acceleration", this->Acceleration,
-           this->Acceleration >= AUTO_ACCELERATION && this->Acceleration <= DIFFUSION,
-           "AUTO_ACCELERATION (0), JACOBI (1), KRYLOV (2) or DIFFUSION (3)"),
-         RangeProblem("HierarchyLevels", this->HierarchyLevels, this->HierarchyLevels >= 0, ">= 0"),
-         RangeProblem("EmissionThreshold", this->EmissionThreshold,
-           finiteNonNegative(this->EmissionThreshold), "finite and >= 0"),
-         RangeProblem("OpacityThreshold", this->OpacityThreshold,
-           finiteNonNegative(this->OpacityThreshold), "finite and >= 0"),
-         RangeProblem("RadiosityThreshold", this->RadiosityThreshold,
-           finiteNonNegative(this->RadiosityThreshold), "finite and >= 0"),
-         RangeProblem("FinalGathers", this->FinalGathers,
-           this->FinalGathers >= 1 && this->FinalGathers <= 100, "between 1 and 100"),
-         RangeProblem("MemoryLimit", this->MemoryLimit, finiteNonNegative(this->MemoryLimit),
-           "finite and >= 0 (0: the available memory)"),
-         this->Superclass::CheckProperties() })
+  for (const std::string& problem :
+    { RangeProblem("FrameBufferSize", this->FrameBufferSize,
+        this->FrameBufferSize >= 1 && this->FrameBufferSize <= 1024, "between 1 and 1024"),
+      RangeProblem("ConvergenceTolerance", this->ConvergenceTolerance,
+        this->ConvergenceTolerance > 0.0 && this->ConvergenceTolerance < 1.0, "in (0, 1)"),
+      RangeProblem(
+        "MaximumIterations", this->MaximumIterations, this->MaximumIterations >= 1, ">= 1"),
+      RangeProblem("Backend", this->Backend, this->Backend >= AUTO && this->Backend <= CPU,
+        "AUTO (0), OPENGL (1) or CPU (2)"),
+      RangeProblem("Device", this->Device, this->Device >= AUTO_DEVICE && this->Device <= GPU,
+        "AUTO_DEVICE (0), SOFTWARE (1) or GPU (2)"),
+      RangeProblem("Acceleration", this->Acceleration,
+        this->Acceleration >= AUTO_ACCELERATION && this->Acceleration <= DIFFUSION,
+        "AUTO_ACCELERATION (0), JACOBI (1), KRYLOV (2) or DIFFUSION (3)"),
+      RangeProblem("HierarchyLevels", this->HierarchyLevels, this->HierarchyLevels >= 0, ">= 0"),
+      RangeProblem("EmissionThreshold", this->EmissionThreshold,
+        finiteNonNegative(this->EmissionThreshold), "finite and >= 0"),
+      RangeProblem("OpacityThreshold", this->OpacityThreshold,
+        finiteNonNegative(this->OpacityThreshold), "finite and >= 0"),
+      RangeProblem("RadiosityThreshold", this->RadiosityThreshold,
+        finiteNonNegative(this->RadiosityThreshold), "finite and >= 0"),
+      RangeProblem("FinalGathers", this->FinalGathers,
+        this->FinalGathers >= 1 && this->FinalGathers <= 100, "between 1 and 100"),
+      RangeProblem("MemoryLimit", this->MemoryLimit, finiteNonNegative(this->MemoryLimit),
+        "finite and >= 0 (0: the available memory)"),
+      RangeProblem("Accuracy", this->Accuracy,
+        this->Accuracy >= CUSTOM && this->Accuracy <= REFERENCE,
+        "CUSTOM (0), DRAFT (1), BALANCED (2), PRECISE (3) or REFERENCE (4)"),
+      this->Superclass::CheckProperties() })
   {
     if (!problem.empty())
     {
@@ -232,8 +235,8 @@ int vtkGlobalCubeRadiosity::RequestData(
   settings.MaximumIterations = this->MaximumIterations;
   settings.NumberOfThreads = this->NumberOfThreads;
   using Acceleration = globalcube::SolverSettings::AccelerationType;
-  constexpr std::array<Acceleration, 4> accelerations = { Acceleration::Auto,
-    Acceleration::Jacobi, Acceleration::Krylov, Acceleration::Diffusion };
+  constexpr std::array<Acceleration, 4> accelerations = { Acceleration::Auto, Acceleration::Jacobi,
+    Acceleration::Krylov, Acceleration::Diffusion };
   settings.Acceleration = accelerations[this->Acceleration];
   settings.HierarchyLevels = this->HierarchyLevels;
   settings.EmissionThreshold = this->EmissionThreshold;
@@ -241,10 +244,13 @@ int vtkGlobalCubeRadiosity::RequestData(
   settings.RadiosityThreshold = this->RadiosityThreshold;
   settings.LevelFrameBufferSizes = this->LevelFrameBufferSizes;
   settings.FinalGathers = this->FinalGathers;
+  settings.IncidentRadiationEverywhere = this->IncidentRadiationEverywhere != 0;
+  settings =
+    globalcube::ApplyAccuracy(static_cast<globalcube::Accuracy>(this->Accuracy), medium, settings);
   const int maximumLevels = globalcube::HaarPyramid::GetMaximumLevels(medium.GetExtent());
-  if (this->HierarchyLevels > maximumLevels)
+  if (settings.HierarchyLevels > maximumLevels)
   {
-    vtkErrorMacro(<< "HierarchyLevels " << this->HierarchyLevels << " is more than the "
+    vtkErrorMacro(<< "HierarchyLevels " << settings.HierarchyLevels << " is more than the "
                   << maximumLevels << " levels a grid of " << medium.GetExtent()[0] << " x "
                   << medium.GetExtent()[1] << " x " << medium.GetExtent()[2] << " voxels has");
     return 0;
@@ -263,7 +269,7 @@ int vtkGlobalCubeRadiosity::RequestData(
   {
     vtkErrorMacro(<< "the run needs an estimated " << estimateMiB << " MiB for "
                   << medium.GetNumberOfVoxels() << " voxels at FrameBufferSize "
-                  << this->FrameBufferSize << ", more than the " << limitMiB
+                  << settings.FrameBufferSize << ", more than the " << limitMiB
                   << " MiB allowed (MemoryLimit, or the available memory)");
     return 0;
   }
@@ -279,7 +285,7 @@ int vtkGlobalCubeRadiosity::RequestData(
     }
     this->Projector->SetDevice(this->Device);
     const std::string unsupported = this->Projector->CheckSupport(
-      medium.GetExtent(), medium.GetNumberOfChannels(), this->FrameBufferSize);
+      medium.GetExtent(), medium.GetNumberOfChannels(), settings.FrameBufferSize);
     if (!unsupported.empty() && this->Backend == OPENGL)
     {
       vtkErrorMacro(<< "Backend OpenGL: " << unsupported);
@@ -357,6 +363,11 @@ int vtkGlobalCubeRadiosity::RequestData(
   }
   vtkGlobalCubeAddVoxelArray(attributes, "IncidentRadiation", result.IncidentRadiation, channels);
   vtkGlobalCubeAddVoxelArray(attributes, "AbsorbedPower", result.AbsorbedPowerDensity, channels);
+  if (!result.IncidentRadiationComputed.empty())
+  {
+    vtkGlobalCubeAddVoxelArray(
+      attributes, "IncidentRadiationComputed", result.IncidentRadiationComputed, 1);
+  }
 
   vtkGlobalCubeSummary summary;
   const bool ranOpenGL = result.Device.rfind("OpenGL", 0) == 0;
@@ -364,8 +375,10 @@ int vtkGlobalCubeRadiosity::RequestData(
   summary.BackendChoice = backendNote;
   summary.Device =
     ranOpenGL ? result.Device : vtkGlobalCubeSummary::DescribeCPU(this->NumberOfThreads);
-  summary.Effects = vtkGlobalCubeSummary::DescribeEffects(medium, result);
-  summary.FrameBufferSize = this->FrameBufferSize;
+  summary.Effects = result.Effects;
+  summary.Accuracy = globalcube::GetAccuracyName(static_cast<globalcube::Accuracy>(this->Accuracy));
+  summary.FrameBufferSize = settings.FrameBufferSize;
+  summary.ConvergenceTolerance = settings.ConvergenceTolerance;
   summary.SetFromResult(result);
   summary.AddToFieldData(output->GetFieldData());
 
@@ -400,7 +413,6 @@ void vtkGlobalCubeRadiosity::PrintSelf(ostream& os, vtkIndent indent)
     os << " " << size;
   }
   os << "\n";
-  constexpr std::array<const char*, 4> accelerations = { "Auto", "Jacobi", "Krylov",
-    "Diffusion" };
+  constexpr std::array<const char*, 4> accelerations = { "Auto", "Jacobi", "Krylov", "Diffusion" };
   os << indent << "Acceleration: " << accelerations[this->Acceleration] << "\n";
 }

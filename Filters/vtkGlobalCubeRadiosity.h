@@ -23,6 +23,11 @@
  * `IsLeaf`, `RefinedBy` (0 none, 1 static, 2 dynamic, 3 both oracles) and `Radiosity`), port 2 the
  * convergence log (a vtkTable, one row per relaxation step: level, elements, rays, seconds...).
  *
+ * Each run simulates only what its data call for (docs/method.md, "Effects"): three identical
+ * channels are solved as one, only scattering voxels gather while the light is relaxed, a volume
+ * that does not scatter takes one transport pass. The field data's `Effects` says what was
+ * simulated and what skipped.
+ *
  * Bad input (missing arrays, values out of range, a run that does not fit in MemoryLimit) is
  * reported with vtkErrorMacro and produces empty outputs. An aborted run keeps the previous output.
  */
@@ -204,6 +209,41 @@ public:
   vtkGetMacro(MemoryLimit, double);
   ///@}
 
+  /// Settings that trade accuracy for time (AccuracyPresets.h, docs/accuracy.md).
+  enum AccuracyType
+  {
+    CUSTOM = 0,   ///< the properties as set (their defaults are the PRECISE settings)
+    DRAFT = 1,    ///< a first look
+    BALANCED = 2, ///< percent-level error at a fraction of PRECISE's cost
+    PRECISE = 3,  ///< FrameBufferSize 16, tolerance 1e-4, flat
+    REFERENCE = 4 ///< FrameBufferSize 64, tolerance 1e-6, flat: for comparisons
+  };
+
+  ///@{
+  /**
+   * An accuracy preset (CUSTOM, DRAFT, BALANCED, PRECISE or REFERENCE). Any but CUSTOM replaces
+   * FrameBufferSize, ConvergenceTolerance, Acceleration, HierarchyLevels, the thresholds, the
+   * per-level frame-buffer sizes and FinalGathers with the preset's (the faster presets use the
+   * hierarchy on grids of 32 voxels or more along an axis); docs/accuracy.md gives each one's
+   * measured error and cost. Default CUSTOM.
+   */
+  vtkSetMacro(Accuracy, int);
+  vtkGetMacro(Accuracy, int);
+  ///@}
+
+  ///@{
+  /**
+   * Whether IncidentRadiation is computed in empty voxels (opacity 0) too. Only voxels that
+   * scatter gather during the relaxation; one pass at the end gathers every voxel, or with this
+   * off only the non-empty ones, which saves that share of the pass where most of the volume is
+   * empty. The output then has a `IncidentRadiationComputed` array (1 where G was computed; 0
+   * where it is reported as 0). Default on.
+   */
+  vtkSetMacro(IncidentRadiationEverywhere, vtkTypeBool);
+  vtkGetMacro(IncidentRadiationEverywhere, vtkTypeBool);
+  vtkBooleanMacro(IncidentRadiationEverywhere, vtkTypeBool);
+  ///@}
+
   /// The element hierarchy (output port 1).
   vtkMultiBlockDataSet* GetHierarchyOutput();
   /// The convergence log (output port 2).
@@ -229,6 +269,8 @@ protected:
   double OpacityThreshold = 0.05;
   double RadiosityThreshold = 0.05;
   int FinalGathers = 2;
+  int Accuracy = CUSTOM;
+  vtkTypeBool IncidentRadiationEverywhere = 1;
 
 private:
   vtkGlobalCubeRadiosity(const vtkGlobalCubeRadiosity&) = delete;

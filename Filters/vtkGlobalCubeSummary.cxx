@@ -42,6 +42,7 @@ void vtkGlobalCubeSummary::SetFromResult(const globalcube::SolverResult& result)
   this->Iterations = result.Iterations;
   this->Converged = result.Converged;
   this->Residual = result.Residual;
+  this->ErrorEstimate = result.ErrorEstimate;
   this->Seconds = result.Seconds;
   this->EmittedPower = result.EmittedPower;
   this->AbsorbedPower = result.AbsorbedPower;
@@ -49,8 +50,8 @@ void vtkGlobalCubeSummary::SetFromResult(const globalcube::SolverResult& result)
   this->LeavesPerLevel.clear();
   for (const globalcube::HierarchyLevel& level : result.Hierarchy)
   {
-    this->LeavesPerLevel.push_back(static_cast<double>(
-      std::count(level.IsLeaf.begin(), level.IsLeaf.end(), std::uint8_t(1))));
+    this->LeavesPerLevel.push_back(
+      static_cast<double>(std::count(level.IsLeaf.begin(), level.IsLeaf.end(), std::uint8_t(1))));
   }
 }
 
@@ -78,16 +79,18 @@ void vtkGlobalCubeSummary::AddToFieldData(vtkFieldData* data) const
   }
   AddString(data, "Device", this->Device);
   AddString(data, "Effects", this->Effects);
+  AddString(data, "Accuracy", this->Accuracy);
   AddNumbers(data, "FrameBufferSize", { static_cast<double>(this->FrameBufferSize) });
+  AddNumbers(data, "ConvergenceTolerance", { this->ConvergenceTolerance });
   if (!this->LeavesPerLevel.empty())
   {
-    AddNumbers(
-      data, "HierarchyLevels", { static_cast<double>(this->LeavesPerLevel.size()) - 1.0 });
+    AddNumbers(data, "HierarchyLevels", { static_cast<double>(this->LeavesPerLevel.size()) - 1.0 });
     AddNumbers(data, "LeavesPerLevel", this->LeavesPerLevel);
   }
   AddNumbers(data, "Iterations", { static_cast<double>(this->Iterations) });
   AddNumbers(data, "Converged", { this->Converged ? 1.0 : 0.0 });
   AddNumbers(data, "Residual", { this->Residual });
+  AddNumbers(data, "ErrorEstimate", { this->ErrorEstimate });
   AddNumbers(data, "Seconds", { this->Seconds });
   AddNumbers(data, "TotalEmittedPower", this->EmittedPower);
   AddNumbers(data, "TotalAbsorbedPower", this->AbsorbedPower);
@@ -109,51 +112,6 @@ std::string vtkGlobalCubeSummary::DescribeCPU(int requestedThreads)
   return text.str();
 }
 
-std::string vtkGlobalCubeSummary::DescribeEffects(
-  const globalcube::Medium& medium, const globalcube::SolverResult& result)
-{
-  const std::array<double, 3>& h = medium.GetSpacing();
-  const double size = (h[0] + h[1] + h[2]) / 3.0;
-  double maximumAlbedo = 0.0;
-  double smallestG = 0.0;
-  double largestG = 0.0;
-  std::size_t thick = 0;
-  std::size_t opaque = 0;
-  for (std::size_t n = 0; n < medium.Extinction.size(); ++n)
-  {
-    maximumAlbedo = std::max<double>(maximumAlbedo, medium.Albedo[n]);
-    smallestG = std::min<double>(smallestG, medium.Anisotropy[n]);
-    largestG = std::max<double>(largestG, medium.Anisotropy[n]);
-    opaque += std::isinf(medium.Extinction[n]) ? 1 : 0;
-    thick += medium.Extinction[n] * size > 1.0 ? 1 : 0;
-  }
-  std::ostringstream text;
-  text << (medium.GetNumberOfChannels() == 3 ? "RGB (3 channels)" : "gray (1 channel)") << "; ";
-  if (maximumAlbedo > 0.0)
-  {
-    if (smallestG != 0.0 || largestG != 0.0)
-    {
-      text << "Henyey-Greenstein scattering (g from " << smallestG << " to " << largestG << ")";
-    }
-    else
-    {
-      text << "isotropic scattering";
-    }
-    text << " (largest albedo " << maximumAlbedo
-         << "): "
-         << (result.Preconditioned
-                ? "GMRES relaxation preconditioned by diffusion synthetic acceleration"
-                : (result.Accelerated ? "GMRES relaxation" : "Jacobi relaxation"));
-  }
-  else
-  {
-    text << "no scattering: one transport pass";
-  }
-  text << "; six per-face values per voxel (" << thick << " optically thick, " << opaque
-       << " opaque of " << medium.Extinction.size() << " voxel-channels)";
-  return text.str();
-}
-
 void vtkGlobalCubeSummary::FillConvergenceTable(
   vtkTable* table, const std::vector<globalcube::RelaxationStep>& steps)
 {
@@ -171,6 +129,8 @@ void vtkGlobalCubeSummary::FillConvergenceTable(
   seconds->SetName("Seconds");
   vtkNew<vtkDoubleArray> maxUpdate;
   maxUpdate->SetName("MaxUpdate");
+  vtkNew<vtkDoubleArray> errorEstimate;
+  errorEstimate->SetName("ErrorEstimate");
   for (const globalcube::RelaxationStep& row : steps)
   {
     level->InsertNextValue(row.Level);
@@ -180,9 +140,10 @@ void vtkGlobalCubeSummary::FillConvergenceTable(
     voxelSteps->InsertNextValue(row.VoxelSteps);
     seconds->InsertNextValue(row.Seconds);
     maxUpdate->InsertNextValue(row.MaxUpdate);
+    errorEstimate->InsertNextValue(row.ErrorEstimate);
   }
   for (vtkAbstractArray* column : std::initializer_list<vtkAbstractArray*>{
-         level, step, elements, rays, voxelSteps, seconds, maxUpdate })
+         level, step, elements, rays, voxelSteps, seconds, maxUpdate, errorEstimate })
   {
     table->AddColumn(column);
   }

@@ -22,10 +22,13 @@ struct vtkGlobalCubeSummary
   std::string BackendChoice; ///< why (Backend Auto), empty when the backend was asked for
   std::string Device;
   std::string Effects;
+  std::string Accuracy; ///< the preset's name ("custom": the properties as set)
   int FrameBufferSize = 0;
+  double ConvergenceTolerance = 0.0;
   int Iterations = 0;
   bool Converged = false;
   double Residual = 0.0;
+  double ErrorEstimate = 1.0; ///< bound on the faces' remaining relative error (the last step's)
   double Seconds = 0.0;
   std::vector<double> EmittedPower;
   std::vector<double> AbsorbedPower;
@@ -40,9 +43,6 @@ struct vtkGlobalCubeSummary
 
   /// "CPU, N threads (STDThread)"
   static std::string DescribeCPU(int requestedThreads);
-  /// What the run simulates for this medium, and why.
-  static std::string DescribeEffects(
-    const globalcube::Medium& medium, const globalcube::SolverResult& result);
   static void FillConvergenceTable(
     vtkTable* table, const std::vector<globalcube::RelaxationStep>& steps);
 };

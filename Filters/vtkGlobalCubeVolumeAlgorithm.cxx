@@ -72,8 +72,7 @@ std::string vtkGlobalCubeVolumeAlgorithm::CheckProperties() const
     { RangeProblem("OpacityUnitDistance", this->OpacityUnitDistance,
         std::isfinite(this->OpacityUnitDistance) && this->OpacityUnitDistance >= 0.0,
         "finite and >= 0 (0: the mean voxel spacing)"),
-      RangeProblem("Albedo", this->Albedo, this->Albedo >= 0.0 && this->Albedo <= 1.0,
-        "in [0, 1]"),
+      RangeProblem("Albedo", this->Albedo, this->Albedo >= 0.0 && this->Albedo <= 1.0, "in [0, 1]"),
       RangeProblem("NumberOfThreads", this->NumberOfThreads, this->NumberOfThreads >= 0,
         ">= 0 (0: every core)") })
   {

@@ -66,33 +66,64 @@
         <Documentation>Henyey-Greenstein asymmetry g per voxel in (-1, 1); (none): isotropic.</Documentation>
       </StringVectorProperty>
 
+      <IntVectorProperty name="Accuracy" command="SetAccuracy" number_of_elements="1" default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Custom" />
+          <Entry value="1" text="Draft" />
+          <Entry value="2" text="Balanced" />
+          <Entry value="3" text="Precise" />
+          <Entry value="4" text="Reference" />
+        </EnumerationDomain>
+        <Documentation>Settings that trade accuracy for time, chosen from the measured Pareto front (docs/accuracy.md gives each preset's error and cost). Draft, Balanced, Precise and Reference fix the frame-buffer size, tolerance, acceleration, hierarchy and final gathers (the faster presets use the hierarchy on grids of 32 voxels or more along an axis); Custom uses the properties below as set.</Documentation>
+      </IntVectorProperty>
       <IntVectorProperty name="FrameBufferSize" command="SetFrameBufferSize" number_of_elements="1" default_values="16">
         <IntRangeDomain name="range" min="1" max="1024" />
         <Documentation>Pixels per edge of each of the six faces of the global cube (R). Cost grows as R^2.</Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Accuracy" value="0" />
+        </Hints>
       </IntVectorProperty>
       <DoubleVectorProperty name="ConvergenceTolerance" command="SetConvergenceTolerance" number_of_elements="1" default_values="1e-4">
         <DoubleRangeDomain name="range" min="0" max="1" />
         <Documentation>Relaxation stops when the largest relative change of a face radiance in one step is below this.</Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Accuracy" value="0" />
+        </Hints>
       </DoubleVectorProperty>
       <IntVectorProperty name="HierarchyLevels" command="SetHierarchyLevels" number_of_elements="1" default_values="0">
         <IntRangeDomain name="range" min="0" max="30" />
         <Documentation>Levels of the Haar hierarchy above the voxels (the hierarchical global cube): the coarsest level's cells of 2^M voxels are solved first and refined where the oracles say, down to the voxels. 0: the flat global cube. The Hierarchy output shows the elements per level.</Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Accuracy" value="0" />
+        </Hints>
       </IntVectorProperty>
       <DoubleVectorProperty name="EmissionThreshold" command="SetEmissionThreshold" number_of_elements="1" default_values="0.05" panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="0" />
         <Documentation>Static oracle: refine a cluster where a Haar detail of the Source inside it exceeds this fraction of the largest Source.</Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Accuracy" value="0" />
+        </Hints>
       </DoubleVectorProperty>
       <DoubleVectorProperty name="OpacityThreshold" command="SetOpacityThreshold" number_of_elements="1" default_values="0.05" panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="0" />
         <Documentation>Static oracle: refine a cluster where a Haar detail of the opacity (in [0, 1]) inside it exceeds this.</Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Accuracy" value="0" />
+        </Hints>
       </DoubleVectorProperty>
       <DoubleVectorProperty name="RadiosityThreshold" command="SetRadiosityThreshold" number_of_elements="1" default_values="0.05" panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="0" />
         <Documentation>Dynamic oracle: refine a cluster whose face radiances differ, among themselves or from their neighbours', by more than this fraction of the scene's radiosity range (lamps excluded).</Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Accuracy" value="0" />
+        </Hints>
       </DoubleVectorProperty>
       <IntVectorProperty name="FinalGathers" command="SetFinalGathers" number_of_elements="1" default_values="2" panel_visibility="advanced">
         <IntRangeDomain name="range" min="1" max="100" />
         <Documentation>Sweeps of every voxel at FrameBufferSize from the hierarchy's converged light at the end of a hierarchical run: each brings the answer about 5x closer to the flat solve's, at the cost of one flat sweep.</Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Accuracy" value="0" />
+        </Hints>
       </IntVectorProperty>
       <DoubleVectorProperty name="Albedo" command="SetAlbedo" number_of_elements="1" default_values="0.5">
         <DoubleRangeDomain name="range" min="0" max="1" />
@@ -130,6 +161,13 @@
           <Entry value="3" text="Diffusion" />
         </EnumerationDomain>
         <Documentation>How the relaxation converges: Jacobi sweeps; GMRES with the sweep as its operator (Krylov); or GMRES preconditioned by a diffusion solve of the slow, smooth error modes (Diffusion: diffusion synthetic acceleration, the fastest in optically thick media at albedo near 1). Auto: Jacobi while it converges fast, then Diffusion.</Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Accuracy" value="0" />
+        </Hints>
+      </IntVectorProperty>
+      <IntVectorProperty name="IncidentRadiationEverywhere" command="SetIncidentRadiationEverywhere" number_of_elements="1" default_values="1" panel_visibility="advanced">
+        <BooleanDomain name="bool" />
+        <Documentation>Compute IncidentRadiation in empty voxels (opacity 0) too. Off saves that share of the final pass where most of the volume is empty; the output then has an IncidentRadiationComputed array (1 where G was computed).</Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="NumberOfThreads" command="SetNumberOfThreads" number_of_elements="1" default_values="0" panel_visibility="advanced">
         <IntRangeDomain name="range" min="0" />

@@ -10,6 +10,7 @@ set(_gc_core
   Medium
   DiffusionPreconditioner
   Relaxation
+  Effects
   FlatSolver
   AccuracyPresets
   CpuSweep

@@ -34,9 +34,11 @@ double ChordAbsorptionRatio(double sigma, const CubePixel& pixel)
 }
 } // namespace
 
-CellModel::CellModel(const CubeTables& tables, const PhaseTables* phase)
+CellModel::CellModel(
+  const CubeTables& tables, const PhaseTables* phase, const CellModelOptions& options)
   : Tables(tables)
   , Phase(phase)
+  , Options(options)
 {
 }
 
@@ -130,7 +132,8 @@ void CellModel::Update(const CellMaterial& material, const Gather& gather, CellU
 
   const SigmaFunctions& cache = this->FunctionsOf(sigma);
   const double uniformEscape = cache.UniformEscape;
-  const bool anisotropic = material.Anisotropy != 0.0 && this->Phase;
+  const bool anisotropic =
+    (material.Anisotropy != 0.0 || this->Options.PhaseEverywhere) && this->Phase;
 
   double meanNumerator = 0.0;
   double collided = 0.0;

@@ -54,11 +54,23 @@ struct CellUpdate
   double EscapedPower; ///< of the power leaving with the *previous* faces, what leaves the grid
 };
 
+/// The full model where the effects analysis would take a shortcut (Effects.h).
+struct CellModelOptions
+{
+  /// Scatter through the phase tables also where g = 0 (the isotropic result, slower).
+  bool PhaseEverywhere = false;
+  /// Shade the six faces of every voxel, not only of the optically thick ones (CPU backend).
+  bool ShadeAllFaces = false;
+};
+
 class CellModel
 {
 public:
   /// @p phase holds the tables of every asymmetry the voxels use (may be null: all isotropic).
-  explicit CellModel(const CubeTables& tables, const PhaseTables* phase = nullptr);
+  explicit CellModel(const CubeTables& tables, const PhaseTables* phase = nullptr,
+    const CellModelOptions& options = CellModelOptions());
+
+  const CellModelOptions& GetOptions() const { return this->Options; }
 
   /**
    * Update one voxel from what its global cube gathered (all pointers may be null: no light).
@@ -91,6 +103,7 @@ private:
 
   const CubeTables& Tables;
   const PhaseTables* Phase;
+  const CellModelOptions Options;
 };
 
 class Medium;

@@ -196,7 +196,7 @@ private:
     ThickChannels thick{};
     for (int c = 0; c < Channels; ++c)
     {
-      thick.Channel[c] =
+      thick.Channel[c] = this->Cell.GetOptions().ShadeAllFaces ||
         this->TheMedium.Extinction[p * Channels + c] * this->ThinSize >= ThickOpticalSize;
       thick.Any = thick.Any || thick.Channel[c];
     }

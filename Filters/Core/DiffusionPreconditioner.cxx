@@ -185,26 +185,28 @@ void DiffusionPreconditioner::Apply(const std::vector<double>& v, std::vector<do
     return;
   }
   const std::size_t voxels = this->Systems[0].Diagonal.size();
+  const std::size_t slots = v.size() / (FaceCount * this->Channels);
   std::vector<double> rhs(voxels);
   std::vector<double> delta;
   for (int c = 0; c < this->Channels; ++c)
   {
     const System& system = this->Systems[c];
-    for (std::size_t x = 0; x < voxels; ++x)
+    for (std::size_t r = 0; r < slots; ++r)
     {
       double mean = 0.0;
       for (int f = 0; f < FaceCount; ++f)
       {
-        mean += v[(x * FaceCount + f) * this->Channels + c];
+        mean += v[(r * FaceCount + f) * this->Channels + c];
       }
+      const std::size_t x = this->VoxelOf(r);
       rhs[x] = system.SourceWeight[x] * mean / FaceCount;
     }
     this->SolveConjugateGradients(system, rhs, delta);
-    for (std::size_t x = 0; x < voxels; ++x)
+    for (std::size_t r = 0; r < slots; ++r)
     {
       for (int f = 0; f < FaceCount; ++f)
       {
-        z[(x * FaceCount + f) * this->Channels + c] += delta[x];
+        z[(r * FaceCount + f) * this->Channels + c] += delta[this->VoxelOf(r)];
       }
     }
   }

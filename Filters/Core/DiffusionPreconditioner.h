@@ -42,6 +42,10 @@ class DiffusionPreconditioner
 public:
   DiffusionPreconditioner(const Medium& medium, const CellModel& cell);
 
+  /// Face vectors hold the faces of @p voxels only, in that order (a receiver subset); by
+  /// default every voxel's. The other voxels must not be diffusive (their delta is dropped).
+  void SetPacking(const std::vector<std::size_t>& voxels) { this->Packing = voxels; }
+
   /// @p z = @p v + the diffusion correction of @p v's isotropic part (face vectors of the medium).
   void Apply(const std::vector<double>& v, std::vector<double>& z) const;
 
@@ -60,7 +64,11 @@ private:
   void SolveConjugateGradients(
     const System& system, const std::vector<double>& rhs, std::vector<double>& x) const;
 
+  /// The voxel of face-vector slot r, or r itself where empty.
+  std::size_t VoxelOf(std::size_t r) const { return this->Packing.empty() ? r : this->Packing[r]; }
+
   std::array<int, 3> Extent;
+  std::vector<std::size_t> Packing;
   int Channels;
   std::vector<System> Systems;
   std::size_t DiffusiveVoxels = 0;

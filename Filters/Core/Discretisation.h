@@ -22,11 +22,12 @@ namespace globalcube
 
 struct Discretisation
 {
-  Discretisation(const Medium& medium, int frameBufferSize)
+  Discretisation(
+    const Medium& medium, int frameBufferSize, const CellModelOptions& options = CellModelOptions())
     : TheMedium(medium)
     , Tables(frameBufferSize, medium.GetSpacing(), medium.GetExtent())
     , Phase(Tables)
-    , Cell(Tables, &Phase)
+    , Cell(Tables, &Phase, options)
   {
     this->Phase.Prepare(medium.Anisotropy);
   }

@@ -3,6 +3,7 @@
 
 #include "DiffusionPreconditioner.h"
 #include "Discretisation.h"
+#include "Effects.h"
 #include "Relaxation.h"
 #include "VoxelTraversal.h"
 
@@ -19,6 +20,77 @@ namespace
 {
 using Clock = std::chrono::steady_clock;
 
+/**
+ * The sweep operator of a grid restricted to some of its voxels: the relaxation's unknowns are
+ * their faces only (packed in voxel order), every other voxel keeps the faces it was given.
+ */
+class ReceiverSubsetSweep : public SweepOperator
+{
+public:
+  ReceiverSubsetSweep(SweepOperator& grid, const std::vector<std::size_t>& voxels,
+    std::vector<float> fixedFaces, int channels)
+    : Grid(grid)
+    , Voxels(voxels)
+    , Faces(std::move(fixedFaces))
+    , Values(static_cast<std::size_t>(FaceCount) * channels)
+  {
+    this->Grid.SetReceivers(this->Voxels);
+  }
+
+  /// The subset's faces out of a grid's.
+  std::vector<float> Pack(const std::vector<float>& grid) const
+  {
+    std::vector<float> packed(this->Voxels.size() * this->Values);
+    for (std::size_t r = 0; r < this->Voxels.size(); ++r)
+    {
+      std::copy_n(grid.begin() + this->Voxels[r] * this->Values, this->Values,
+        packed.begin() + r * this->Values);
+    }
+    return packed;
+  }
+  /// The grid's faces: the fixed ones, and @p packed for the subset.
+  const std::vector<float>& Unpack(const std::vector<float>& packed)
+  {
+    for (std::size_t r = 0; r < this->Voxels.size(); ++r)
+    {
+      std::copy_n(packed.begin() + r * this->Values, this->Values,
+        this->Faces.begin() + this->Voxels[r] * this->Values);
+    }
+    return this->Faces;
+  }
+
+  void LoadFaces(const std::vector<float>& faces) override
+  {
+    this->Grid.LoadFaces(this->Unpack(faces));
+  }
+  /// The receivers are the subset.
+  void SetReceivers(const std::vector<std::size_t>&) override {}
+  bool Sweep(const std::function<bool(double)>& progress, SweepTally& tally) override
+  {
+    return this->Grid.Sweep(progress, tally);
+  }
+  void ChainFaces() override
+  {
+    std::vector<float> faces;
+    this->StoreFaces(faces);
+    this->LoadFaces(faces);
+  }
+  void StoreFaces(std::vector<float>& faces) override
+  {
+    this->Grid.StoreFaces(this->Scratch);
+    faces = this->Pack(this->Scratch);
+  }
+  void StoreOutputs(SweepOutputs& outputs) override { this->Grid.StoreOutputs(outputs); }
+  std::string GetDeviceDescription() const override { return this->Grid.GetDeviceDescription(); }
+
+private:
+  SweepOperator& Grid;
+  const std::vector<std::size_t>& Voxels;
+  std::vector<float> Faces;
+  std::vector<float> Scratch;
+  const std::size_t Values;
+};
+
 /// The flat solve of one medium: the voxels are the receivers.
 class FlatRun
 {
@@ -27,7 +99,7 @@ public:
     const FlatSolver::ProgressCallback& progress, const SweepOperatorFactory& factory)
     : Settings(settings)
     , Progress(progress)
-    , Grid(medium, settings.FrameBufferSize)
+    , Grid(medium, settings.FrameBufferSize, CellOptions(settings))
     , Operator(Grid.GetOperator(factory))
   {
   }
@@ -40,18 +112,16 @@ public:
     std::vector<float> faces;
     EmissionFaces(medium, this->Grid.Cell, faces);
     const std::size_t voxels = medium.GetNumberOfVoxels();
-    RelaxationStep row;
-    row.Elements = voxels;
-    row.Rays = voxels * this->Grid.Tables.GetNumberOfPixels();
-    Relaxation relaxation(this->Operator, faces, this->Settings, this->Progress, row);
-    const Relaxation::Method method = Relaxation::Choose(this->Settings);
-    std::unique_ptr<DiffusionPreconditioner> diffusion;
-    if (method != Relaxation::Method::Jacobi && Relaxation::UsesDiffusion(this->Settings))
+    // Only scattering voxels need relaxing: every other voxel's faces are its own Q e.
+    const std::vector<std::size_t> scattering = this->Settings.Shortcuts.ScatteringReceivers
+      ? ScatteringVoxels(medium)
+      : std::vector<std::size_t>();
+    const bool subset = RelaxScatteringOnly(this->Settings, scattering.size(), voxels);
+    if (subset && !this->RelaxSubset(scattering, faces, result))
     {
-      diffusion = std::make_unique<DiffusionPreconditioner>(medium, this->Grid.Cell);
-      relaxation.SetPreconditioner(diffusion.get());
+      return false;
     }
-    if (!relaxation.Run(std::move(faces), method))
+    if (!subset && !this->Relax(faces, result))
     {
       return false;
     }
@@ -59,12 +129,8 @@ public:
     this->Operator.StoreOutputs(outputs);
     result.TakeOutputs(std::move(outputs), medium.GetNumberOfChannels());
     result.Device = this->Operator.GetDeviceDescription();
-    result.Steps = std::move(relaxation.GetSteps());
     result.Iterations = static_cast<int>(result.Steps.size());
-    result.Residual = relaxation.GetResidual();
     result.Converged = result.Residual < this->Settings.ConvergenceTolerance;
-    result.Accelerated = relaxation.UsedGmres();
-    result.Preconditioned = result.Accelerated && diffusion;
     HierarchyLevel cells;
     cells.Extent = medium.GetExtent();
     cells.Spacing = medium.GetSpacing();
@@ -77,12 +143,153 @@ public:
   }
 
 private:
+  static CellModelOptions CellOptions(const SolverSettings& settings)
+  {
+    CellModelOptions options;
+    options.PhaseEverywhere = !settings.Shortcuts.IsotropicPhase;
+    options.ShadeAllFaces = !settings.Shortcuts.IsotropicThinVoxels;
+    return options;
+  }
+
+  RelaxationStep Row(std::size_t receivers) const
+  {
+    RelaxationStep row;
+    row.Elements = receivers;
+    row.Rays = receivers * this->Grid.Tables.GetNumberOfPixels();
+    return row;
+  }
+
+  /// Relax @p sweep from @p faces (@p emission: its sweep of zero faces, empty: unknown; @p
+  /// packing: the voxels of its faces, null: all); the steps, residual and acceleration go into @p
+  /// result.
+  bool RunRelaxation(SweepOperator& sweep, std::vector<float> emission, std::vector<float> faces,
+    std::size_t receivers, const std::vector<std::size_t>* packing, SolverResult& result)
+  {
+    const Relaxation::Method method = Relaxation::Choose(this->Settings);
+    Relaxation relaxation(
+      sweep, std::move(emission), this->Settings, this->Progress, this->Row(receivers));
+    std::unique_ptr<DiffusionPreconditioner> diffusion;
+    if (method != Relaxation::Method::Jacobi && Relaxation::UsesDiffusion(this->Settings))
+    {
+      diffusion = std::make_unique<DiffusionPreconditioner>(this->Grid.TheMedium, this->Grid.Cell);
+      if (packing)
+      {
+        diffusion->SetPacking(*packing);
+      }
+      relaxation.SetPreconditioner(diffusion.get());
+    }
+    if (!relaxation.Run(std::move(faces), method))
+    {
+      return false;
+    }
+    result.Steps = std::move(relaxation.GetSteps());
+    result.Residual = relaxation.GetResidual();
+    result.Accelerated = relaxation.UsedGmres();
+    result.Preconditioned = result.Accelerated && diffusion;
+    return true;
+  }
+
+  /// Every voxel a receiver.
+  bool Relax(const std::vector<float>& faces, SolverResult& result)
+  {
+    return this->RunRelaxation(
+      this->Operator, faces, faces, this->Grid.TheMedium.GetNumberOfVoxels(), nullptr, result);
+  }
+
+  /// Only @p scattering relaxed, then one pass of every voxel (or of every non-empty one) from
+  /// their faces: G, absorbed power and escape everywhere, the operator's outputs.
+  bool RelaxSubset(
+    const std::vector<std::size_t>& scattering, std::vector<float> faces, SolverResult& result)
+  {
+    const Medium& medium = this->Grid.TheMedium;
+    if (!scattering.empty())
+    {
+      ReceiverSubsetSweep subset(this->Operator, scattering, faces, medium.GetNumberOfChannels());
+      // The subset's sweep of zero faces is not its Q e: the fixed voxels' light is in it.
+      if (!this->RunRelaxation(subset, std::vector<float>(), subset.Pack(faces), scattering.size(),
+            &scattering, result))
+      {
+        return false;
+      }
+      std::vector<float> relaxed;
+      subset.StoreFaces(relaxed);
+      faces = subset.Unpack(relaxed);
+    }
+    std::vector<std::size_t> gathered;
+    if (!this->Settings.IncidentRadiationEverywhere)
+    {
+      gathered = NonEmptyVoxels(medium);
+      result.IncidentRadiationComputed.assign(medium.GetNumberOfVoxels(), 0);
+      for (std::size_t v : gathered)
+      {
+        result.IncidentRadiationComputed[v] = 1;
+      }
+    }
+    this->Operator.SetReceivers(gathered);
+    this->Operator.LoadFaces(faces);
+    const Clock::time_point start = Clock::now();
+    SweepTally tally;
+    const auto progress = [this](double fraction)
+    { return !this->Progress || this->Progress(std::min(0.99, 0.9 + 0.1 * fraction)); };
+    if (!this->Operator.Sweep(progress, tally))
+    {
+      return false;
+    }
+    RelaxationStep pass =
+      this->Row(gathered.empty() ? medium.GetNumberOfVoxels() : gathered.size());
+    pass.Step = static_cast<int>(result.Steps.size()) + 1;
+    pass.VoxelSteps = tally.VoxelSteps;
+    pass.Seconds = std::chrono::duration<double>(Clock::now() - start).count();
+    // The update of the relaxed faces only: the others are evaluated here for the first time.
+    std::vector<float> passed;
+    this->Operator.StoreFaces(passed);
+    const std::size_t values = FaceCount * static_cast<std::size_t>(medium.GetNumberOfChannels());
+    for (std::size_t v : scattering)
+    {
+      for (std::size_t n = v * values; n < (v + 1) * values; ++n)
+      {
+        if (passed[n] > 0.0f)
+        {
+          pass.MaxUpdate =
+            std::max<double>(pass.MaxUpdate, std::fabs(passed[n] - faces[n]) / passed[n]);
+        }
+      }
+    }
+    result.Steps.push_back(pass);
+    if (scattering.empty())
+    {
+      result.Residual = 0.0; // one transport pass: nothing to iterate
+    }
+    return true;
+  }
+
   const SolverSettings& Settings;
   const FlatSolver::ProgressCallback& Progress;
   Discretisation Grid;
   SweepOperator& Operator;
 };
 } // namespace
+
+void EstimateErrors(std::vector<RelaxationStep>& steps)
+{
+  for (std::size_t n = 0; n < steps.size(); ++n)
+  {
+    RelaxationStep& step = steps[n];
+    step.ErrorEstimate = 1.0;
+    if (step.MaxUpdate == 0.0)
+    {
+      step.ErrorEstimate = 0.0; // a fixed point: nothing changes any more
+    }
+    else if (n > 0 && steps[n - 1].Level == step.Level && steps[n - 1].MaxUpdate > 0.0)
+    {
+      const double rho = step.MaxUpdate / steps[n - 1].MaxUpdate;
+      if (rho < 1.0)
+      {
+        step.ErrorEstimate = std::min(1.0, step.MaxUpdate * rho / (1.0 - rho));
+      }
+    }
+  }
+}
 
 void SolverResult::TakeOutputs(SweepOutputs&& outputs, int channels)
 {
@@ -111,18 +318,16 @@ FlatSolver::FlatSolver(const Medium& medium, const SolverSettings& settings)
 bool FlatSolver::Solve(
   SolverResult& result, const ProgressCallback& progress, const SweepOperatorFactory& backend) const
 {
-  bool finished = false;
-  SolverResult computed;
-  // ParaView's VTK defaults to the Sequential SMP backend; the relaxation needs every core.
-  const vtkSMPTools::Config threads(this->Settings.NumberOfThreads, "STDThread", false);
-  vtkSMPTools::LocalScope(threads,
-    [&]()
-    { finished = FlatRun(this->TheMedium, this->Settings, progress, backend).Run(computed); });
-  if (finished)
+  const auto solve = [&](const Medium& medium, SolverResult& computed)
   {
-    result = std::move(computed);
-  }
-  return finished;
+    bool finished = false;
+    // ParaView's VTK defaults to the Sequential SMP backend; the relaxation needs every core.
+    const vtkSMPTools::Config threads(this->Settings.NumberOfThreads, "STDThread", false);
+    vtkSMPTools::LocalScope(threads,
+      [&]() { finished = FlatRun(medium, this->Settings, progress, backend).Run(computed); });
+    return finished;
+  };
+  return SolveWithEffects(this->TheMedium, this->Settings, result, solve);
 }
 
 std::size_t FlatSolver::EstimateMemory(const Medium& medium, const SolverSettings& settings)

@@ -55,8 +55,33 @@ struct SolverSettings
   /// 64 / 32 / 16).
   std::vector<int> LevelFrameBufferSizes;
   /// Sweeps of every voxel from the hierarchy's converged light at the end (the final gather; at
-  /// least 1): each brings the answer closer to the flat fixed point, at the cost of one flat sweep.
+  /// least 1): each brings the answer closer to the flat fixed point, at the cost of one flat
+  /// sweep.
   int FinalGathers = 2;
+  /**
+   * The shortcuts of the effects analysis (Effects.h): each skips work that the data do not
+   * need and gives the full model's answer there. All on by default; off runs the full model
+   * (for comparison: the tests and `bench effects`).
+   */
+  struct EffectShortcuts
+  {
+    /// Three identical channels are solved as one.
+    bool GrayChannels = true;
+    /// Only voxels that scatter gather in the relaxation (the others' faces are fixed at Q e);
+    /// one pass of every voxel at the end gives G, absorbed power and escape everywhere.
+    /// Flat runs where at least a fifth of the voxels do not scatter (Effects.h).
+    bool ScatteringReceivers = true;
+    /// Optically thin voxels keep one isotropic incident value, only thick ones six per-face
+    /// values (CPU backend; the OpenGL backend always applies it).
+    bool IsotropicThinVoxels = true;
+    /// The phase tables only where an Anisotropy is non-zero (CPU backend).
+    bool IsotropicPhase = true;
+  };
+  EffectShortcuts Shortcuts;
+  /// Where only scattering voxels relax: also gather G in empty voxels (sigma_t = 0) at the end.
+  /// Off, their IncidentRadiation is not computed (0; SolverResult::IncidentRadiationComputed).
+  bool IncidentRadiationEverywhere = true;
+
   /// The R of level @p level.
   int GetLevelFrameBufferSize(int level) const
   {
@@ -82,7 +107,17 @@ struct RelaxationStep
   /// Largest relative change of a face value in this sweep; for the sweeps inside a GMRES cycle,
   /// GMRES's estimate of the residual relative to the emission.
   double MaxUpdate = 0.0;
+  /**
+   * What a user can act on: a bound on the relative error of the faces left after this step,
+   * MaxUpdate rho / (1 - rho) for the contraction rho = MaxUpdate / previous MaxUpdate of the
+   * level (geometric convergence; at most 1, and 1 while the update is not shrinking). For the
+   * final gathers it bounds their remaining distance to the flat solve.
+   */
+  double ErrorEstimate = 1.0;
 };
+
+/// Fill in the ErrorEstimate of every step.
+void EstimateErrors(std::vector<RelaxationStep>& steps);
 
 /// One level of the element hierarchy as the run left it (the filter's output port 1).
 struct HierarchyLevel
@@ -110,8 +145,13 @@ struct SolverResult
   int Iterations = 0;
   double Residual = 0.0;
   bool Converged = false;
-  bool Accelerated = false;   ///< GMRES was used
+  bool Accelerated = false;    ///< GMRES was used
   bool Preconditioned = false; ///< by diffusion synthetic acceleration
+  double ErrorEstimate = 1.0;  ///< the last step's (RelaxationStep::ErrorEstimate)
+  /// What the run simulated and skipped, and why (Effects.h).
+  std::string Effects;
+  /// Per voxel: 1 where IncidentRadiation was computed; empty: everywhere.
+  std::vector<std::uint8_t> IncidentRadiationComputed;
   double Seconds = 0.0;
   /// Energy balance per channel: emitted = absorbed + escaped up to the discretisation.
   std::vector<double> EmittedPower;

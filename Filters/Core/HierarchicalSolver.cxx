@@ -2,6 +2,7 @@
 #include "HierarchicalSolver.h"
 
 #include "Discretisation.h"
+#include "Effects.h"
 #include "HaarPyramid.h"
 #include "MediumHierarchy.h"
 #include "Relaxation.h"
@@ -141,7 +142,7 @@ public:
       this->StageProgress = 0.0;
       // Refine, relax far enough for the dynamic oracle, and again until it asks for nothing
       // more; then relax to the tolerance. The top level is never refined.
-      if (stage < top && this->Refine(stage) > 0)
+      if (stage<top&& this->Refine(stage)> 0)
       {
         do
         {
@@ -278,8 +279,8 @@ public:
       SweepTally levelTally;
       sweep.SetReceivers(level->Leaves);
       sweep.LoadFaces(level->Faces);
-      if (!sweep.Sweep(
-            [&](double fraction) { return !progress || progress(before + share * fraction); },
+      if (!sweep.Sweep([&](double fraction)
+            { return !progress || progress(before + share * fraction); },
             levelTally))
       {
         return false;
@@ -335,8 +336,8 @@ private:
       }
       if (child[0] < fine[0] && child[1] < fine[1] && child[2] < fine[2])
       {
-        visit((static_cast<std::size_t>(child[2]) * fine[1] + child[1]) * fine[0] + child[0],
-          onParent);
+        visit(
+          (static_cast<std::size_t>(child[2]) * fine[1] + child[1]) * fine[0] + child[0], onParent);
       }
     }
   }
@@ -606,8 +607,8 @@ private:
           opacity[c] = static_cast<float>(-std::expm1(
             -static_cast<double>(finer.TheMedium.Extinction[child * channels + c]) * edge));
         }
-        ChildFaces(parent, finer.Emission.data() + child * FaceCount * channels, opacity,
-          onParent, channels, finer.Faces.data() + child * FaceCount * channels);
+        ChildFaces(parent, finer.Emission.data() + child * FaceCount * channels, opacity, onParent,
+          channels, finer.Faces.data() + child * FaceCount * channels);
       });
   }
 
@@ -734,8 +735,8 @@ public:
   void ChainFaces() override { this->Tree.ChainLeafFaces(); }
   void StoreFaces(std::vector<float>& faces) override
   {
-    faces = this->Tree.Pack([](const Level& level) -> const std::vector<float>&
-      { return level.Outputs.Faces; });
+    faces = this->Tree.Pack(
+      [](const Level& level) -> const std::vector<float>& { return level.Outputs.Faces; });
   }
   /// The new faces of the leaves, packed; their other outputs go into the hierarchy's levels.
   void StoreOutputs(SweepOutputs& outputs) override
@@ -822,37 +823,38 @@ bool HierarchicalSolver::Solve(SolverResult& result, const FlatSolver::ProgressC
   const int maximum = HaarPyramid::GetMaximumLevels(this->TheMedium.GetExtent());
   if (this->Settings.HierarchyLevels < 0 || this->Settings.HierarchyLevels > maximum)
   {
-    throw std::invalid_argument("HierarchyLevels must be between 0 and " +
-      std::to_string(maximum) + " for this grid (" + std::to_string(this->Settings.HierarchyLevels) +
-      " was asked for)");
+    throw std::invalid_argument("HierarchyLevels must be between 0 and " + std::to_string(maximum) +
+      " for this grid (" + std::to_string(this->Settings.HierarchyLevels) + " was asked for)");
   }
   if (this->Settings.HierarchyLevels == 0)
   {
     return FlatSolver(this->TheMedium, this->Settings).Solve(result, progress, backend);
   }
-  bool finished = false;
-  SolverResult computed;
-  const vtkSMPTools::Config threads(this->Settings.NumberOfThreads, "STDThread", false);
-  vtkSMPTools::LocalScope(threads,
-    [&]()
-    {
-      finished =
-        Hierarchy(this->TheMedium, this->Settings, progress, backend).Run(computed);
-    });
-  if (finished)
+  const auto solve = [&](const Medium& medium, SolverResult& computed)
   {
-    result = std::move(computed);
-  }
-  return finished;
+    bool finished = false;
+    const vtkSMPTools::Config threads(this->Settings.NumberOfThreads, "STDThread", false);
+    vtkSMPTools::LocalScope(threads,
+      [&]() { finished = Hierarchy(medium, this->Settings, progress, backend).Run(computed); });
+    return finished;
+  };
+  return SolveWithEffects(this->TheMedium, this->Settings, result, solve);
 }
 
 std::size_t HierarchicalSolver::EstimateMemory(const Medium& medium, const SolverSettings& settings)
 {
-  const std::size_t flat = FlatSolver::EstimateMemory(medium, settings);
   if (settings.HierarchyLevels <= 0)
   {
-    return flat;
+    return FlatSolver::EstimateMemory(medium, settings);
   }
+  // The largest frame buffer of any level (a level's may be set above the voxels').
+  SolverSettings largest = settings;
+  for (int m = 0; m <= settings.HierarchyLevels; ++m)
+  {
+    largest.FrameBufferSize =
+      std::max(largest.FrameBufferSize, settings.GetLevelFrameBufferSize(m));
+  }
+  const std::size_t flat = FlatSolver::EstimateMemory(medium, largest);
   // Every level at most as large as the voxels' (8/7 of them in all), plus the five Haar
   // pyramids of MediumHierarchy (lowpass and seven details per cell) and their inputs.
   const std::size_t values = medium.GetNumberOfVoxels() * medium.GetNumberOfChannels();

@@ -25,7 +25,10 @@ double Dot(const std::vector<double>& a, const std::vector<double>& b)
   }
   return sum;
 }
-double Norm(const std::vector<double>& a) { return std::sqrt(Dot(a, a)); }
+double Norm(const std::vector<double>& a)
+{
+  return std::sqrt(Dot(a, a));
+}
 void Scale(std::vector<double>& a, double factor)
 {
   for (double& value : a)
@@ -157,8 +160,9 @@ bool Relaxation::Jacobi(bool untilSlow)
     this->EstimateSweeps(previous, this->Residual);
     // Judged over two sweeps (the ratios of consecutive ones oscillate) once light has reached
     // every face (while it spreads, faces lit for the first time change by 100%).
-    const bool slow = untilSlow && beforePrevious < SpreadingUpdate &&
-      this->Residual > AutoContraction * AutoContraction * beforePrevious;
+    const bool slow = untilSlow &&
+      beforePrevious<SpreadingUpdate&& this->Residual> AutoContraction * AutoContraction *
+        beforePrevious;
     beforePrevious = previous;
     previous = this->Residual;
     if (this->Residual < this->Settings.ConvergenceTolerance ||
@@ -178,13 +182,24 @@ bool Relaxation::Jacobi(bool untilSlow)
 
 /**
  * GMRES(m) on (I - K) S = Q e, where K is the linear part of a sweep (one sweep per Krylov
- * vector), right-preconditioned (flexible GMRES) where there is a preconditioner. Each cycle ends with a Jacobi sweep from its solution: that sweep's largest relative
- * update is the convergence measure of the Jacobi path, and it leaves consistent outputs.
+ * vector), right-preconditioned (flexible GMRES) where there is a preconditioner. Each cycle ends
+ * with a Jacobi sweep from its solution: that sweep's largest relative update is the convergence
+ * measure of the Jacobi path, and it leaves consistent outputs.
  */
 bool Relaxation::Gmres(std::vector<float>& faces)
 {
   const std::size_t size = faces.size();
   std::vector<double> x(faces.begin(), faces.end());
+  if (this->Emission.empty())
+  {
+    double ignored = 0.0;
+    this->Operator.LoadFaces(std::vector<float>(size, 0.0f));
+    if (!this->Sweep(ignored))
+    {
+      return false;
+    }
+    this->Operator.StoreFaces(this->Emission);
+  }
   double sourceNorm = 0.0;
   for (float value : this->Emission)
   {
@@ -313,7 +328,7 @@ bool Relaxation::Gmres(std::vector<float>& faces)
 
 /// out = K v: a sweep of v less its emission part Q e (@p swept receives the sweep).
 bool Relaxation::ApplyK(
-const std::vector<float>& v, std::vector<float>& swept, std::vector<double>& out)
+  const std::vector<float>& v, std::vector<float>& swept, std::vector<double>& out)
 {
   double ignored = 0.0;
   this->Operator.LoadFaces(v);

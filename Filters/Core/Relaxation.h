@@ -22,7 +22,8 @@ class Relaxation
 {
 public:
   /**
-   * Relax @p sweep, whose sweep of zero faces is @p emission (Q e). Every sweep adds a row to the
+   * Relax @p sweep, whose sweep of zero faces is @p emission (Q e where every voxel is a
+   * receiver; empty: unknown, GMRES then sweeps zero faces for it). Every sweep adds a row to the
    * steps, a copy of @p row with its step number (after @p firstStep), voxel steps, seconds and
    * update. @p progress gets the fraction of this relaxation done.
    */
@@ -73,7 +74,7 @@ private:
 
   SweepOperator& Operator;
   const DiffusionPreconditioner* Preconditioner = nullptr;
-  const std::vector<float> Emission; ///< Q e per face, for ApplyK
+  std::vector<float> Emission; ///< the sweep of zero faces, for ApplyK
   const SolverSettings& Settings;
   const FlatSolver::ProgressCallback& Progress;
   const RelaxationStep Row;

@@ -212,8 +212,8 @@ SolverResult SolveWith(
   settings.MaximumIterations = 5000;
   settings.Acceleration = acceleration;
   SolverResult result;
-  EXPECT_TRUE(
-    FlatSolver(medium, settings).Solve(result, FlatSolver::ProgressCallback(), test::TestBackend()));
+  EXPECT_TRUE(FlatSolver(medium, settings)
+                .Solve(result, FlatSolver::ProgressCallback(), test::TestBackend()));
   return result;
 }
 } // namespace
@@ -244,8 +244,8 @@ TEST(Invariants, AlbedoNearOneInAThickBoxReachesTheJacobiAnswerWithDiffusionAcce
     double worst = 0.0;
     for (std::size_t n = 0; n < jacobi.Faces.size(); ++n)
     {
-      worst = std::max<double>(
-        worst, std::fabs(diffusion.Faces[n] - jacobi.Faces[n]) / jacobi.Faces[n]);
+      worst =
+        std::max<double>(worst, std::fabs(diffusion.Faces[n] - jacobi.Faces[n]) / jacobi.Faces[n]);
     }
     EXPECT_LT(worst, bound) << what << ", Jacobi's contraction " << rho;
     // Jacobi's update shrinks monotonically after the first sweeps.

@@ -130,8 +130,9 @@ TEST(RadiosityFilter, CellDataGivesTheSameAnswerAsPointData)
 
 TEST(RadiosityFilter, OriginAndExtentOnlyPlaceTheAnswer)
 {
-  // The same voxels with a non-zero origin and an extent that does not start at 0 -- as a sub-extent
-  // cut out by vtkExtractVOI arrives -- give the same values, placed where the input was.
+  // The same voxels with a non-zero origin and an extent that does not start at 0 -- as a
+  // sub-extent cut out by vtkExtractVOI arrives -- give the same values, placed where the input
+  // was.
   vtkSmartPointer<vtkImageData> whole = Scene("haze-block", 9);
   vtkNew<vtkExtractVOI> cut;
   cut->SetInputData(whole);
