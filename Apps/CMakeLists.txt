@@ -1,6 +1,7 @@
 add_executable(globalcube
   globalcube.cxx
   CommandLine.cxx
+  ReaderHazards.cxx
   BenchCommand.cxx
   Studies.cxx
   HierarchyStudies.cxx

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "CommandLine.h"
 
+#include "ReaderHazards.h"
+
 #include "vtkGlobalCubeOffscreenWindow.h"
 
 #include <vtkAbstractArray.h>
@@ -11,17 +13,17 @@
 #include <vtkDataObject.h>
 #include <vtkFieldData.h>
 #include <vtkImageData.h>
+#include <vtkMultiBlockDataSet.h>
 #include <vtkNew.h>
 #include <vtkObject.h>
-#include <vtkStringArray.h>
-#include <vtkTable.h>
-#include <vtkXMLImageDataReader.h>
 #include <vtkPNGWriter.h>
 #include <vtkRenderWindow.h>
+#include <vtkStringArray.h>
+#include <vtkTable.h>
 #include <vtkWindowToImageFilter.h>
+#include <vtkXMLImageDataReader.h>
 #include <vtkXMLImageDataWriter.h>
 #include <vtkXMLMultiBlockDataWriter.h>
-#include <vtkMultiBlockDataSet.h>
 
 #include <sys/resource.h>
 
@@ -31,6 +33,7 @@
 #include <fstream>
 #include <iomanip>
 #include <iostream>
+#include <iterator>
 #include <limits>
 #include <sstream>
 
@@ -170,6 +173,13 @@ vtkSmartPointer<vtkImageData> ReadImage(const std::string& path)
   if (!reader->CanReadFile(path.c_str()))
   {
     throw UsageError("'" + path + "' is not a VTK XML image data (.vti) file");
+  }
+  const std::string bytes(
+    (std::istreambuf_iterator<char>(probe)), std::istreambuf_iterator<char>());
+  const std::string hazard = FindReaderHazard(bytes);
+  if (!hazard.empty())
+  {
+    throw UsageError("cannot read '" + path + "': " + hazard);
   }
   ErrorCollector errors;
   errors.Watch(reader);

@@ -184,13 +184,18 @@ std::string vtkGlobalCubeConvertInput(vtkImageData* image, const vtkGlobalCubeIn
   }
   medium = globalcube::Medium(layout.Voxels, { spacing[0], spacing[1], spacing[2] }, channels);
 
-  auto finiteNonNegative = [](double v)
-  { return std::isfinite(v) && v >= 0.0 ? std::string() : std::string("must be finite and >= 0"); };
+  // Sources above MaximumSource could make a single-precision output overflow to infinity.
+  auto sourceRange = [](double v)
+  {
+    return std::isfinite(v) && v >= 0.0 && v <= globalcube::Medium::MaximumSource
+      ? std::string()
+      : std::string("must be finite, >= 0 and at most 1e30");
+  };
   auto unitInterval = [](double v)
   { return v >= 0.0 && v <= 1.0 ? std::string() : std::string("must be in [0, 1]"); };
   const double unit = layout.OpacityUnitDistance;
   std::string problem = ReadChannels("Source", arrays.Source, channels, layout.Voxels,
-    medium.Emission, finiteNonNegative, [](double v) { return static_cast<float>(v); });
+    medium.Emission, sourceRange, [](double v) { return static_cast<float>(v); });
   if (problem.empty())
   {
     problem = ReadChannels("Opacity", arrays.Opacity, channels, layout.Voxels, medium.Extinction,

@@ -46,10 +46,10 @@ std::string Medium::Validate() const
     {
       const std::size_t n = v * this->Channels + c;
       std::ostringstream error;
-      if (!std::isfinite(this->Emission[n]) || this->Emission[n] < 0.0f)
+      if (!(this->Emission[n] >= 0.0f && this->Emission[n] <= MaximumSource))
       {
         error << "emission " << this->Emission[n] << " at " << describe(v) << ", channel " << c
-              << " is not finite and >= 0";
+              << " is not in [0, 1e30]";
       }
       else if (std::isnan(this->Extinction[n]) || this->Extinction[n] < 0.0f)
       {

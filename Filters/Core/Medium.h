@@ -46,14 +46,17 @@ public:
   std::vector<float> Emission;
   std::vector<float> Anisotropy;
 
+  /// The largest Source: the outputs are single precision, and G sums many times the Source.
+  static constexpr double MaximumSource = 1e30;
+
   /// Extinction from an opacity alpha over @p unitDistance: sigma_t = -ln(1 - alpha) / d.
   static float ExtinctionFromOpacity(double alpha, double unitDistance);
 
   /**
-   * Check the physical ranges (finite e >= 0, sigma_t >= 0, a in [0, 1], g in (-1, 1)) and the one
-   * configuration
-   * without an equilibrium (an opaque, conservative, emitting voxel). Returns an empty string when
-   * the medium is valid, else one sentence naming the quantity, the value and the first bad voxel.
+   * Check the physical ranges (e in [0, MaximumSource], sigma_t >= 0, a in [0, 1], g in (-1, 1))
+   * and the one configuration without an equilibrium (an opaque, conservative, emitting voxel).
+   * Returns an empty string when the medium is valid, else one sentence naming the quantity, the
+   * value and the first bad voxel.
    */
   std::string Validate() const;
 

@@ -11,6 +11,15 @@ namespace
 /// The outgoing directions are integrated on a cube of at most this resolution: the face averages
 /// are smooth in the incoming direction, and this keeps the tables' cost at 6 R^2 x 1536.
 constexpr int OutgoingResolution = 16;
+/// The most forward- or backward-peaked level tabulated: the top level (index 1 / LevelSpacing,
+/// g = 1) would be a delta, which no table resolves; asymmetries beyond 0.95 interpolate towards
+/// this one.
+constexpr double LargestAsymmetry = 0.99;
+
+double LevelAsymmetry(int index)
+{
+  return std::clamp(index * PhaseTables::LevelSpacing, -LargestAsymmetry, LargestAsymmetry);
+}
 } // namespace
 
 PhaseTables::PhaseTables(const CubeTables& tables)
@@ -84,7 +93,7 @@ void PhaseTables::Prepare(const std::vector<float>& anisotropy)
     {
       if (index != 0 && this->Levels.find(index) == this->Levels.end())
       {
-        this->Levels[index] = this->BuildLevel(index * LevelSpacing);
+        this->Levels[index] = this->BuildLevel(LevelAsymmetry(index));
       }
     }
   }
@@ -98,7 +107,7 @@ std::vector<double> PhaseTables::GetLevel(int index) const
       static_cast<std::size_t>(this->Tables.GetNumberOfPixels()) * FaceCount, 1.0);
   }
   const auto found = this->Levels.find(index);
-  return found != this->Levels.end() ? found->second : this->BuildLevel(index * LevelSpacing);
+  return found != this->Levels.end() ? found->second : this->BuildLevel(LevelAsymmetry(index));
 }
 
 std::array<double, FaceCount> PhaseTables::Lookup(double g, int k) const

@@ -76,6 +76,12 @@ echo "not a vti" >text.vti
 expect_error "non-VTI file" "is not a VTK XML image data" "$globalcube" solve text.vti -o out.vti --json summary.json
 head -c 700 scene.vti >truncated.vti
 expect_error "truncated file" "cannot read 'truncated.vti'" "$globalcube" solve truncated.vti -o out.vti --json summary.json
+# Files VTK 9.2's reader crashes on or exhausts memory with (found by Fuzz.ImageInput) are refused.
+corpus="$data/../Testing/Fuzz/corpus"
+expect_error "piece outside the whole extent" "a Piece's Extent (0 4 0 3 0 3) is not inside the WholeExtent" "$globalcube" solve "$corpus/segv-piece-outside-whole-extent.vti" -o out.vti
+expect_error "two cell arrays of one name" "a Piece's CellData holds two arrays named 'A'" "$globalcube" solve "$corpus/segv-duplicate-celldata-array-name.vti" -o out.vti
+expect_error "compression header" "a compressed array's header announces more blocks than the whole file holds" "$globalcube" solve "$corpus/oom-compression-header-block-count.vti" -o out.vti
+expect_error "Source beyond single precision" "must be finite, >= 0 and at most 1e30" "$globalcube" solve "$corpus/inf-source-3.4e38-isothermal-cube-cells.vti" -o out.vti
 expect_error "unknown option" "unknown option '--frame'" "$globalcube" solve scene.vti -o out.vti --frame 4
 expect_error "bad number" "needs a number" "$globalcube" solve scene.vti -o out.vti --tolerance abc
 expect_error "bad backend" "--backend must be" "$globalcube" solve scene.vti -o out.vti --backend gpu

@@ -101,7 +101,7 @@ def main():
          write_image(os.path.join(directory, "nan-source.vti"),
                      lambda data: data.GetArray("Source").SetValue(5, math.nan)), {},
          "Source array 'Source' component 0 has value nan at voxel 5 (i, j, k) = (1, 1, 0): "
-         "must be finite and >= 0"),
+         "must be finite, >= 0 and at most 1e30"),
         ("missing Opacity",
          write_image(os.path.join(directory, "no-opacity.vti"),
                      lambda data: data.RemoveArray("Opacity")), {},

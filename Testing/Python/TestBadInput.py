@@ -114,13 +114,16 @@ def rgb_source(voxel, component, value):
 BAD_CASES = [
     ("NaN Source", lambda: with_value("Source", 5, math.nan), {},
      ["Source array 'Source' component 0 has value nan at voxel 5 (i, j, k) = (1, 1, 0): "
-      "must be finite and >= 0"]),
+      "must be finite, >= 0 and at most 1e30"]),
     ("Inf Source", lambda: with_value("Source", 63, math.inf), {},
      ["Source array 'Source' component 0 has value inf at voxel 63 (i, j, k) = (3, 3, 3): "
-      "must be finite and >= 0"]),
+      "must be finite, >= 0 and at most 1e30"]),
     ("negative Source", lambda: with_value("Source", 2, -1.0), {},
      ["Source array 'Source' component 0 has value -1 at voxel 2 (i, j, k) = (2, 0, 0): "
-      "must be finite and >= 0"]),
+      "must be finite, >= 0 and at most 1e30"]),
+    ("Source too large for single-precision outputs", lambda: with_value("Source", 5, 1e31), {},
+     ["Source array 'Source' component 0 has value 1e+31 at voxel 5 (i, j, k) = (1, 1, 0): "
+      "must be finite, >= 0 and at most 1e30"]),
     ("negative integer Source", lambda: with_array("Source", integers_with(9, -3)), {},
      ["Source array 'Source' component 0 has value -3 at voxel 9 (i, j, k) = (1, 2, 0)"]),
     ("negative blue of an RGB Source", lambda: rgb_source(9, 2, -0.5), {},
