@@ -12,6 +12,7 @@ set(_gc_physics_tests
 set(_gc_hierarchy_tests
   TestHierarchicalSolver)
 set(_gc_filter_tests
+  TestEffects
   TestRadiosityFilter
   TestHardCases
   TestRandomizedCases)
