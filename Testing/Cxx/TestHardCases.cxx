@@ -15,6 +15,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -104,6 +105,19 @@ TEST(HardCases, SourcesFromOneEMinusTwelveToOneETwelveKeepTheirRelativeAccuracy)
   EXPECT_NEAR(a.Faces[4] * 1e24, b.Faces.back(), 1e-4 * b.Faces.back());
 }
 
+TEST(HardCases, AnisotropyCloseToOneStaysFinite)
+{
+  // Henyey-Greenstein g up to 0.999 (the tables at +-0.95 and +-0.99 bracket it; a table at 1
+  // would be a delta: NaN, found by Fuzz.ImageInput).
+  for (float g : { 0.97f, -0.99f, 0.999f })
+  {
+    Medium medium = Haze({ 6, 6, 6 }, { 1, 1, 1 }, 1.0);
+    std::fill(medium.Anisotropy.begin(), medium.Anisotropy.end(), g);
+    const SolverResult result = test::Solve(medium, 4, 1e-6);
+    ExpectSane(result, "g close to 1");
+  }
+}
+
 TEST(HardCases, ClosedOpaqueRoomLetsNothingEscape)
 {
   // A light in haze inside a one-voxel opaque shell: everything emitted is absorbed inside.
@@ -115,8 +129,8 @@ TEST(HardCases, ClosedOpaqueRoomLetsNothingEscape)
     {
       for (int i = 0; i < extent[0]; ++i)
       {
-        const bool shell = i == 0 || j == 0 || k == 0 || i == extent[0] - 1 ||
-          j == extent[1] - 1 || k == extent[2] - 1;
+        const bool shell = i == 0 || j == 0 || k == 0 || i == extent[0] - 1 || j == extent[1] - 1 ||
+          k == extent[2] - 1;
         if (shell)
         {
           room.Extinction[room.Index(i, j, k)] = INFINITY;

@@ -254,6 +254,14 @@ TEST(RadiosityFilter, BadInputGivesOneClearErrorAndNoOutput)
       { [](vtkGlobalCubeRadiosity* f) { f->SetAlbedo(1.5); }, "Albedo 1.5 must be in [0, 1]" },
       { [](vtkGlobalCubeRadiosity* f) { f->SetRadiosityThreshold(NAN); },
         "RadiosityThreshold nan must be finite and >= 0" },
+      { [](vtkGlobalCubeRadiosity* f)
+        {
+          // The estimate counts the largest frame buffer of any level.
+          f->SetHierarchyLevels(1);
+          f->SetLevelFrameBufferSize(0, 1024);
+          f->SetMemoryLimit(64.0);
+        },
+        "needs an estimated" },
       { [](vtkGlobalCubeRadiosity* f) { f->SetLevelFrameBufferSize(1, 2048); },
         "the FrameBufferSize of level 1, 2048, must be at most 1024" },
     };
