@@ -209,14 +209,18 @@ public:
   vtkGetMacro(MemoryLimit, double);
   ///@}
 
-  /// Settings that trade accuracy for time (AccuracyPresets.h, docs/accuracy.md).
+  /**
+   * Settings that trade accuracy for time (AccuracyPresets.h). Measured by `globalcube bench
+   * accuracy` (docs/accuracy.md) on the haze-block and wall scenes at 8^3, against the flat solve
+   * at R = 128: the RMS error of G and the time relative to PRECISE.
+   */
   enum AccuracyType
   {
     CUSTOM = 0,   ///< the properties as set (their defaults are the PRECISE settings)
-    DRAFT = 1,    ///< a first look
-    BALANCED = 2, ///< percent-level error at a fraction of PRECISE's cost
-    PRECISE = 3,  ///< FrameBufferSize 16, tolerance 1e-4, flat
-    REFERENCE = 4 ///< FrameBufferSize 64, tolerance 1e-6, flat: for comparisons
+    DRAFT = 1,    ///< R 4, tolerance 1e-2: 9.5% / 4.4% at 6% / 5% of the time
+    BALANCED = 2, ///< R 8, tolerance 1e-3: 3.0% / 1.2% at 20% / 26% of the time
+    PRECISE = 3,  ///< R 16, tolerance 1e-4, flat: 0.8% / 0.3%
+    REFERENCE = 4 ///< R 64, tolerance 1e-6, flat: 0.09% / 0.03% at 18x / 23x the time
   };
 
   ///@{

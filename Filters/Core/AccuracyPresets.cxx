@@ -14,7 +14,8 @@ constexpr std::array<const char*, 5> Names = { "custom", "draft", "balanced", "p
   "reference" };
 
 /// Grids from this many voxels along their longest axis run hierarchically in the faster presets:
-/// below it the flat solve is as fast (docs/accuracy.md).
+/// there the hierarchy at R 8 is 3x faster than the flat solve for 0.2% more error (lounge 32^3,
+/// docs/benchmarks.md, bench threshold); on small grids it is not faster (docs/accuracy.md).
 constexpr int HierarchyExtent = 32;
 } // namespace
 

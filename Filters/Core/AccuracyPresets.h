@@ -2,7 +2,9 @@
 /**
  * @file AccuracyPresets.h
  * The accuracy presets: settings that trade accuracy for time, chosen from the Pareto front of
- * `globalcube bench accuracy` (docs/accuracy.md gives each preset's measured error and cost).
+ * `globalcube bench accuracy` (docs/accuracy.md gives each preset's measured error and cost): the
+ * frame-buffer size sets the error (the tolerance matters little below 1e-2 at moderate albedo),
+ * and each preset is the fastest setting of its error class on the front.
  * A preset fixes the frame-buffer size, the convergence tolerance, the hierarchy and the final
  * gathers; Custom leaves the settings as they were set by hand.
  */

@@ -27,6 +27,18 @@ for name in ("Radiosity", "RadiosityFaces", "IncidentRadiation", "AbsorbedPower"
         sys.exit(f"the filter's output lacks {name}")
 if result.GetFieldData().GetAbstractArray("Backend").GetValue(0) != "CPU":
     sys.exit("the run summary is missing from the field data")
+effects = result.GetFieldData().GetAbstractArray("Effects").GetValue(0)
+if "RGB (3 channels differ)" not in effects or "hierarchy of 2 levels" not in effects:
+    sys.exit(f"the field data's Effects does not describe the lounge's run: {effects}")
+
+# An accuracy preset from the GUI's property, recorded in the field data.
+radiosity.Accuracy = "Draft"
+radiosity.UpdatePipeline()
+draft = servermanager.Fetch(radiosity)
+if draft.GetFieldData().GetAbstractArray("Accuracy").GetValue(0) != "draft" or \
+        draft.GetFieldData().GetArray("FrameBufferSize").GetValue(0) != 4:
+    sys.exit("the Draft preset is not what the run used")
+radiosity.Accuracy = "Custom"
 
 # The same settings at the VTK level.
 from globalcube import vtkGlobalCubeRadiosity, vtkGlobalCubeScene  # noqa: E402
