@@ -17,10 +17,11 @@ set_tests_properties(ParaView.PluginFromPluginPath PROPERTIES
   ENVIRONMENT "PV_PLUGIN_PATH=${_gc_plugin_dir}"
   ENVIRONMENT_MODIFICATION "DISPLAY=unset:")
 # A ParaView render view against its baseline: ParaView's views need an X server, so xvfb-run
-# starts Xvfb for this test only and stops it after.
+# starts Xvfb for this test only and stops it after (RunUnderXvfb.sh starts it again where the
+# loaded machine's Xvfb refused the connection).
 find_program(GLOBALCUBE_XVFB_RUN xvfb-run REQUIRED)
 add_test(NAME ParaView.RenderViewScreenshot
-  COMMAND "${GLOBALCUBE_XVFB_RUN}" -a "${GLOBALCUBE_PVPYTHON}"
+  COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/RunUnderXvfb.sh" "${GLOBALCUBE_PVPYTHON}"
     "${CMAKE_CURRENT_SOURCE_DIR}/TestRenderView.py" "${_gc_plugin_dir}/GlobalCubePlugin.so"
     "${CMAKE_SOURCE_DIR}/Testing/Data/Baseline/ParaViewLoungeSlice.png"
     "${CMAKE_BINARY_DIR}/Testing/Temporary")
