@@ -172,7 +172,7 @@ int BenchFlat(const Options& options)
 
 int Bench(const std::vector<std::string>& args)
 {
-  const std::string known = "flat, backends, table1, framebuffer, threshold, albedo";
+  const std::string known = "flat, backends, table1, framebuffer, threshold, albedo, accuracy, effects";
   if (args.empty())
   {
     throw UsageError("expected a benchmark name: " + known);
@@ -180,7 +180,7 @@ int Bench(const std::vector<std::string>& args)
   const std::vector<std::string> rest(args.begin() + 1, args.end());
   const std::map<std::string, int (*)(const Options&)> studies = { { "table1", &BenchTable1 },
     { "framebuffer", &BenchFrameBuffer }, { "threshold", &BenchThreshold },
-    { "albedo", &BenchAlbedo } };
+    { "albedo", &BenchAlbedo }, { "accuracy", &BenchAccuracy }, { "effects", &BenchEffects } };
   const auto study = studies.find(args[0]);
   if (study != studies.end())
   {

@@ -6,6 +6,8 @@ add_executable(globalcube
   Studies.cxx
   HierarchyStudies.cxx
   AlbedoStudy.cxx
+  AccuracyStudy.cxx
+  EffectsStudy.cxx
   Plot.cxx
   PictureCommand.cxx)
 target_link_libraries(globalcube

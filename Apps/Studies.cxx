@@ -6,11 +6,17 @@
 
 #include "HierarchicalSolver.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <fstream>
 #include <sstream>
+#ifdef __GLIBC__
+#include <malloc.h>
+#endif
+#include <sys/resource.h>
 
 namespace globalcube
 {
@@ -40,11 +46,12 @@ std::vector<double> ParseNumbers(const Options& options, const char* name, const
   return numbers;
 }
 
-SolverResult TimedSolve(const Medium& medium, const SolverSettings& settings, double& seconds)
+SolverResult TimedSolve(const Medium& medium, const SolverSettings& settings, double& seconds,
+  const SweepOperatorFactory& backend)
 {
   const auto start = std::chrono::steady_clock::now();
   SolverResult result;
-  HierarchicalSolver(medium, settings).Solve(result);
+  HierarchicalSolver(medium, settings).Solve(result, FlatSolver::ProgressCallback(), backend);
   seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return result;
 }
@@ -60,6 +67,80 @@ double RelativeError(const std::vector<float>& values, const std::vector<float>&
     norm += static_cast<double>(reference[n]) * reference[n];
   }
   return norm > 0.0 ? std::sqrt(difference / norm) : 0.0;
+}
+
+double MaximumRelativeError(
+  const std::vector<float>& values, const std::vector<float>& reference, double floor)
+{
+  const float largest =
+    reference.empty() ? 0.0f : *std::max_element(reference.begin(), reference.end());
+  const double smallest = floor * largest;
+  double error = 0.0;
+  for (std::size_t n = 0; n < reference.size(); ++n)
+  {
+    if (reference[n] > 0.0f && reference[n] >= smallest)
+    {
+      error = std::max(error, std::fabs(static_cast<double>(values[n]) - reference[n]) / reference[n]);
+    }
+  }
+  return error;
+}
+
+std::vector<std::pair<std::string, SolverSettings::AccelerationType>> ParseAccelerations(
+  const Options& options, const char* fallback)
+{
+  using Acceleration = SolverSettings::AccelerationType;
+  static const std::map<std::string, Acceleration> known = { { "jacobi", Acceleration::Jacobi },
+    { "gmres", Acceleration::Krylov }, { "diffusion", Acceleration::Diffusion },
+    { "auto", Acceleration::Auto } };
+  std::vector<std::pair<std::string, Acceleration>> methods;
+  std::istringstream list(options.String("--methods", fallback));
+  for (std::string method; std::getline(list, method, ',');)
+  {
+    if (known.count(method) == 0)
+    {
+      throw UsageError("--methods takes jacobi, gmres, diffusion and auto, not '" + method + "'");
+    }
+    methods.emplace_back(method, known.at(method));
+  }
+  if (methods.empty())
+  {
+    throw UsageError("--methods needs at least one method");
+  }
+  return methods;
+}
+
+bool ResetPeakMemory()
+{
+#ifdef __GLIBC__
+  // The heap that earlier runs freed goes back to the system, so that it is not counted again.
+  malloc_trim(0);
+#endif
+  std::ofstream clear("/proc/self/clear_refs");
+  clear << "5";
+  clear.close();
+  return !clear.fail();
+}
+
+double PeakMemorySinceResetMiB()
+{
+  std::ifstream status("/proc/self/status");
+  for (std::string line; std::getline(status, line);)
+  {
+    if (line.compare(0, 6, "VmHWM:") == 0)
+    {
+      return std::strtod(line.c_str() + 6, nullptr) / 1024.0; // kB
+    }
+  }
+  return PeakMemoryMiB();
+}
+
+double ProcessCpuSeconds()
+{
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  return static_cast<double>(usage.ru_utime.tv_sec + usage.ru_stime.tv_sec) +
+    1e-6 * static_cast<double>(usage.ru_utime.tv_usec + usage.ru_stime.tv_usec);
 }
 
 void WriteStudy(const Options& options, const std::string& name, const std::string& csv,
@@ -78,7 +159,10 @@ const std::map<std::string, bool>& StudyOptions()
     { "--framebuffer", true }, { "--levels", true }, { "--threshold", true },
     { "--thresholds", true }, { "--sizes", true }, { "--reference", true },
     { "--tolerance", true }, { "--threads", true }, { "--final-gathers", true }, { "--csv", true },
-    { "--plot", true }, { "--albedos", true }, { "--max-iterations", true }, { "--methods", true } };
+    { "--plot", true }, { "--albedos", true }, { "--max-iterations", true }, { "--methods", true },
+    { "--scenes", true }, { "--groups", true }, { "--framebuffers", true },
+    { "--tolerances", true }, { "--levels-list", true }, { "--device", true },
+    { "--monte-carlo", true } };
   return options;
 }
 

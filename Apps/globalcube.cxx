@@ -62,7 +62,8 @@ const char* const Usage = R"(usage:
                    [--thresholds 0.3,...,0.03] [--csv threshold.csv] [--plot threshold.png]
                    (the studies also take --tolerance T, --threads N, --final-gathers N)
   globalcube bench albedo [--size 48] [--albedos 0.5,0.9,0.99,0.999] [--framebuffer 2]
-                   [--methods jacobi,gmres,diffusion,auto] [--tolerance 1e-6] [--max-iterations 2000] [--csv albedo.csv] [--plot albedo.png]
+                   [--methods jacobi,gmres,diffusion,auto] [--tolerance 1e-6] [--max-iterations 2000]
+                   [--csv albedo.csv] [--plot albedo.png]
   globalcube bench accuracy [--scenes haze-block:8,wall:8,lounge:16:64] (NAME:SIZE[:R])
                    [--reference 128] [--groups framebuffer,tolerance,acceleration,hierarchy,
                    backend,preset] [--framebuffers 2,...,64] [--framebuffer 16]
@@ -70,6 +71,8 @@ const char* const Usage = R"(usage:
                    [--levels-list 1,2,3] [--thresholds 0.3,0.1,0.03] [--final-gathers 1,2]
                    [--device auto|software|gpu] [--monte-carlo NAME:HISTORIES] [--threads N]
                    [--csv accuracy.csv] [--plot accuracy.png]
+  globalcube bench effects [--size 24] [--framebuffer 8] [--tolerance 1e-4] [--csv effects.csv]
+                   [--plot effects.png]   each shortcut against the full model
   globalcube picture IN.vti ARRAY -o OUT.png [--view slice|volume] [--size PIXELS]
                    [--device auto|software|gpu]   rendered headless
                    slice: [--slice K] [--decades D] [--hierarchy H.vtm]  log colour scale,

@@ -28,7 +28,7 @@ expect_error() {
 "$globalcube" scene haze-block --size 6 -o scene.vti || fail "scene"
 "$globalcube" solve scene.vti -o result.vti --framebuffer 4 --backend cpu --json result.json 2>/dev/null || fail "solve"
 [ -s result.vti ] || fail "solve wrote no result"
-for key in '"Iterations"' '"Residual"' '"Backend": "CPU"' '"TotalEscapedPower"' '"Convergence"'; do
+for key in '"Iterations"' '"Residual"' '"ErrorEstimate"' '"Backend": "CPU"' '"TotalEscapedPower"' '"Convergence"' '"Effects": "gray (1 channel); scattering in'; do
   grep -qF "$key" result.json || fail "summary lacks $key"
 done
 # Backend Auto: OpenGL on a GPU, else the CPU backend with the reason.
@@ -65,9 +65,33 @@ head -1 lh.csv | grep -qF 'Level,Step,Elements,Rays' || fail "the convergence CS
 [ "$(wc -l <albedo.csv)" -eq 5 ] && head -1 albedo.csv | grep -qF 'albedo,method,sweeps' || fail "bench albedo wrote no table"
 [ "$(head -c 4 albedo.png | tail -c 3)" = "PNG" ] || fail "bench albedo wrote no plot"
 
+# The accuracy study, tiny: a row per setting (the reference, R 2 and 4, one tolerance, one
+# acceleration, one hierarchy, the OpenGL backend, the four presets), a Pareto front, the plot.
+"$globalcube" bench accuracy --scenes haze-block:6 --reference 8 --framebuffers 2,4 --tolerances 1e-3 \
+  --methods jacobi --levels-list 1 --thresholds 0.3 --final-gathers 1 --device software \
+  --csv accuracy.csv --plot accuracy.png >/dev/null 2>&1 || fail "bench accuracy"
+head -1 accuracy.csv | grep -qxF 'scene,size,channels,setting,group,backend,framebuffer,tolerance,acceleration,levels,radiosity_threshold,final_gathers,steps,converged,seconds,cpu_seconds,peak_mib,rms_error_g,max_error_g,rms_error_radiosity,max_error_radiosity,pareto,same_as' ||
+  fail "bench accuracy wrote no table header"
+[ "$(wc -l <accuracy.csv)" -eq 12 ] && [ "$(grep -c ',preset,' accuracy.csv)" -eq 4 ] || fail "bench accuracy: $(wc -l <accuracy.csv) lines"
+awk -F, '$22 == 1 { front++ } $4 == "R 2" { r2 = $18 } $4 == "R 4" { r4 = $18 }
+  END { exit !(front >= 1 && r2 > r4 && r4 > 0) }' accuracy.csv || fail "bench accuracy: no Pareto front, or G's error does not fall with R"
+[ "$(head -c 4 accuracy.png | tail -c 3)" = "PNG" ] || fail "bench accuracy wrote no plot"
+
+# A preset: its settings in the summary; a hand-set option beside it is refused.
+"$globalcube" solve scene.vti -o draft.vti --accuracy draft --backend cpu --json draft.json 2>/dev/null || fail "solve --accuracy draft"
+grep -qF '"Accuracy": "draft"' draft.json && grep -qF '"FrameBufferSize": 4' draft.json || fail "the draft preset is not in the summary"
+expect_error "preset and a hand-set option" "--framebuffer is set by --accuracy draft" "$globalcube" solve scene.vti -o out.vti --accuracy draft --framebuffer 8 --json summary.json
+expect_error "unknown preset" "--accuracy must be draft, balanced, precise, reference or custom" "$globalcube" solve scene.vti -o out.vti --accuracy fast
+
+# The effects study, tiny: a row per shortcut, CSV and plot.
+"$globalcube" bench effects --size 4 --framebuffer 2 --csv effects.csv --plot effects.png >/dev/null 2>&1 || fail "bench effects"
+[ "$(wc -l <effects.csv)" -eq 6 ] && head -1 effects.csv | grep -qF 'shortcut,scene,seconds,full_model_seconds' || fail "bench effects wrote no table"
+
 # Bad input.
 expect_error "albedo 1 in the study" "--albedos must be below 1" "$globalcube" bench albedo --size 4 --albedos 1
 expect_error "unknown method" "--methods takes jacobi, gmres, diffusion and auto, not 'sor'" "$globalcube" bench albedo --size 4 --methods jacobi,sor
+expect_error "unknown group" "--groups takes framebuffer," "$globalcube" bench accuracy --scenes haze-block:6 --groups speed
+expect_error "bad scene list" "--scenes needs a comma-separated list of NAME:N[:M]" "$globalcube" bench accuracy --scenes haze-block:x
 expect_error "too many levels" "HierarchyLevels 9 is more than the 4 levels" "$globalcube" solve lounge.vti -o out.vti --levels 9 --json summary.json
 expect_error "negative threshold" "--radiosity-threshold must be a finite number >= 0" "$globalcube" solve lounge.vti -o out.vti --levels 1 --radiosity-threshold -1
 expect_error "bad level framebuffer" "--level-framebuffer needs sizes" "$globalcube" solve lounge.vti -o out.vti --levels 1 --level-framebuffer 8,x
