@@ -19,8 +19,9 @@
  * the maximum over the entries whose reference is at least 1e-3 of the reference's largest (all
  * channels together). A row whose settings an earlier row of the scene ran reuses that run. The
  * rows that no other row of their scene beats in both seconds and RMS error of G (errors within 2%
- * of each other counting as equal) are the scene's Pareto front. --monte-carlo NAME:HISTORIES measures how far the reference itself is from the
- * Monte Carlo estimate of G (MonteCarlo.h) on those scenes.
+ * of each other counting as equal) are the scene's Pareto front. --monte-carlo NAME:HISTORIES
+ * measures how far the reference itself is from the Monte Carlo estimate of G (MonteCarlo.h) on
+ * those scenes.
  */
 #include "Studies.h"
 
@@ -123,9 +124,9 @@ bool SameRun(const Row& a, const Row& b)
   const SolverSettings& x = a.Settings;
   const SolverSettings& y = b.Settings;
   const bool same = a.OpenGL == b.OpenGL && x.FrameBufferSize == y.FrameBufferSize &&
-    x.ConvergenceTolerance == y.ConvergenceTolerance && x.MaximumIterations == y.MaximumIterations &&
-    x.Acceleration == y.Acceleration && x.KrylovDimension == y.KrylovDimension &&
-    x.HierarchyLevels == y.HierarchyLevels;
+    x.ConvergenceTolerance == y.ConvergenceTolerance &&
+    x.MaximumIterations == y.MaximumIterations && x.Acceleration == y.Acceleration &&
+    x.KrylovDimension == y.KrylovDimension && x.HierarchyLevels == y.HierarchyLevels;
   return same &&
     (x.HierarchyLevels == 0 ||
       (x.EmissionThreshold == y.EmissionThreshold && x.OpacityThreshold == y.OpacityThreshold &&
@@ -166,8 +167,7 @@ std::vector<Row> StudyRows(const Options& options, const Medium& medium, int ref
   if (base.NumberOfThreads < 0 || base.FrameBufferSize < 1 || base.FrameBufferSize > 1024 ||
     !(base.ConvergenceTolerance > 0.0 && base.ConvergenceTolerance < 1.0))
   {
-    throw UsageError(
-      "need 1 <= --framebuffer <= 1024, --threads >= 0 and --tolerance in (0, 1)");
+    throw UsageError("need 1 <= --framebuffer <= 1024, --threads >= 0 and --tolerance in (0, 1)");
   }
   std::vector<Row> rows;
   Row reference;
@@ -330,7 +330,8 @@ void CompareWithMonteCarlo(
               "the reference's G differs from it by %.3g RMS, %.3g at most; its own standard "
               "error is %.3g RMS\n",
     histories, estimate.Seconds, RelativeError(cube, walk),
-    MaximumRelativeError(cube, walk, MaximumErrorFloor), norm > 0.0 ? std::sqrt(noise / norm) : 0.0);
+    MaximumRelativeError(cube, walk, MaximumErrorFloor),
+    norm > 0.0 ? std::sqrt(noise / norm) : 0.0);
   std::fflush(stdout);
 }
 
@@ -345,8 +346,8 @@ struct Scene
 void PrintRow(const Row& row)
 {
   std::printf("  %-36s %9.2f %9.2f %6d %9.1f %10.3g %10.3g %10.3g %10.3g%s%s\n",
-    row.Setting.c_str(), row.Seconds, row.CpuSeconds, row.Steps, row.PeakMiB, row.RmsG, row.MaxG, row.RmsRadiosity, row.MaxRadiosity,
-    row.Converged ? "" : "  (not converged)",
+    row.Setting.c_str(), row.Seconds, row.CpuSeconds, row.Steps, row.PeakMiB, row.RmsG, row.MaxG,
+    row.RmsRadiosity, row.MaxRadiosity, row.Converged ? "" : "  (not converged)",
     row.SameAs.empty() ? "" : ("  (the run of '" + row.SameAs + "')").c_str());
   std::fflush(stdout);
 }
@@ -411,9 +412,10 @@ int BenchAccuracy(const Options& options)
     ReferenceTolerance, MaximumErrorFloor, peakPerRun ? "during each run" : "since its start",
     PeakMemorySinceResetMiB());
   std::ostringstream csv;
-  csv << "scene,size,channels,setting,group,backend,framebuffer,tolerance,acceleration,levels,"
-         "radiosity_threshold,final_gathers,steps,converged,seconds,cpu_seconds,peak_mib,rms_error_g,"
-         "max_error_g,rms_error_radiosity,max_error_radiosity,pareto,same_as\n";
+  csv
+    << "scene,size,channels,setting,group,backend,framebuffer,tolerance,acceleration,levels,"
+       "radiosity_threshold,final_gathers,steps,converged,seconds,cpu_seconds,peak_mib,rms_error_g,"
+       "max_error_g,rms_error_radiosity,max_error_radiosity,pareto,same_as\n";
   Plot plot;
   plot.Title = "Error against time (lines: the Pareto fronts)";
   plot.XLabel = "seconds";
@@ -425,16 +427,16 @@ int BenchAccuracy(const Options& options)
     const Medium& medium = scene.TheMedium;
     const std::string label = scene.Name + " " + std::to_string(medium.GetExtent()[0]) + "^3";
     std::printf("%s, %d channel(s)\n", label.c_str(), medium.GetNumberOfChannels());
-    std::printf("  %-36s %9s %9s %6s %9s %10s %10s %10s %10s\n", "setting", "seconds",
-      "CPU s", "steps", "peak MiB", "RMS G", "max G", "RMS S", "max S");
+    std::printf("  %-36s %9s %9s %6s %9s %10s %10s %10s %10s\n", "setting", "seconds", "CPU s",
+      "steps", "peak MiB", "RMS G", "max G", "RMS S", "max S");
     std::fflush(stdout);
     std::vector<Row>& rows = scene.Rows;
     SolverResult reference;
     for (std::size_t r = 0; r < rows.size(); ++r)
     {
       Row& row = rows[r];
-      const auto earlier = std::find_if(rows.begin(), rows.begin() + r,
-        [&row](const Row& other) { return SameRun(row, other); });
+      const auto earlier = std::find_if(
+        rows.begin(), rows.begin() + r, [&row](const Row& other) { return SameRun(row, other); });
       if (earlier != rows.begin() + r)
       {
         Row reused = *earlier;
@@ -487,15 +489,14 @@ int BenchAccuracy(const Options& options)
       // The thresholds and the final gathers are the hierarchy's: empty for a flat solve.
       const bool hierarchical = settings.HierarchyLevels > 0;
       csv << scene.Name << "," << medium.GetExtent()[0] << "," << medium.GetNumberOfChannels()
-          << "," << row.Setting << "," << row.Group << "," << (row.OpenGL ? "opengl" : "cpu")
-          << "," << settings.FrameBufferSize << "," << settings.ConvergenceTolerance << ","
+          << "," << row.Setting << "," << row.Group << "," << (row.OpenGL ? "opengl" : "cpu") << ","
+          << settings.FrameBufferSize << "," << settings.ConvergenceTolerance << ","
           << AccelerationName(settings.Acceleration) << "," << settings.HierarchyLevels << ","
           << (hierarchical ? Format("%g", settings.RadiosityThreshold) : "") << ","
-          << (hierarchical ? std::to_string(settings.FinalGathers) : "") << "," << row.Steps
-          << "," << (row.Converged ? 1 : 0) << "," << row.Seconds << "," << row.CpuSeconds << ","
-          << row.PeakMiB << ","
-          << row.RmsG << "," << row.MaxG << "," << row.RmsRadiosity << "," << row.MaxRadiosity
-          << "," << (row.Pareto ? 1 : 0) << "," << row.SameAs << "\n";
+          << (hierarchical ? std::to_string(settings.FinalGathers) : "") << "," << row.Steps << ","
+          << (row.Converged ? 1 : 0) << "," << row.Seconds << "," << row.CpuSeconds << ","
+          << row.PeakMiB << "," << row.RmsG << "," << row.MaxG << "," << row.RmsRadiosity << ","
+          << row.MaxRadiosity << "," << (row.Pareto ? 1 : 0) << "," << row.SameAs << "\n";
       // A log axis shows no zero: the reference and the rows that are its run stay off the plot.
       if (row.RmsG > 0.0)
       {

@@ -172,7 +172,8 @@ int BenchFlat(const Options& options)
 
 int Bench(const std::vector<std::string>& args)
 {
-  const std::string known = "flat, backends, table1, framebuffer, threshold, albedo, accuracy, effects";
+  const std::string known =
+    "flat, backends, table1, framebuffer, threshold, albedo, accuracy, effects";
   if (args.empty())
   {
     throw UsageError("expected a benchmark name: " + known);

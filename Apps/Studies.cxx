@@ -80,7 +80,8 @@ double MaximumRelativeError(
   {
     if (reference[n] > 0.0f && reference[n] >= smallest)
     {
-      error = std::max(error, std::fabs(static_cast<double>(values[n]) - reference[n]) / reference[n]);
+      error =
+        std::max(error, std::fabs(static_cast<double>(values[n]) - reference[n]) / reference[n]);
     }
   }
   return error;
@@ -143,8 +144,8 @@ double ProcessCpuSeconds()
     1e-6 * static_cast<double>(usage.ru_utime.tv_usec + usage.ru_stime.tv_usec);
 }
 
-void WriteStudy(const Options& options, const std::string& name, const std::string& csv,
-  const Plot& plot)
+void WriteStudy(
+  const Options& options, const std::string& name, const std::string& csv, const Plot& plot)
 {
   const std::string csvPath = options.String("--csv", name + ".csv");
   const std::string plotPath = options.String("--plot", name + ".png");
@@ -157,9 +158,9 @@ const std::map<std::string, bool>& StudyOptions()
 {
   static const std::map<std::string, bool> options = { { "--scene", true }, { "--size", true },
     { "--framebuffer", true }, { "--levels", true }, { "--threshold", true },
-    { "--thresholds", true }, { "--sizes", true }, { "--reference", true },
-    { "--tolerance", true }, { "--threads", true }, { "--final-gathers", true }, { "--csv", true },
-    { "--plot", true }, { "--albedos", true }, { "--max-iterations", true }, { "--methods", true },
+    { "--thresholds", true }, { "--sizes", true }, { "--reference", true }, { "--tolerance", true },
+    { "--threads", true }, { "--final-gathers", true }, { "--csv", true }, { "--plot", true },
+    { "--albedos", true }, { "--max-iterations", true }, { "--methods", true },
     { "--scenes", true }, { "--groups", true }, { "--framebuffers", true },
     { "--tolerances", true }, { "--levels-list", true }, { "--device", true },
     { "--monte-carlo", true } };

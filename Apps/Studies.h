@@ -39,8 +39,8 @@ std::vector<double> ParseNumbers(const Options& options, const char* name, const
 SolverResult TimedSolve(const Medium& medium, const SolverSettings& settings, double& seconds,
   const SweepOperatorFactory& backend = SweepOperatorFactory());
 /// Write a study's table to --csv and its plot to --plot (defaults NAME.csv, NAME.png).
-void WriteStudy(const Options& options, const std::string& name, const std::string& csv,
-  const Plot& plot);
+void WriteStudy(
+  const Options& options, const std::string& name, const std::string& csv, const Plot& plot);
 /// The paper's eq. 35 error, the 2-norm of the difference relative to the reference's.
 double RelativeError(const std::vector<float>& values, const std::vector<float>& reference);
 /**
