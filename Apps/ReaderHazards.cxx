@@ -104,6 +104,57 @@ bool HasImpossibleBlockCount(vtkXMLDataElement* element, const std::string& byte
   return false;
 }
 
+/// An ascii DataArray of the PointData or CellData of @p piece (of @p extent) with fewer values
+/// than its tuples need, described; empty if there is none.
+std::string FindShortAsciiArray(
+  vtkXMLDataElement* piece, const int extent[6], const std::string& bytes)
+{
+  long long points = 1;
+  long long cells = 1;
+  for (int axis = 0; axis < 3; ++axis)
+  {
+    const long long size = static_cast<long long>(extent[2 * axis + 1]) - extent[2 * axis] + 1;
+    points *= std::max(0LL, size);
+    cells *= std::max(1LL, size - 1);
+  }
+  for (const char* association : { "PointData", "CellData" })
+  {
+    vtkXMLDataElement* data = piece->FindNestedElementWithName(association);
+    for (int j = 0; data && j < data->GetNumberOfNestedElements(); ++j)
+    {
+      vtkXMLDataElement* array = data->GetNestedElement(j);
+      const char* format = array->GetAttribute("format");
+      if (!format || std::string(format) != "ascii" || array->GetAttribute("offset"))
+      {
+        continue;
+      }
+      int components = 1;
+      array->GetScalarAttribute("NumberOfComponents", components);
+      // The parser does not keep inline data: it lies between the start tag and the next tag.
+      const std::size_t tag = static_cast<std::size_t>(array->GetXMLByteIndex());
+      const std::size_t begin = tag < bytes.size() ? bytes.find('>', tag) : std::string::npos;
+      const std::size_t end = begin == std::string::npos ? begin : bytes.find('<', begin);
+      std::istringstream values(
+        end == std::string::npos ? std::string() : bytes.substr(begin + 1, end - begin - 1));
+      long long count = 0;
+      for (std::string value; values >> value;)
+      {
+        ++count;
+      }
+      const long long needed =
+        std::max(1, components) * (std::string(association) == "CellData" ? cells : points);
+      if (count < needed)
+      {
+        const char* name = array->GetAttribute("Name");
+        std::ostringstream text;
+        text << "the ascii array '" << (name ? name : "") << "' of a Piece's " << association
+             << " holds " << count << " values where its tuples need " << needed;
+        return text.str();
+      }
+    }
+  }
+  return std::string();
+}
 } // namespace
 
 /// The attributes are read as the reader reads them (an extent is the first 6 integers).
@@ -158,6 +209,16 @@ std::string FindReaderHazard(const std::string& bytes)
                << whole[2] << " " << whole[3] << " " << whole[4] << " " << whole[5] << ")";
           return text.str();
         }
+      }
+    }
+    // An ascii array shorter than its tuples: the reader reads past its end (SIGSEGV in
+    // vtkXMLDataReader::ReadPieceData).
+    if (hasWholeExtent && piece->GetVectorAttribute("Extent", 6, extent) == 6)
+    {
+      const std::string shortArray = FindShortAsciiArray(piece, extent, bytes);
+      if (!shortArray.empty())
+      {
+        return shortArray;
       }
     }
     vtkXMLDataElement* cells = piece->FindNestedElementWithName("CellData");

@@ -4,7 +4,8 @@
  * .vti files that VTK 9.2's vtkXMLImageDataReader (ParaView 5.11's) does not survive, recognised
  * before it reads them (found by Fuzz.ImageInput): it crashes (SIGSEGV in
  * vtkXMLStructuredDataReader::ReadSubExtent) on a Piece whose Extent is not inside the
- * WholeExtent or whose CellData holds two arrays of one name, and it allocates whatever the
+ * WholeExtent or whose CellData holds two arrays of one name, and on an ascii array shorter than
+ * its tuples (vtkXMLDataReader::ReadPieceData); and it allocates whatever the
  * header of a compressed array announces (one word per block) before reading any of it, so a
  * file of 1 KiB can make it take 16 GiB.
  */

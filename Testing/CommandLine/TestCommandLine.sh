@@ -103,6 +103,7 @@ expect_error "truncated file" "cannot read 'truncated.vti'" "$globalcube" solve 
 # Files VTK 9.2's reader crashes on or exhausts memory with (found by Fuzz.ImageInput) are refused.
 corpus="$data/../Testing/Fuzz/corpus"
 expect_error "piece outside the whole extent" "a Piece's Extent (0 4 0 3 0 3) is not inside the WholeExtent" "$globalcube" solve "$corpus/segv-piece-outside-whole-extent.vti" -o out.vti
+expect_error "short ascii cell array" "the ascii array 'A' of a Piece's CellData holds" "$globalcube" solve "$corpus/segv-short-ascii-celldata.vti" -o out.vti
 expect_error "two cell arrays of one name" "a Piece's CellData holds two arrays named 'A'" "$globalcube" solve "$corpus/segv-duplicate-celldata-array-name.vti" -o out.vti
 expect_error "compression header" "a compressed array's header announces more blocks than the whole file holds" "$globalcube" solve "$corpus/oom-compression-header-block-count.vti" -o out.vti
 expect_error "Source beyond single precision" "must be finite, >= 0 and at most 1e30" "$globalcube" solve "$corpus/inf-source-3.4e38-isothermal-cube-cells.vti" -o out.vti
