@@ -22,33 +22,17 @@ import math
 import os
 import sys
 
-import numpy as np
 import paraview.simple as pv
-from vtkmodules.util.numpy_support import numpy_to_vtk
-from vtkmodules.vtkCommonDataModel import vtkImageData
 from vtkmodules.vtkIOXML import vtkXMLImageDataWriter
 
 from error_reports import Reports  # Testing/Python, on PYTHONPATH
-
-N = 4  # the test images have N^3 voxels (point data)
+from haze_image import N, haze_image
 
 
 def write_image(path, change=None):
     """Write an N^3 .vti with one emitting voxel in a grey haze (Source, Opacity, Albedo point
     arrays) after `change(point_data)`; returns the path."""
-    image = vtkImageData()
-    image.SetDimensions(N, N, N)
-    image.SetSpacing(0.25, 0.25, 0.25)
-    source = np.zeros(N**3, dtype=np.float32)
-    source[21] = 1.0
-    for name, values in (
-        ("Source", source),
-        ("Opacity", np.full(N**3, 0.5, dtype=np.float32)),
-        ("Albedo", np.full(N**3, 0.5, dtype=np.float32)),
-    ):
-        array = numpy_to_vtk(values, deep=1)
-        array.SetName(name)
-        image.GetPointData().AddArray(array)
+    image = haze_image()
     if change:
         change(image.GetPointData())
     writer = vtkXMLImageDataWriter()

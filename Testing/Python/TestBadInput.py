@@ -25,49 +25,23 @@ import math
 import sys
 
 import numpy as np
-from vtkmodules.util.numpy_support import numpy_to_vtk
 from vtkmodules.vtkCommonCore import vtkLogger
 from vtkmodules.vtkCommonDataModel import vtkImageData
 
 from error_reports import Reports
+from haze_image import N, haze_image, point_array
 from globalcube import vtkGlobalCubeRadiosity
-
-N = 4  # the test images have N^3 voxels (point data)
-
-
-def point_array(name, values):
-    """A named VTK array (of the numpy array's type) holding `values`, one row a tuple."""
-    array = numpy_to_vtk(np.ascontiguousarray(values), deep=1)
-    array.SetName(name)
-    return array
-
-
-def good_image():
-    """A valid N^3 image: one emitting voxel in a grey haze, Source, Opacity and Albedo arrays."""
-    image = vtkImageData()
-    image.SetDimensions(N, N, N)
-    image.SetSpacing(0.25, 0.25, 0.25)
-    source = np.zeros(N**3, dtype=np.float32)
-    source[21] = 1.0
-    for name, values in (
-        ("Source", source),
-        ("Opacity", np.full(N**3, 0.5, dtype=np.float32)),
-        ("Albedo", np.full(N**3, 0.5, dtype=np.float32)),
-    ):
-        image.GetPointData().AddArray(point_array(name, values))
-    return image
-
 
 def with_value(name, voxel, value, component=0):
     """A good image whose array `name` has `value` at (`voxel`, `component`)."""
-    image = good_image()
+    image = haze_image()
     image.GetPointData().GetArray(name).SetComponent(voxel, component, value)
     return image
 
 
 def with_array(name, values, cells=False):
     """A good image whose array `name` is replaced by `values` (as cell data if `cells`)."""
-    image = good_image()
+    image = haze_image()
     image.GetPointData().RemoveArray(name)
     (image.GetCellData() if cells else image.GetPointData()).AddArray(point_array(name, values))
     return image
@@ -75,14 +49,14 @@ def with_array(name, values, cells=False):
 
 def without(name):
     """A good image without the array `name`."""
-    image = good_image()
+    image = haze_image()
     image.GetPointData().RemoveArray(name)
     return image
 
 
 def with_spacing(*spacing):
     """A good image with this spacing."""
-    image = good_image()
+    image = haze_image()
     image.SetSpacing(*spacing)
     return image
 
@@ -91,7 +65,7 @@ def anisotropy(voxel, value):
     """A good image with an Anisotropy array of 0.5 but `value` at `voxel`."""
     g = np.full(N**3, 0.5, dtype=np.float32)
     g[voxel] = value
-    image = good_image()
+    image = haze_image()
     image.GetPointData().AddArray(point_array("Anisotropy", g))
     return image
 
@@ -165,28 +139,28 @@ BAD_CASES = [
      ["the image spacing (nan, 0.25, 0.25) must be finite and > 0 along every axis"]),
     # Properties out of range are not clamped when set: the run names the property, its value
     # and its range.
-    ("FrameBufferSize 0", good_image, {"FrameBufferSize": 0},
+    ("FrameBufferSize 0", haze_image, {"FrameBufferSize": 0},
      ["FrameBufferSize 0 must be between 1 and 1024"]),
-    ("FrameBufferSize 5000", good_image, {"FrameBufferSize": 5000},
+    ("FrameBufferSize 5000", haze_image, {"FrameBufferSize": 5000},
      ["FrameBufferSize 5000 must be between 1 and 1024"]),
-    ("level FrameBufferSize 5000", good_image,
+    ("level FrameBufferSize 5000", haze_image,
      {"HierarchyLevels": 1, "LevelFrameBufferSize": (0, 5000)},
      ["the FrameBufferSize of level 0, 5000, must be at most 1024"]),
-    ("negative MemoryLimit", good_image, {"MemoryLimit": -1.0},
+    ("negative MemoryLimit", haze_image, {"MemoryLimit": -1.0},
      ["MemoryLimit -1 must be finite and >= 0 (0: the available memory)"]),
-    ("NaN MemoryLimit", good_image, {"MemoryLimit": math.nan},
+    ("NaN MemoryLimit", haze_image, {"MemoryLimit": math.nan},
      ["MemoryLimit nan must be finite and >= 0"]),
     ("Albedo parameter 1.5", lambda: without("Albedo"), {"Albedo": 1.5},
      ["Albedo 1.5 must be in [0, 1]"]),
     ("NaN Albedo parameter", lambda: without("Albedo"), {"Albedo": math.nan},
      ["Albedo nan must be in [0, 1]"]),
-    ("negative OpacityUnitDistance", good_image, {"OpacityUnitDistance": -1.0},
+    ("negative OpacityUnitDistance", haze_image, {"OpacityUnitDistance": -1.0},
      ["OpacityUnitDistance -1 must be finite and >= 0 (0: the mean voxel spacing)"]),
-    ("NaN OpacityUnitDistance", good_image, {"OpacityUnitDistance": math.nan},
+    ("NaN OpacityUnitDistance", haze_image, {"OpacityUnitDistance": math.nan},
      ["OpacityUnitDistance nan must be finite and >= 0"]),
-    ("too many HierarchyLevels", good_image, {"HierarchyLevels": 3},
+    ("too many HierarchyLevels", haze_image, {"HierarchyLevels": 3},
      ["HierarchyLevels 3 is more than the 2 levels a grid of 4 x 4 x 4 voxels has"]),
-    ("MemoryLimit exceeded", good_image, {"MemoryLimit": 1e-6},
+    ("MemoryLimit exceeded", haze_image, {"MemoryLimit": 1e-6},
      ["the run needs an estimated ", " MiB for 64 voxels at FrameBufferSize 2, more than the 1e-06 "
       "MiB allowed (MemoryLimit, or the available memory)"]),
 ]
@@ -253,7 +227,7 @@ def check_no_stale_output(reports):
     """One filter: good, bad input, good, a bad parameter, good, the input edited in place to be
     bad. Each bad run empties the outputs of the good one before it; each good run recovers."""
     radiosity = new_filter()
-    image = good_image()
+    image = haze_image()
     failures = check_good("first good run", radiosity, image, reports)
     failures += check_bad("NaN Source after a good run", radiosity,
                           with_value("Source", 5, math.nan),
