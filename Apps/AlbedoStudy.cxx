@@ -17,7 +17,6 @@
 
 #include <cmath>
 #include <cstdio>
-#include <map>
 #include <sstream>
 
 namespace globalcube
@@ -38,20 +37,7 @@ int BenchAlbedo(const Options& options)
                      "--tolerance in (0, 1)");
   }
   const std::vector<double> albedos = ParseNumbers(options, "--albedos", "0.5,0.9,0.99,0.999");
-  using Acceleration = SolverSettings::AccelerationType;
-  const std::map<std::string, Acceleration> known = { { "jacobi", Acceleration::Jacobi },
-    { "gmres", Acceleration::Krylov }, { "diffusion", Acceleration::Diffusion },
-    { "auto", Acceleration::Auto } };
-  std::vector<std::string> methods;
-  std::istringstream list(options.String("--methods", "jacobi,gmres,diffusion,auto"));
-  for (std::string method; std::getline(list, method, ',');)
-  {
-    if (known.count(method) == 0)
-    {
-      throw UsageError("--methods takes jacobi, gmres, diffusion and auto, not '" + method + "'");
-    }
-    methods.push_back(method);
-  }
+  const auto methods = ParseAccelerations(options, "jacobi,gmres,diffusion,auto");
   std::printf("bench albedo: homogeneous box %lld^3, optical thickness 1 per voxel (%lld across), "
               "R = %lld, tolerance %g, at most %lld sweeps, CPU backend\n",
     size, size, frameBufferSize, tolerance, iterations);
@@ -66,9 +52,9 @@ int BenchAlbedo(const Options& options)
   plot.YLabel = "sweeps";
   plot.LogX = true;
   plot.LogY = true;
-  for (const std::string& method : methods)
+  for (const auto& method : methods)
   {
-    plot.Series.push_back({ method, {}, {} });
+    plot.Series.push_back({ method.first, {}, {} });
   }
   for (double albedo : albedos)
   {
@@ -87,16 +73,16 @@ int BenchAlbedo(const Options& options)
       settings.FrameBufferSize = static_cast<int>(frameBufferSize);
       settings.ConvergenceTolerance = tolerance;
       settings.MaximumIterations = static_cast<int>(iterations);
-      settings.Acceleration = known.at(methods[n]);
+      settings.Acceleration = methods[n].second;
       double seconds = 0.0;
       SolverResult result = TimedSolve(medium, settings, seconds);
       const double difference = n > 0 ? RelativeError(result.Radiosity, first.Radiosity) : 0.0;
       const double limit = result.Radiosity[centre] * M_PI;
-      std::printf("%8g %10s %8d %10.2f %10s %12.3g %16.3g %18.6f\n", albedo, methods[n].c_str(),
-        result.Iterations, seconds, result.Converged ? "yes" : "no", result.Residual, difference,
-        limit);
+      std::printf("%8g %10s %8d %10.2f %10s %12.3g %16.3g %18.6f\n", albedo,
+        methods[n].first.c_str(), result.Iterations, seconds, result.Converged ? "yes" : "no",
+        result.Residual, difference, limit);
       std::fflush(stdout);
-      csv << albedo << "," << methods[n] << "," << result.Iterations << "," << seconds << ","
+      csv << albedo << "," << methods[n].first << "," << result.Iterations << "," << seconds << ","
           << (result.Converged ? 1 : 0) << "," << result.Residual << "," << difference << ","
           << limit << "\n";
       plot.Series[n].X.push_back(1.0 - albedo);

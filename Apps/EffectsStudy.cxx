@@ -33,21 +33,6 @@ struct ShortcutCase
   std::function<void(SolverSettings&)> FullModel;
 };
 
-/// The largest |a - b| / b over values of at least 1e-6 of @p b's largest.
-double LargestDifference(const std::vector<float>& a, const std::vector<float>& b)
-{
-  const float largest = b.empty() ? 0.0f : *std::max_element(b.begin(), b.end());
-  double worst = 0.0;
-  for (std::size_t n = 0; n < b.size(); ++n)
-  {
-    if (b[n] > 0.0f && b[n] >= 1e-6f * largest)
-    {
-      worst = std::max(worst, std::fabs(static_cast<double>(a[n]) - b[n]) / b[n]);
-    }
-  }
-  return worst;
-}
-
 /// The lounge with its thin air emptied (sigma_t = 0 below ThickOpticalSize): walls, furniture and
 /// lamps in vacuum, where most voxels do not scatter.
 Medium EmptiedLounge(int size)
@@ -79,19 +64,7 @@ int BenchEffects(const Options& options)
   const double across = static_cast<double>(n);
   std::vector<ShortcutCase> cases;
   cases.push_back({ "gray channels", "lounge channel 0 as 3 identical channels",
-    [&]()
-    {
-      const Medium gray = FirstChannel(ToMedium(SceneLibrary::Make("lounge", n)));
-      Medium rgb(gray.GetExtent(), gray.GetSpacing(), 3);
-      for (std::size_t m = 0; m < rgb.Extinction.size(); ++m)
-      {
-        rgb.Extinction[m] = gray.Extinction[m / 3];
-        rgb.Albedo[m] = gray.Albedo[m / 3];
-        rgb.Emission[m] = gray.Emission[m / 3];
-        rgb.Anisotropy[m] = gray.Anisotropy[m / 3];
-      }
-      return rgb;
-    }(),
+    IdenticalChannels(FirstChannel(ToMedium(SceneLibrary::Make("lounge", n))), 3),
     [](SolverSettings& s) { s.Shortcuts.GrayChannels = false; } });
   cases.push_back({ "scattering receivers", "lounge with its thin air emptied", EmptiedLounge(n),
     [](SolverSettings& s) { s.Shortcuts.ScatteringReceivers = false; } });
@@ -131,7 +104,8 @@ int BenchEffects(const Options& options)
     double fullSeconds = 0.0;
     const SolverResult with = TimedSolve(shortcut.TheMedium, settings, seconds);
     const SolverResult without = TimedSolve(shortcut.TheMedium, full, fullSeconds);
-    const double difference = LargestDifference(with.IncidentRadiation, without.IncidentRadiation);
+    const double difference =
+      MaximumRelativeError(with.IncidentRadiation, without.IncidentRadiation, 1e-6);
     std::printf("%-22s %-44s %9.2f %9.2f %7.2fx %8d %8d %12.2e\n", shortcut.Name, shortcut.Scene,
       seconds, fullSeconds, fullSeconds / seconds, with.Iterations, without.Iterations, difference);
     std::fflush(stdout);

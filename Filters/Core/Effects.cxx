@@ -120,6 +120,16 @@ Medium FirstChannel(const Medium& medium)
   return gray;
 }
 
+Medium IdenticalChannels(const Medium& gray, int channels)
+{
+  Medium medium(gray.GetExtent(), gray.GetSpacing(), channels);
+  medium.Extinction = Replicate(gray.Extinction, channels);
+  medium.Albedo = Replicate(gray.Albedo, channels);
+  medium.Emission = Replicate(gray.Emission, channels);
+  medium.Anisotropy = Replicate(gray.Anisotropy, channels);
+  return medium;
+}
+
 void ReplicateChannels(SolverResult& result, int channels)
 {
   result.Channels = channels;

@@ -53,6 +53,8 @@ bool RelaxScatteringOnly(
 
 /// Channel 0 of @p medium as a gray medium.
 Medium FirstChannel(const Medium& medium);
+/// @p gray as @p channels identical channels (the scene the GrayChannels shortcut allows).
+Medium IdenticalChannels(const Medium& gray, int channels);
 /// A gray result as the result of @p channels identical channels.
 void ReplicateChannels(SolverResult& result, int channels);
 

@@ -80,25 +80,11 @@ Medium HazeBallInVacuum(int n)
   medium.Emission[lamp] = 1.0f;
   return medium;
 }
-
-/// @p gray as three identical channels.
-Medium ThreeChannels(const Medium& gray)
-{
-  Medium rgb(gray.GetExtent(), gray.GetSpacing(), 3);
-  for (std::size_t n = 0; n < gray.GetNumberOfVoxels() * 3; ++n)
-  {
-    rgb.Extinction[n] = gray.Extinction[n / 3];
-    rgb.Albedo[n] = gray.Albedo[n / 3];
-    rgb.Emission[n] = gray.Emission[n / 3];
-    rgb.Anisotropy[n] = gray.Anisotropy[n / 3];
-  }
-  return rgb;
-}
 } // namespace
 
 TEST(Effects, IdenticalChannelsAreSolvedAsOneWithTheThreeChannelAnswer)
 {
-  const Medium rgb = ThreeChannels(ToMedium(SceneLibrary::Make("haze-block", 8)));
+  const Medium rgb = IdenticalChannels(ToMedium(SceneLibrary::Make("haze-block", 8)), 3);
   SolverSettings full = Tight();
   full.Shortcuts.GrayChannels = false;
   const SolverResult shortcut = SolveScene(rgb, Tight());
