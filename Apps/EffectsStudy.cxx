@@ -12,8 +12,6 @@
 #include "Effects.h"
 #include "SceneLibrary.h"
 
-#include <algorithm>
-#include <cmath>
 #include <cstdio>
 #include <functional>
 #include <sstream>
