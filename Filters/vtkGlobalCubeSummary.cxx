@@ -47,6 +47,8 @@ void vtkGlobalCubeSummary::SetFromResult(const globalcube::SolverResult& result)
   this->EmittedPower = result.EmittedPower;
   this->AbsorbedPower = result.AbsorbedPower;
   this->EscapedPower = result.EscapedPower;
+  this->TransportCorrection = { result.SmallestTransportCorrection,
+    result.LargestTransportCorrection };
   this->LeavesPerLevel.clear();
   for (const globalcube::HierarchyLevel& level : result.Hierarchy)
   {
@@ -96,6 +98,10 @@ void vtkGlobalCubeSummary::AddToFieldData(vtkFieldData* data) const
   AddNumbers(data, "TotalAbsorbedPower", this->AbsorbedPower);
   AddNumbers(data, "TotalEscapedPower", this->EscapedPower);
   AddNumbers(data, "EnergyBalanceError", { this->EnergyBalanceError() });
+  if (!this->TransportCorrection.empty())
+  {
+    AddNumbers(data, "TransportCorrection", this->TransportCorrection);
+  }
 }
 
 std::string vtkGlobalCubeSummary::DescribeCPU(int requestedThreads)

@@ -33,6 +33,8 @@ struct vtkGlobalCubeSummary
   std::vector<double> EmittedPower;
   std::vector<double> AbsorbedPower;
   std::vector<double> EscapedPower;
+  /// Smallest and largest correction of the conservative gather (TransportBalance.h).
+  std::vector<double> TransportCorrection;
   /// Elements at each level of the hierarchy (one level: the flat solve).
   std::vector<double> LeavesPerLevel;
 

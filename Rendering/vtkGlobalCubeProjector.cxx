@@ -6,6 +6,7 @@
 #include "Medium.h"
 #include "PhaseTables.h"
 #include "SweepOperator.h"
+#include "TransportBalance.h"
 #include "vtkGlobalCubeOffscreenWindow.h"
 
 #include "vtkGlobalCubeCellModel.h"
@@ -40,8 +41,8 @@ namespace
 {
 using globalcube::FaceCount;
 
-/// Draw buffers of the projection pass (radiance, three face slots, transmittance).
-constexpr int AtlasTargets = 5;
+/// Draw buffers of the projection pass (radiance, three face slots).
+constexpr int AtlasTargets = 4;
 /// Texture units one pass binds at most (the reduction pass).
 constexpr int TexturesPerPass = 14;
 /// Layers of the pixel-table texture (see Shaders/GlobalCubeCommon.glsl).
@@ -264,7 +265,7 @@ public:
     this->PlanBatches(atlasBytes);
     this->UploadTables();
     this->UploadMedium();
-    for (FaceTextures* faces : { &this->Input, &this->Output })
+    for (FaceTextures* faces : { &this->Input, &this->Output, &this->Correction })
     {
       faces->Low = NewFloatTexture(window, 4);
       faces->High = NewFloatTexture(window, 4);
@@ -293,29 +294,13 @@ public:
     this->TargetBuffer->SetContext(window);
     this->MaximaBuffer->SetContext(window);
     this->TabulateSigmaFunctions();
+    this->UploadFaceValues(context.Balance.Correction, this->Correction);
   }
 
   void LoadFaces(const std::vector<float>& faces) override
   {
     this->Window->MakeCurrent();
-    const std::size_t voxels = this->Context.TheMedium.GetNumberOfVoxels();
-    std::vector<float> low(voxels * this->Channels * 4);
-    std::vector<float> high(voxels * this->Channels * 4);
-    for (std::size_t n = 0; n < voxels; ++n)
-    {
-      for (int c = 0; c < this->Channels; ++c)
-      {
-        const std::size_t texel = this->Texel(n, c);
-        for (int f = 0; f < FaceCount; ++f)
-        {
-          const float value = faces[(n * FaceCount + f) * this->Channels + c];
-          (f < 4 ? low[texel * 4 + f] : high[texel * 4 + f - 4]) = value;
-        }
-        high[texel * 4 + 2] = this->Context.TheMedium.Extinction[n * this->Channels + c];
-      }
-    }
-    Upload3D(this->Input.Low, this->Extent[0], this->Extent[1], this->Layers(), 4, low);
-    Upload3D(this->Input.High, this->Extent[0], this->Extent[1], this->Layers(), 4, high);
+    this->UploadFaceValues(faces, this->Input);
     this->OctantsCurrent = false;
   }
 
@@ -386,9 +371,7 @@ public:
   {
     this->StoreFaces(outputs.Faces);
     std::vector<float> values;
-    std::vector<float> tally;
     Download(this->Outputs, values);
-    Download(this->Tally, tally);
     const std::size_t voxels = this->Context.TheMedium.GetNumberOfVoxels();
     const std::size_t count = voxels * this->Channels;
     outputs.Radiosity.resize(count);
@@ -396,7 +379,6 @@ public:
     outputs.AbsorbedPowerDensity.resize(count);
     outputs.Emitted.resize(count);
     outputs.Absorbed.resize(count);
-    outputs.Escaped.resize(count);
     const double volume = this->Context.TheMedium.GetVoxelVolume();
     for (std::size_t n = 0; n < voxels; ++n)
     {
@@ -409,9 +391,9 @@ public:
         outputs.Emitted[m] = values[4 * texel + 2];
         outputs.Absorbed[m] = values[4 * texel + 3];
         outputs.AbsorbedPowerDensity[m] = static_cast<float>(values[4 * texel + 3] / volume);
-        outputs.Escaped[m] = tally[4 * texel];
       }
     }
+    this->Context.Balance.EscapedPower(outputs.Faces, outputs.Escaped);
   }
 
   std::string GetDeviceDescription() const override
@@ -421,6 +403,30 @@ public:
 
 private:
   int Layers() const { return this->Extent[2] * this->Channels; }
+
+  /// Per face values ((voxel * FaceCount + face) * channels + channel) into @p target, with the
+  /// extinction beside faces 4 and 5.
+  void UploadFaceValues(const std::vector<float>& values, FaceTextures& target)
+  {
+    const std::size_t voxels = this->Context.TheMedium.GetNumberOfVoxels();
+    std::vector<float> low(voxels * this->Channels * 4);
+    std::vector<float> high(voxels * this->Channels * 4);
+    for (std::size_t n = 0; n < voxels; ++n)
+    {
+      for (int c = 0; c < this->Channels; ++c)
+      {
+        const std::size_t texel = this->Texel(n, c);
+        for (int f = 0; f < FaceCount; ++f)
+        {
+          const float value = values[(n * FaceCount + f) * this->Channels + c];
+          (f < 4 ? low[texel * 4 + f] : high[texel * 4 + f - 4]) = value;
+        }
+        high[texel * 4 + 2] = this->Context.TheMedium.Extinction[n * this->Channels + c];
+      }
+    }
+    Upload3D(target.Low, this->Extent[0], this->Extent[1], this->Layers(), 4, low);
+    Upload3D(target.High, this->Extent[0], this->Extent[1], this->Layers(), 4, high);
+  }
 
   /// The texel of voxel n, channel c, in the per-voxel 3D textures.
   std::size_t Texel(std::size_t n, int c) const
@@ -622,7 +628,8 @@ private:
     }
   }
 
-  /// The faces each octant sees (ExpandFS.glsl), from the input faces, layer by layer.
+  /// The faces each octant sees (ExpandFS.glsl), from the input faces times the transport
+  /// balance's correction, layer by layer.
   void Expand()
   {
     this->TargetBuffer->Bind();
@@ -632,6 +639,8 @@ private:
       program->SetUniformi("layer", layer);
       this->Expansion.Bind("facesLowTexture", this->Input.Low);
       this->Expansion.Bind("facesHighTexture", this->Input.High);
+      this->Expansion.Bind("correctionLowTexture", this->Correction.Low);
+      this->Expansion.Bind("correctionHighTexture", this->Correction.High);
       AttachLayers({ this->Octants }, layer);
       this->Window->GetState()->vtkglViewport(0, 0, 8 * this->Extent[0], this->Extent[1]);
       this->Expansion.Draw();
@@ -658,7 +667,7 @@ private:
       program->SetUniformf(
         "phaseLevelSpacing", static_cast<float>(globalcube::PhaseTables::LevelSpacing));
       static const char* const atlasNames[AtlasTargets] = { "radianceAtlas", "faceAtlas0",
-        "faceAtlas1", "faceAtlas2", "transmittanceAtlas" };
+        "faceAtlas1", "faceAtlas2" };
       for (int t = 0; t < AtlasTargets; ++t)
       {
         this->Reduction.Bind(atlasNames[t], this->Atlas[t]);
@@ -730,6 +739,7 @@ private:
   vtkSmartPointer<vtkTextureObject> Material;
   FaceTextures Input;
   FaceTextures Output;
+  FaceTextures Correction; ///< TransportBalance::Correction
   vtkSmartPointer<vtkTextureObject> Outputs;
   vtkSmartPointer<vtkTextureObject> Tally;
   vtkSmartPointer<vtkTextureObject> Octants;

@@ -13,6 +13,7 @@ set(_gc_core
   Effects
   FlatSolver
   AccuracyPresets
+  TransportBalance
   CpuSweep
   HaarPyramid
   MediumHierarchy
@@ -29,7 +30,8 @@ set(_gc_filters
 set(_gc_sources)
 set(_gc_headers)
 set(_gc_private_headers "${_gc_root}/Filters/Core/VoxelTraversal.h"
-  "${_gc_root}/Filters/Core/SweepOperator.h" "${_gc_root}/Filters/Core/Discretisation.h")
+  "${_gc_root}/Filters/Core/SweepOperator.h" "${_gc_root}/Filters/Core/Discretisation.h"
+  "${_gc_root}/Filters/Core/FaceSlots.h")
 foreach (_gc_name IN LISTS _gc_core)
   list(APPEND _gc_sources "${_gc_root}/Filters/Core/${_gc_name}.cxx")
   list(APPEND _gc_private_headers "${_gc_root}/Filters/Core/${_gc_name}.h")

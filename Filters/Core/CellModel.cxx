@@ -122,6 +122,12 @@ double CellModel::UniformEscapeProbability(double extinction) const
   return this->FunctionsOf(extinction).UniformEscape;
 }
 
+CellModel::PowerWeights CellModel::GetPowerWeights(double sigma) const
+{
+  const SigmaFunctions& functions = this->FunctionsOf(sigma);
+  return { functions.PowerWeight, functions.FacePower, functions.UniformEscape };
+}
+
 void CellModel::Update(const CellMaterial& material, const Gather& gather, CellUpdate& result) const
 {
   const double sigma = material.Extinction;
@@ -137,7 +143,6 @@ void CellModel::Update(const CellMaterial& material, const Gather& gather, CellU
 
   double meanNumerator = 0.0;
   double collided = 0.0;
-  double escaped = 0.0;
   // G at the receiver's centre: what arrives through the half chord of the receiver itself, which
   // shows its own (mean) radiance, plus the gathered light attenuated along that half chord.
   double centreIncident = 0.0;
@@ -149,7 +154,6 @@ void CellModel::Update(const CellMaterial& material, const Gather& gather, CellU
     const double meanWeight = cache.MeanWeight[k];
     const double radiance = gather.Radiance ? gather.Radiance[k * stride] : 0.0;
     centreIncident += pixel.SolidAngle * cache.HalfChordTransmittance[k] * radiance;
-    double leavingRadiance = 0.0;
     double entering = 0.0;
     for (int a = 0; a < 3; ++a)
     {
@@ -162,12 +166,6 @@ void CellModel::Update(const CellMaterial& material, const Gather& gather, CellU
                                                       : radiance;
       entering += share * faceRadiance;
       faceNumerator[f] += meanWeight * share * faceRadiance;
-      if (gather.PreviousFaces)
-      {
-        // What leaves along the pixel is what the other voxels' rays see of this one: every face
-        // facing the pixel, by projected area (eq. 30).
-        leavingRadiance += share * gather.PreviousFaces[f * stride];
-      }
     }
     meanNumerator += meanWeight * entering;
     collided += cache.PowerWeight[k] * entering;
@@ -187,10 +185,6 @@ void CellModel::Update(const CellMaterial& material, const Gather& gather, CellU
       {
         scatteredNumerator[f] += meanWeight * entering * weights[f] * normalise;
       }
-    }
-    if (gather.BoundaryTransmittance)
-    {
-      escaped += cache.PowerWeight[k] * leavingRadiance * gather.BoundaryTransmittance[k * stride];
     }
   }
 
@@ -229,7 +223,6 @@ void CellModel::Update(const CellMaterial& material, const Gather& gather, CellU
   result.CollidedPower = collided;
   result.LeavingPower = leaving;
   result.AbsorbedPower = result.EmittedPower + collided - leaving;
-  result.EscapedPower = escaped;
 }
 
 void EmissionFaces(const Medium& medium, const CellModel& cell, std::vector<float>& faces)

@@ -51,7 +51,6 @@ struct CellUpdate
   double CollidedPower;     ///< incident power that collides in the voxel
   double LeavingPower;      ///< power that leaves the voxel through its faces
   double AbsorbedPower;     ///< EmittedPower + CollidedPower - LeavingPower
-  double EscapedPower; ///< of the power leaving with the *previous* faces, what leaves the grid
 };
 
 /// The full model where the effects analysis would take a shortcut (Effects.h).
@@ -75,20 +74,32 @@ public:
   /**
    * Update one voxel from what its global cube gathered (all pointers may be null: no light).
    * Values of pixel k are at index k * Stride, values of its receiving-face slot a at
-   * (3 k + a) * Stride, face f of the previous faces at f * Stride.
+   * (3 k + a) * Stride.
    */
   struct Gather
   {
     const float* Radiance = nullptr;              ///< L_k along the pixel's ray from the centre
-    const float* FaceRadiance = nullptr;          ///< light entering through each receiving face
-    const float* BoundaryTransmittance = nullptr; ///< from the voxel's surface to the boundary
-    const float* PreviousFaces = nullptr;         ///< the faces that were gathered (escape tally)
+    const float* FaceRadiance = nullptr; ///< light entering through each receiving face
     int Stride = 1;
   };
   void Update(const CellMaterial& material, const Gather& gather, CellUpdate& result) const;
 
   /// P_u: probability that light born uniformly in the voxel leaves it without a collision.
   double UniformEscapeProbability(double extinction) const;
+
+  /**
+   * The weights of Update's power sums for a voxel of extinction @p sigma: the collided power is
+   * sum_k PerPixel[k] sum_a FaceShare_a L_k,a, the leaving power sum_f PerFace[f] S_f. (What the
+   * transport balance needs to walk the gather backwards, TransportBalance.h.) The references stay
+   * valid until the next call with another extinction on this thread.
+   */
+  struct PowerWeights
+  {
+    const std::vector<double>& PerPixel;
+    const std::array<double, FaceCount>& PerFace;
+    double UniformEscape;
+  };
+  PowerWeights GetPowerWeights(double sigma) const;
 
   /**
    * Escape probability per collision of a half-space with albedo a in the two-stream limit,

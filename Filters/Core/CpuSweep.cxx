@@ -3,7 +3,9 @@
 
 #include "CellModel.h"
 #include "CubeTables.h"
+#include "FaceSlots.h"
 #include "Medium.h"
+#include "TransportBalance.h"
 #include "VoxelTraversal.h"
 
 #include <vtkSMPThreadLocal.h>
@@ -21,34 +23,27 @@ template <int Channels>
 class SweepFunctor
 {
 public:
+  /// @p previous: the faces gathered, @p shown: the same as the gathers see them (TransportBalance).
   SweepFunctor(const Medium& medium, const CubeTables& tables, const CellModel& cell,
-    const std::vector<PixelWalk>& walks, const float* previous, const std::size_t* receivers,
-    SweepOutputs& outputs)
+    const std::vector<PixelWalk>& walks, const float* previous, const float* shown,
+    const std::size_t* receivers, SweepOutputs& outputs)
     : TheMedium(medium)
     , Tables(tables)
     , Cell(cell)
     , Walks(walks)
     , Previous(previous)
+    , Shown(shown)
     , Receivers(receivers)
     , Outputs(outputs)
   {
-    const std::array<double, 3>& h = medium.GetSpacing();
-    this->ThinSize = static_cast<float>(std::min(h[0], std::min(h[1], h[2])));
   }
 
-  /// Which channels of a voxel are optically thick enough for its faces to be shaded separately.
-  struct ThickChannels
-  {
-    bool Channel[Channels];
-    bool Any;
-  };
   void Initialize()
   {
     const std::size_t values =
       static_cast<std::size_t>(this->Tables.GetNumberOfPixels()) * Channels;
     this->Radiance.Local().assign(values, 0.0f);
     this->FaceRadiance.Local().assign(3 * values, 0.0f);
-    this->Transmittance.Local().assign(values, 0.0f);
     this->MaxUpdate.Local() = 0.0;
     this->Steps.Local() = 0.0;
   }
@@ -57,7 +52,6 @@ public:
   {
     std::vector<float>& radiance = this->Radiance.Local();
     std::vector<float>& faceRadiance = this->FaceRadiance.Local();
-    std::vector<float>& transmittance = this->Transmittance.Local();
     double& maxUpdate = this->MaxUpdate.Local();
     double& steps = this->Steps.Local();
     const std::array<int, 3>& extent = this->TheMedium.GetExtent();
@@ -72,16 +66,16 @@ public:
         static_cast<int>((p / extent[0]) % extent[1]),
         static_cast<int>(p / (static_cast<vtkIdType>(extent[0]) * extent[1])) };
       long raySteps = 0;
-      const ThickChannels thick = this->Thickness(p);
+      const ThickChannels<Channels> thick = ThickChannelsOf<Channels>(
+        this->TheMedium, static_cast<std::size_t>(p), this->Cell.GetOptions().ShadeAllFaces);
       for (int k = 0; k < pixels; ++k)
       {
         CompositeRay<Channels>(this->Tables, k, this->Walks[k], ijk, extent,
-          static_cast<std::size_t>(p), this->TheMedium.Extinction.data(), this->Previous, ray);
+          static_cast<std::size_t>(p), this->TheMedium.Extinction.data(), this->Shown, ray);
         raySteps += ray.Steps;
         for (int c = 0; c < Channels; ++c)
         {
           radiance[k * Channels + c] = ray.Radiance[c];
-          transmittance[k * Channels + c] = ray.Transmittance[c];
         }
         this->ShadeFaces(k, ijk, p, thick, ray, faceRadiance.data() + 3 * k * Channels, raySteps);
       }
@@ -95,8 +89,6 @@ public:
         CellModel::Gather gather;
         gather.Radiance = radiance.data() + c;
         gather.FaceRadiance = faceRadiance.data() + c;
-        gather.BoundaryTransmittance = transmittance.data() + c;
-        gather.PreviousFaces = previousFaces;
         gather.Stride = Channels;
         this->Cell.Update(material, gather, update);
         for (int f = 0; f < FaceCount; ++f)
@@ -114,7 +106,6 @@ public:
         this->Outputs.AbsorbedPowerDensity[n] = static_cast<float>(update.AbsorbedPower / volume);
         this->Outputs.Emitted[n] = update.EmittedPower;
         this->Outputs.Absorbed[n] = update.AbsorbedPower;
-        this->Outputs.Escaped[n] = update.EscapedPower;
       }
     }
   }
@@ -142,17 +133,16 @@ public:
 
 private:
   /**
-   * The light entering each face of the receiver that faces pixel k. The face the pixel's ray
-   * leaves by sees what the ray gathered. Another face facing the pixel first sees its neighbour:
-   * the light reaching it is what arrives at that neighbour's centre along the pixel (the
-   * neighbour's own ray), through the neighbour's half chord, which shows the neighbour's face that
-   * touches the receiver. A face on the grid's boundary receives nothing (vacuum). Only optically
-   * thick receivers need this (ThickVoxel): a thin voxel collides light in its volume, where the
-   * centre ray is the right sample, and the model weights the faces by 1 - P_u, which vanishes
-   * there.
+   * The light entering each face of the receiver that faces pixel k (FaceSlots.h). The face the
+   * pixel's ray leaves by sees what the ray gathered. In a thick receiver another face facing the
+   * pixel first sees its neighbour: the light reaching it is what arrives at that neighbour's
+   * centre along the pixel (the neighbour's own ray), through the neighbour's half chord, which
+   * shows the neighbour's face that touches the receiver; a face on the grid's boundary receives
+   * nothing (vacuum).
    */
-  void ShadeFaces(int k, const std::array<int, 3>& ijk, vtkIdType p, const ThickChannels& thick,
-    const RayResult<Channels>& ray, float* faceRadiance, long& steps) const
+  void ShadeFaces(int k, const std::array<int, 3>& ijk, vtkIdType p,
+    const ThickChannels<Channels>& thick, const RayResult<Channels>& ray, float* faceRadiance,
+    long& steps) const
   {
     const CubePixel& pixel = this->Tables.GetPixel(k);
     const std::array<int, 3>& extent = this->TheMedium.GetExtent();
@@ -161,26 +151,25 @@ private:
     for (int a = 0; a < 3; ++a)
     {
       float* slot = faceRadiance + a * Channels;
-      const int side = pixel.Direction[a] > 0.0 ? 1 : -1;
-      if (!thick.Any || (pixel.ExitMask & (1u << a)) || pixel.FaceShare[a] == 0.0)
+      const SlotLight light = SlotLightOf(pixel, a, thick.Any, ijk, extent);
+      if (light == SlotLight::CentreRay)
       {
         std::copy(ray.Radiance, ray.Radiance + Channels, slot);
         continue;
       }
-      std::array<int, 3> neighbour = ijk;
-      neighbour[a] += side;
-      if (neighbour[a] < 0 || neighbour[a] >= extent[a])
+      if (light == SlotLight::Vacuum)
       {
         std::fill(slot, slot + Channels, 0.0f);
         continue;
       }
-      const std::ptrdiff_t n = p + side * stride[a];
+      const std::ptrdiff_t n = p + (pixel.Direction[a] > 0.0 ? 1 : -1) * stride[a];
       RayResult<Channels> beyond;
-      CompositeRay<Channels>(this->Tables, k, this->Walks[k], neighbour, extent,
-        static_cast<std::size_t>(n), this->TheMedium.Extinction.data(), this->Previous, beyond);
+      CompositeRay<Channels>(this->Tables, k, this->Walks[k], NeighbourAlong(pixel, a, ijk),
+        extent, static_cast<std::size_t>(n), this->TheMedium.Extinction.data(), this->Shown,
+        beyond);
       steps += beyond.Steps;
       const float* sigma = this->TheMedium.Extinction.data() + n * Channels;
-      const float* shown = this->Previous + (n * FaceCount + pixel.SourceFace[a]) * Channels;
+      const float* shown = this->Shown + (n * FaceCount + pixel.SourceFace[a]) * Channels;
       const float halfChord = static_cast<float>(this->Tables.GetReceiverExit(k));
       for (int c = 0; c < Channels; ++c)
       {
@@ -191,29 +180,16 @@ private:
     }
   }
 
-  ThickChannels Thickness(vtkIdType p) const
-  {
-    ThickChannels thick{};
-    for (int c = 0; c < Channels; ++c)
-    {
-      thick.Channel[c] = this->Cell.GetOptions().ShadeAllFaces ||
-        this->TheMedium.Extinction[p * Channels + c] * this->ThinSize >= ThickOpticalSize;
-      thick.Any = thick.Any || thick.Channel[c];
-    }
-    return thick;
-  }
-
   const Medium& TheMedium;
   const CubeTables& Tables;
   const CellModel& Cell;
   const std::vector<PixelWalk>& Walks;
   const float* Previous;
+  const float* Shown;
   const std::size_t* Receivers; ///< null: receiver r is voxel r
   SweepOutputs& Outputs;
-  float ThinSize = 0.0f; ///< the smallest voxel edge
   vtkSMPThreadLocal<std::vector<float>> Radiance;
   vtkSMPThreadLocal<std::vector<float>> FaceRadiance;
-  vtkSMPThreadLocal<std::vector<float>> Transmittance;
   vtkSMPThreadLocal<double> MaxUpdate;
   vtkSMPThreadLocal<double> Steps;
 };
@@ -237,7 +213,11 @@ public:
     this->Outputs.Allocate(context.TheMedium.GetNumberOfVoxels(), Channels);
   }
 
-  void LoadFaces(const std::vector<float>& faces) override { this->Input = faces; }
+  void LoadFaces(const std::vector<float>& faces) override
+  {
+    this->Input = faces;
+    this->Context.Balance.Show(this->Input, this->Shown);
+  }
   void SetReceivers(const std::vector<std::size_t>& receivers) override
   {
     this->Receivers = receivers;
@@ -246,7 +226,7 @@ public:
   bool Sweep(const std::function<bool(double)>& progress, SweepTally& tally) override
   {
     SweepFunctor<Channels> functor(this->Context.TheMedium, this->Context.Tables,
-      this->Context.Cell, this->Walks, this->Input.data(),
+      this->Context.Cell, this->Walks, this->Input.data(), this->Shown.data(),
       this->Receivers.empty() ? nullptr : this->Receivers.data(), this->Outputs);
     const vtkIdType count =
       this->Receivers.empty() ? this->Voxels : static_cast<vtkIdType>(this->Receivers.size());
@@ -265,9 +245,13 @@ public:
     return true;
   }
 
-  void ChainFaces() override { this->Input = this->Outputs.Faces; }
+  void ChainFaces() override { this->LoadFaces(this->Outputs.Faces); }
   void StoreFaces(std::vector<float>& faces) override { faces = this->Outputs.Faces; }
-  void StoreOutputs(SweepOutputs& outputs) override { outputs = this->Outputs; }
+  void StoreOutputs(SweepOutputs& outputs) override
+  {
+    outputs = this->Outputs;
+    this->Context.Balance.EscapedPower(outputs.Faces, outputs.Escaped);
+  }
   std::string GetDeviceDescription() const override
   {
     return "CPU, " + std::to_string(vtkSMPTools::GetEstimatedNumberOfThreads()) + " threads (" +
@@ -281,6 +265,7 @@ private:
   std::vector<PixelWalk> Walks;
   std::vector<std::size_t> Receivers; ///< empty: every voxel
   std::vector<float> Input;
+  std::vector<float> Shown; ///< Input as the gathers see it (TransportBalance)
   SweepOutputs Outputs;
 };
 } // namespace

@@ -2,7 +2,7 @@
 /**
  * @file Discretisation.h
  * The global cube on one grid at one frame-buffer size: the pixel and traversal tables, the
- * phase tables, the cell model, and the sweep operator over them. The flat solver has one, the
+ * phase tables, the cell model, the transport balance, and the sweep operator over them. The flat solver has one, the
  * hierarchical solver one per level.
  */
 #ifndef globalcube_Discretisation_h
@@ -14,6 +14,7 @@
 #include "Medium.h"
 #include "PhaseTables.h"
 #include "SweepOperator.h"
+#include "TransportBalance.h"
 
 #include <memory>
 
@@ -34,17 +35,22 @@ struct Discretisation
   Discretisation(const Discretisation&) = delete;
   Discretisation& operator=(const Discretisation&) = delete;
 
-  /// The sweep operator on @p backend (empty: the CPU), made on the first call; a backend that
-  /// cannot run this grid throws std::runtime_error.
+  /// The sweep operator on @p backend (empty: the CPU), made with the transport balance on the
+  /// first call; a backend that cannot run this grid throws std::runtime_error.
   SweepOperator& GetOperator(const SweepOperatorFactory& backend)
   {
     if (!this->Operator)
     {
-      const SweepContext context = { this->TheMedium, this->Tables, this->Phase, this->Cell };
+      this->Balance = BalanceTransport(this->TheMedium, this->Tables, this->Cell);
+      const SweepContext context = { this->TheMedium, this->Tables, this->Phase, this->Cell,
+        this->Balance };
       this->Operator = backend ? backend(context) : MakeCpuSweep(context);
     }
     return *this->Operator;
   }
+
+  /// Valid once GetOperator was called.
+  const TransportBalance& GetBalance() const { return this->Balance; }
 
   const Medium& TheMedium;
   const CubeTables Tables;
@@ -52,6 +58,7 @@ struct Discretisation
   const CellModel Cell;
 
 private:
+  TransportBalance Balance;
   std::unique_ptr<SweepOperator> Operator;
 };
 

@@ -5,6 +5,7 @@
 #include "Discretisation.h"
 #include "Effects.h"
 #include "Relaxation.h"
+#include "TransportBalance.h"
 #include "VoxelTraversal.h"
 
 #include <vtkSMPTools.h>
@@ -13,6 +14,7 @@
 #include <chrono>
 #include <cmath>
 #include <memory>
+#include <thread>
 
 namespace globalcube
 {
@@ -128,6 +130,8 @@ public:
     SweepOutputs outputs;
     this->Operator.StoreOutputs(outputs);
     result.TakeOutputs(std::move(outputs), medium.GetNumberOfChannels());
+    result.SmallestTransportCorrection = this->Grid.GetBalance().SmallestCorrection;
+    result.LargestTransportCorrection = this->Grid.GetBalance().LargestCorrection;
     result.Device = this->Operator.GetDeviceDescription();
     result.Iterations = static_cast<int>(result.Steps.size());
     result.Converged = result.Residual < this->Settings.ConvergenceTolerance;
@@ -338,6 +342,10 @@ std::size_t FlatSolver::EstimateMemory(const Medium& medium, const SolverSetting
   const std::array<int, 3>& e = medium.GetExtent();
   const std::size_t templateSteps = pixels * (e[0] + e[1] + e[2]);
   const std::size_t threads = 64; // generous bound on the per-thread gather buffers
+  // The transport balance keeps a full-size accumulator per thread that runs.
+  const std::size_t balanceThreads = settings.NumberOfThreads > 0
+    ? static_cast<std::size_t>(settings.NumberOfThreads)
+    : std::max(1u, std::thread::hardware_concurrency());
   const std::size_t krylov = static_cast<std::size_t>(settings.KrylovDimension + 3) * FaceCount *
     sizeof(double); // GMRES basis and solution
   return values *
@@ -346,7 +354,8 @@ std::size_t FlatSolver::EstimateMemory(const Medium& medium, const SolverSetting
       + 3 * sizeof(float)                      // radiosity, G, absorbed density
       + 3 * sizeof(double))                    // per-voxel energy tallies
     + templateSteps * sizeof(TraversalStep) + pixels * (sizeof(CubePixel) + sizeof(PixelWalk)) +
-    threads * pixels * medium.GetNumberOfChannels() * 5 * sizeof(float);
+    threads * pixels * medium.GetNumberOfChannels() * 5 * sizeof(float) +
+    EstimateTransportBalanceMemory(values * FaceCount, balanceThreads);
 }
 
 } // namespace globalcube

@@ -157,6 +157,10 @@ struct SolverResult
   std::vector<double> EmittedPower;
   std::vector<double> AbsorbedPower;
   std::vector<double> EscapedPower;
+  /// The range of the correction that makes the gather conservative (TransportBalance.h) on the
+  /// grid of the outputs: how far from reciprocal the discretised transport is there.
+  double SmallestTransportCorrection = 1.0;
+  double LargestTransportCorrection = 1.0;
 
   /// Faces, radiosity, G, absorbed power and the energy totals from the sweep that ends a run.
   void TakeOutputs(SweepOutputs&& outputs, int channels);

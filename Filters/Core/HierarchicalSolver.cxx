@@ -686,6 +686,8 @@ private:
     result.Residual = this->Residual;
     result.Converged = converged;
     result.Accelerated = this->UsedGmres;
+    result.SmallestTransportCorrection = this->Levels[0]->GetBalance().SmallestCorrection;
+    result.LargestTransportCorrection = this->Levels[0]->GetBalance().LargestCorrection;
     result.Hierarchy.clear();
     for (const auto& level : this->Levels)
     {

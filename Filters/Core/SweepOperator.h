@@ -23,6 +23,7 @@ class CellModel;
 class CubeTables;
 class Medium;
 class PhaseTables;
+struct TransportBalance;
 
 /// Per voxel and channel results of one sweep (index voxel * channels + channel; faces
 /// (voxel * 6 + face) * channels + channel).
@@ -34,7 +35,7 @@ struct SweepOutputs
   std::vector<float> AbsorbedPowerDensity;
   std::vector<double> Emitted;
   std::vector<double> Absorbed;
-  std::vector<double> Escaped;
+  std::vector<double> Escaped; ///< with the new faces
 
   void Allocate(std::size_t voxels, int channels)
   {
@@ -60,13 +61,16 @@ struct SweepTally
   double VoxelSteps = 0.0; ///< voxels composited along all rays
 };
 
-/// What every operator is built from: the medium and the tables of the discretisation.
+/// What every operator is built from: the medium and the tables of the discretisation, and the
+/// correction that makes its gather conservative (the gathers see the faces times
+/// Balance.Correction; the escaped power is Balance.EscapedPower of the new faces).
 struct SweepContext
 {
   const Medium& TheMedium;
   const CubeTables& Tables;
   const PhaseTables& Phase;
   const CellModel& Cell;
+  const TransportBalance& Balance;
 };
 
 class SweepOperator

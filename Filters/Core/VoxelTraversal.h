@@ -70,30 +70,21 @@ struct RayResult
 };
 
 /**
- * Composite the ray of pixel @p k from receiver @p ijk. @p extinction[q * Channels + c] is sigma_t,
- * @p faces[(q * FaceCount + f) * Channels + c] the outgoing face radiances being gathered.
- * Each voxel q crossed with chord s shows the face (or, through an edge or corner, the faces) the
- * ray enters it by -- the faces that look back at the receiver, eq. 30 -- and adds it with weight
- * (1 - exp(-sigma s)) times the transmittance so far.
+ * Walk the ray of pixel @p k from receiver @p ijk (voxel index @p receiver) through the voxels it
+ * crosses, in order: @p visit(q, chord, share) gets each voxel's index, its chord and the weights
+ * of the source faces the ray enters it by (PixelWalk::EntryShare), and returns false to stop.
+ * Returns the number of voxels visited.
  */
-template <int Channels>
-inline void CompositeRay(const CubeTables& tables, int k, const PixelWalk& walk,
+template <class Visit>
+inline long WalkRay(const CubeTables& tables, int k, const PixelWalk& walk,
   const std::array<int, 3>& ijk, const std::array<int, 3>& extent, std::size_t receiver,
-  const float* extinction, const float* faces, RayResult<Channels>& ray)
+  Visit&& visit)
 {
-  const CubePixel& pixel = tables.GetPixel(k);
   int remaining[3];
   for (int a = 0; a < 3; ++a)
   {
     remaining[a] =
       walk.Sign[a] > 0 ? extent[a] - 1 - ijk[a] : (walk.Sign[a] < 0 ? ijk[a] : INT_MAX);
-  }
-  const int faceOffset[3] = { pixel.SourceFace[0] * Channels, pixel.SourceFace[1] * Channels,
-    pixel.SourceFace[2] * Channels };
-  for (int c = 0; c < Channels; ++c)
-  {
-    ray.Radiance[c] = 0.0f;
-    ray.Transmittance[c] = 1.0f;
   }
   const TraversalStep* step = tables.GetTemplate(k);
   const TraversalStep* const last = step + tables.GetTemplateLength(k);
@@ -111,25 +102,51 @@ inline void CompositeRay(const CubeTables& tables, int k, const PixelWalk& walk,
     }
     q += walk.MaskStride[mask];
     ++steps;
-    const float* sigma = extinction + q * Channels;
-    const float* face = faces + q * FaceCount * Channels;
-    const std::array<float, 3>& share = walk.EntryShare[mask];
-    bool blocked = true;
-    for (int c = 0; c < Channels; ++c)
-    {
-      const float transmittance = ExpNegative(sigma[c] * step->Chord);
-      const float shown = share[0] * face[faceOffset[0] + c] + share[1] * face[faceOffset[1] + c] +
-        share[2] * face[faceOffset[2] + c];
-      ray.Radiance[c] += ray.Transmittance[c] * (1.0f - transmittance) * shown;
-      ray.Transmittance[c] *= transmittance;
-      blocked = blocked && ray.Transmittance[c] == 0.0f;
-    }
-    if (blocked)
+    if (!visit(q, step->Chord, walk.EntryShare[mask]))
     {
       break;
     }
   }
-  ray.Steps = steps;
+  return steps;
+}
+
+/**
+ * Composite the ray of pixel @p k from receiver @p ijk. @p extinction[q * Channels + c] is sigma_t,
+ * @p faces[(q * FaceCount + f) * Channels + c] the face radiances the gather sees.
+ * Each voxel q crossed with chord s shows the face (or, through an edge or corner, the faces) the
+ * ray enters it by -- the faces that look back at the receiver, eq. 30 -- and adds it with weight
+ * (1 - exp(-sigma s)) times the transmittance so far.
+ */
+template <int Channels>
+inline void CompositeRay(const CubeTables& tables, int k, const PixelWalk& walk,
+  const std::array<int, 3>& ijk, const std::array<int, 3>& extent, std::size_t receiver,
+  const float* extinction, const float* faces, RayResult<Channels>& ray)
+{
+  const CubePixel& pixel = tables.GetPixel(k);
+  const int faceOffset[3] = { pixel.SourceFace[0] * Channels, pixel.SourceFace[1] * Channels,
+    pixel.SourceFace[2] * Channels };
+  for (int c = 0; c < Channels; ++c)
+  {
+    ray.Radiance[c] = 0.0f;
+    ray.Transmittance[c] = 1.0f;
+  }
+  ray.Steps = WalkRay(tables, k, walk, ijk, extent, receiver,
+    [&](std::ptrdiff_t q, float chord, const std::array<float, 3>& share)
+    {
+      const float* sigma = extinction + q * Channels;
+      const float* face = faces + q * FaceCount * Channels;
+      bool blocked = true;
+      for (int c = 0; c < Channels; ++c)
+      {
+        const float transmittance = ExpNegative(sigma[c] * chord);
+        const float shown = share[0] * face[faceOffset[0] + c] +
+          share[1] * face[faceOffset[1] + c] + share[2] * face[faceOffset[2] + c];
+        ray.Radiance[c] += ray.Transmittance[c] * (1.0f - transmittance) * shown;
+        ray.Transmittance[c] *= transmittance;
+        blocked = blocked && ray.Transmittance[c] == 0.0f;
+      }
+      return !blocked;
+    });
 }
 
 /// The walk of pixel @p pixel on a grid of @p extent voxels.

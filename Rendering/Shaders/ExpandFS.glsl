@@ -2,8 +2,11 @@
 // Expansion pass: before a sweep, the faces each direction octant sees, so that the projection
 // reads one texel per voxel step. A ray travelling in octant o (bit a set: negative along axis a)
 // sees voxel q's faces 2a + bit a, one per axis; texel (8 q.x + o, q.y, layer) of the octant
-// texture holds those three faces and the extinction.
+// texture holds those three faces as the gathers see them (times the transport balance's
+// correction, TransportBalance.h) and the extinction.
 
+uniform sampler3D correctionLowTexture;
+uniform sampler3D correctionHighTexture;
 uniform int layer;
 
 //VTK::Output::Dec
@@ -14,8 +17,9 @@ void main()
   ivec2 fragment = ivec2(gl_FragCoord.xy);
   int octant = fragment.x % 8;
   ivec3 texel = ivec3(fragment.x / 8, fragment.y, layer);
-  vec4 low = texelFetch(facesLowTexture, texel, 0);
+  vec4 low = texelFetch(facesLowTexture, texel, 0) * texelFetch(correctionLowTexture, texel, 0);
   vec4 high = texelFetch(facesHighTexture, texel, 0);
+  high.xy *= texelFetch(correctionHighTexture, texel, 0).xy;
   gl_FragData[0] = vec4((octant & 1) != 0 ? low.y : low.x, (octant & 2) != 0 ? low.w : low.z,
     (octant & 4) != 0 ? high.y : high.x, high.z);
 }

@@ -17,8 +17,8 @@ void main()
   for (int i = 0; i < extentX; ++i)
   {
     vec4 tally = texelFetch(tallyTexture, ivec3(i, row), 0);
-    largest = max(largest, tally.y);
-    steps += tally.z;
+    largest = max(largest, tally.x);
+    steps += tally.y;
   }
   gl_FragData[0] = vec4(largest, steps, 0.0, 0.0);
 }

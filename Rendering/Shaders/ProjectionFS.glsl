@@ -3,9 +3,8 @@
 // from the receiver's centre walks the pixel's traversal template (exact voxel traversal, the
 // same crossings as the CPU backend) and composites the faces of the voxels it enters front to
 // back; for an optically thick receiver the faces that face the pixel but do not see the ray are
-// shaded with the neighbour's ray (CpuSweep.cxx, ShadeFaces). Outputs per pixel and channel:
-// 0: gathered radiance (w: voxel steps), 1..3: the light entering receiving-face slot a,
-// 4: transmittance to the grid boundary.
+// shaded with the neighbour's ray (FaceSlots.h, CpuSweep.cxx). Outputs per pixel and channel:
+// 0: gathered radiance (w: voxel steps), 1..3: the light entering receiving-face slot a.
 
 uniform sampler3D octantTexture;  // see ExpandFS.glsl
 uniform sampler3D templateTexture; // R32F: chord bits with the crossed axes in the low 3 bits
@@ -229,5 +228,4 @@ void main()
   gl_FragData[1] = slots[0];
   gl_FragData[2] = slots[1];
   gl_FragData[3] = slots[2];
-  gl_FragData[4] = Pack(ray.Transmittance, 0.0);
 }

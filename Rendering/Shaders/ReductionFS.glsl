@@ -5,14 +5,13 @@
 // weights -- and updates the receiver's six faces with the cell model, exactly as
 // CellModel::Update does on the CPU (see CellModel.h for the model).
 // Outputs: 0: faces 0..3, 1: faces 4, 5 and the extinction, 2: radiosity, G, emitted power,
-// absorbed power, 3: escaped power, relative update, voxel steps. Appended after
+// absorbed power, 3: relative update, voxel steps. Appended after
 // GlobalCubeCommon.glsl and CellModel.glsl.
 
 uniform sampler2D radianceAtlas;
 uniform sampler2D faceAtlas0;
 uniform sampler2D faceAtlas1;
 uniform sampler2D faceAtlas2;
-uniform sampler2D transmittanceAtlas;
 uniform sampler3D materialTexture; // sigma_t, albedo, emission, anisotropy of channel c
 uniform sampler3D phaseTexture;    // level l: faces 0..3 at layer 2l, faces 4, 5 at 2l + 1
 uniform sampler3D sigmaTexture0;   // the functions of sigma (SigmaFS.glsl)
@@ -91,7 +90,6 @@ void main()
   // The gather: collision-weighted means of the incident light, per face and overall.
   float meanNumerator = 0.0;
   float collided = 0.0;
-  float escaped = 0.0;
   float centreIncident = 0.0;
   float steps = 0.0;
   Faces faceNumerator = NoFaces();
@@ -115,11 +113,6 @@ void main()
     Add(faceNumerator, OnFace(p.Receiving.x, weighted.x));
     Add(faceNumerator, OnFace(p.Receiving.y, weighted.y));
     Add(faceNumerator, OnFace(p.Receiving.z, weighted.z));
-    // What leaves along the pixel is what the other voxels' rays see of this one (eq. 30).
-    Faces facing = OnFace(p.Receiving.x, p.Share.x);
-    Add(facing, OnFace(p.Receiving.y, p.Share.y));
-    Add(facing, OnFace(p.Receiving.z, p.Share.z));
-    float leavingRadiance = Dot(facing, previous);
     meanNumerator += p.MeanWeight * entering;
     collided += p.PowerWeight * entering;
     if (anisotropic && entering != 0.0)
@@ -131,7 +124,6 @@ void main()
       scatteredNumerator.Low += scale * weights.Low;
       scatteredNumerator.High += scale * weights.High;
     }
-    escaped += p.PowerWeight * leavingRadiance * texelFetch(transmittanceAtlas, atlas, 0)[channel];
   }
 
   float root = sqrt(max(0.0, 1.0 - albedo));
@@ -168,5 +160,5 @@ void main()
   gl_FragData[1] = vec4(faces.High, sigma, 0.0);
   gl_FragData[2] = vec4(meanRadiance, centreIncident + centreOwnShare * meanRadiance,
     emittedPower, emittedPower + collided - leaving);
-  gl_FragData[3] = vec4(escaped, update, steps, 0.0);
+  gl_FragData[3] = vec4(update, steps, 0.0, 0.0);
 }

@@ -5,7 +5,8 @@ set(_gc_unit_tests
   TestCellModel
   TestMedium
   TestMonteCarlo
-  TestHaarPyramid)
+  TestHaarPyramid
+  TestTransportBalance)
 set(_gc_physics_tests
   TestReferenceSolutions
   TestInvariants)

@@ -17,8 +17,6 @@ struct Fixture
     : Tables(8, { 1.0, 1.0, 1.0 }, { 4, 4, 4 })
     , Cell(Tables)
     , Incident(Tables.GetNumberOfPixels(), 0.0f)
-    , Transmittance(Tables.GetNumberOfPixels(), 0.0f)
-    , Previous(FaceCount, 0.0f)
   {
   }
   CellUpdate Update(double sigma, double albedo, double emission)
@@ -26,8 +24,6 @@ struct Fixture
     CellUpdate update;
     CellModel::Gather gather;
     gather.Radiance = this->Incident.data();
-    gather.BoundaryTransmittance = this->Transmittance.data();
-    gather.PreviousFaces = this->Previous.data();
     this->Cell.Update({ sigma, albedo, emission }, gather, update);
     return update;
   }
@@ -42,8 +38,6 @@ struct Fixture
   CubeTables Tables;
   CellModel Cell;
   std::vector<float> Incident;
-  std::vector<float> Transmittance;
-  std::vector<float> Previous;
 };
 } // namespace
 

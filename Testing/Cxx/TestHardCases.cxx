@@ -42,8 +42,9 @@ void ExpectSane(const SolverResult& result, const char* what)
   {
     ASSERT_TRUE(std::isfinite(g) && g >= 0.0f) << what;
   }
-  // No energy created, beyond the discretisation's known imbalance.
-  EXPECT_LE(result.AbsorbedPower[0] + result.EscapedPower[0], result.EmittedPower[0] * 1.01)
+  // No energy created or lost.
+  EXPECT_NEAR(result.AbsorbedPower[0] + result.EscapedPower[0], result.EmittedPower[0],
+    1e-3 * result.EmittedPower[0])
     << what;
 }
 } // namespace
@@ -143,8 +144,8 @@ TEST(HardCases, ClosedOpaqueRoomLetsNothingEscape)
   const SolverResult result = test::Solve(room, 4, 1e-6);
   ExpectSane(result, "closed room");
   EXPECT_EQ(result.EscapedPower[0], 0.0);
-  // The balance near opaque surfaces carries the known near-field error (docs/method.md §6).
-  EXPECT_NEAR(result.AbsorbedPower[0], result.EmittedPower[0], 0.01 * result.EmittedPower[0]);
+  // Everything emitted is absorbed in the room.
+  EXPECT_NEAR(result.AbsorbedPower[0], result.EmittedPower[0], 1e-3 * result.EmittedPower[0]);
   std::printf("closed room: absorbed / emitted = %.5f, escaped %g\n",
     result.AbsorbedPower[0] / result.EmittedPower[0], result.EscapedPower[0]);
 }

@@ -44,33 +44,35 @@ TEST(Invariants, EnergyBalanceOnEverySceneWithoutOpaqueSurfaces)
 
 TEST(Invariants, EnergyBalanceWithAnisotropicScattering)
 {
-  // Known limitation (docs/method.md, "Energy balance"): with strongly different face values a
-  // neighbour sees the face its ray enters by, while the voxel's own bookkeeping spreads what it
-  // sends over the faces by projected area. Measured 1.3e-3 (g = 0.7) and 1.0e-3 (g = -0.4) at
-  // 12^3, R = 8, just above the 1e-3 of isotropic media; this guards that size.
+  // Strongly different face values (g = 0.7 and -0.4): a neighbour sees the face its ray enters
+  // by while the voxel's bookkeeping spreads what it sends over its faces by projected area; the
+  // conservative gather (TransportBalance.h) closes that gap face by face.
   for (double g : { 0.7, -0.4 })
   {
     const Medium medium =
       ToMedium(SceneLibrary::Make("scattering-cube", 12, { { "albedo", 0.8 }, { "g", g } }));
     const SolverResult result = test::Solve(medium, 8, 1e-6);
     ASSERT_TRUE(result.Converged);
-    EXPECT_LT(test::EnergyImbalance(result), 2e-3) << "g " << g;
+    EXPECT_LT(test::EnergyImbalance(result), 1e-3) << "g " << g;
   }
 }
 
-TEST(Invariants, EnergyBalanceNearOpaqueSurfacesIsWithinTheKnownNearFieldError)
+TEST(Invariants, EnergyBalanceNextToOpaqueSurfaces)
 {
-  // Known limitation (docs/method.md, "Energy balance"): a voxel gathers along rays from its
-  // centre and credits each ray to the face it leaves by. At an opaque surface bordering haze this
-  // concentrates a face's collection into its own frustum, which over-collects light arriving near
-  // the normal; the global balance then misses by a few per cent (DESIGN asks for 0.1%). This test
-  // guards the size of that error until the near field is resolved.
+  // The near field of an opaque surface is where the gather is least reciprocal: before the
+  // conservative gather it collected 13% more than the Monte Carlo walk next to the wall and the
+  // balance missed by 1.3e-2 (docs/method.md §6). The correction departs from one there, and the
+  // balance holds.
   for (const char* name : { "haze-block", "wall" })
   {
     const Medium medium = ToMedium(SceneLibrary::Make(name, 12));
     const SolverResult result = test::Solve(medium, 8, 1e-6);
     ASSERT_TRUE(result.Converged) << name;
-    EXPECT_LT(test::EnergyImbalance(result), name == std::string("wall") ? 0.03 : 0.003) << name;
+    std::printf("%s 12^3, R = 8: transport correction %.4f .. %.4f, balance %.2e\n", name,
+      result.SmallestTransportCorrection, result.LargestTransportCorrection,
+      test::EnergyImbalance(result));
+    EXPECT_LT(test::EnergyImbalance(result), 1e-3) << name;
+    EXPECT_LT(result.SmallestTransportCorrection, 0.99) << name;
   }
 }
 
@@ -180,10 +182,6 @@ TEST(Invariants, KrylovAccelerationReachesTheJacobiAnswerInFewerSweeps)
 
 namespace
 {
-/// The largest balance error measured in the thick boxes below (docs/method.md §6: 4% at one mean
-/// free path per voxel, 19% and 58% at 10 and 16).
-constexpr double MeasuredThickImbalance = 0.6;
-
 /// What every high-albedo run must show: converged, finite, non-negative, nothing created.
 void ExpectStable(const SolverResult& result, const std::string& what)
 {
@@ -195,12 +193,11 @@ void ExpectStable(const SolverResult& result, const std::string& what)
       ASSERT_TRUE(std::isfinite(value) && value >= 0.0f) << what;
     }
   }
-  // Nothing is absorbed that was not emitted. The global balance emitted = absorbed + escaped
-  // misses by a few per cent here: at albedo near 1 the escape is a small difference of large
-  // powers in transit, and its tally counts the faces of thick voxels that their neighbours hide
-  // (docs/method.md §6). The solution itself does not depend on the tally.
+  // No energy created or lost: at albedo near 1 nearly all the emitted power escapes, after many
+  // scatterings through thick voxels whose side faces their neighbours hide (the escape goes
+  // through the same face slots as the gather, TransportBalance.h).
   EXPECT_LE(result.AbsorbedPower[0], result.EmittedPower[0] * (1.0 + 1e-3)) << what;
-  EXPECT_LT(test::EnergyImbalance(result), MeasuredThickImbalance) << what;
+  EXPECT_LT(test::EnergyImbalance(result), 1e-3) << what;
 }
 
 SolverResult SolveWith(

@@ -6,6 +6,7 @@
 #include "CubeTables.h"
 #include "PhaseTables.h"
 #include "SceneLibrary.h"
+#include "TransportBalance.h"
 #include "vtkGlobalCubeProjector.h"
 
 #include <vtkNew.h>
@@ -48,7 +49,8 @@ void CompareOneSweep(const Medium& medium, int resolution, int atlasMiB = 256)
   PhaseTables phase(tables);
   phase.Prepare(medium.Anisotropy);
   const CellModel cell(tables, &phase);
-  const SweepContext context = { medium, tables, phase, cell };
+  const TransportBalance balance = BalanceTransport(medium, tables, cell);
+  const SweepContext context = { medium, tables, phase, cell, balance };
   // A non-trivial face field: every face of every voxel different.
   std::vector<float> faces(medium.GetNumberOfVoxels() * FaceCount * medium.GetNumberOfChannels());
   for (std::size_t n = 0; n < faces.size(); ++n)

@@ -114,7 +114,7 @@ TEST(RandomizedCases, InvariantsHoldOnEveryCase)
         ASSERT_TRUE(std::isfinite(v) && v >= 0.0f) << v;
       }
     }
-    // No energy created (beyond the known near-field error at opaque surfaces, docs/method.md §6).
+    // No energy created or lost.
     for (int ch = 0; ch < first.Channels; ++ch)
     {
       const double emitted = first.EmittedPower[ch];
@@ -126,16 +126,9 @@ TEST(RandomizedCases, InvariantsHoldOnEveryCase)
         continue;
       }
       const double imbalance = std::fabs(accounted - emitted) / emitted;
-      if (c.Thin)
-      {
-        // Without thick or opaque voxels the model balances (docs/method.md §6).
-        worstThinImbalance = std::max(worstThinImbalance, imbalance);
-        EXPECT_LT(imbalance, 1e-3) << "channel " << ch;
-      }
-      else
-      {
-        worstImbalance = std::max(worstImbalance, (accounted - emitted) / emitted);
-      }
+      EXPECT_LT(imbalance, 1e-3) << "channel " << ch;
+      double& worst = c.Thin ? worstThinImbalance : worstImbalance;
+      worst = std::max(worst, imbalance);
     }
     // The residual does not grow (after the first sweeps, down to the single-precision floor).
     for (std::size_t s = 2; s < first.Steps.size(); ++s)
@@ -156,6 +149,6 @@ TEST(RandomizedCases, InvariantsHoldOnEveryCase)
     }
   }
   std::printf("%d random cases: %d without thick or opaque voxels, largest |imbalance| %.3e; with "
-              "them, largest (absorbed + escaped - emitted) / emitted %.3e\n",
+              "them, %.3e\n",
     cases, thinCases, worstThinImbalance, worstImbalance);
 }

@@ -1,0 +1,347 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "TransportBalance.h"
+
+#include "CellModel.h"
+#include "CubeTables.h"
+#include "FaceSlots.h"
+#include "Medium.h"
+#include "VoxelTraversal.h"
+
+#include <vtkSMPThreadLocal.h>
+#include <vtkSMPTools.h>
+
+#include <algorithm>
+#include <cmath>
+
+namespace globalcube
+{
+namespace
+{
+/**
+ * The transpose of CellModel::Update's collided power over the gather of CpuSweep.cxx: for every
+ * receiver, the weight with which its collided power depends on each face it gathers, added to
+ * that face (Collection), and the escape cross-sections of its own faces (Escape). Each step of
+ * the sweep's formulas has its mirror here:
+ *
+ *   collided = sum_k w_k sum_a share_a (P_u L_k + (1 - P_u) L_k,a),
+ *   L_k      = sum_steps tau (1 - t) sum_b EntryShare_b S_q,SourceFace_b       (CompositeRay),
+ *   L_k,a    = L_k | 0 (vacuum) | (1 - t_n) S_n,SourceFace_a + t_n L^n_k        (FaceSlots.h).
+ *
+ * The light leaving face f along pixel k leaves through that face, so it escapes with the
+ * transmittance of the face's slot: T_k where the slot sees the centre ray, 1 through the grid's
+ * boundary, t_n T^n_k past a neighbour.
+ */
+template <int Channels>
+class BackwardGather
+{
+public:
+  BackwardGather(const Medium& medium, const CubeTables& tables, const CellModel& cell,
+    std::vector<double>& escape)
+    : TheMedium(medium)
+    , Tables(tables)
+    , Cell(cell)
+    , Escape(escape)
+  {
+    for (const CubePixel& pixel : tables.GetPixels())
+    {
+      this->Walks.push_back(MakePixelWalk(pixel, medium.GetExtent()));
+    }
+  }
+
+  void Initialize()
+  {
+    this->Collection.Local().assign(this->Escape.size(), 0.0);
+    this->Weights.Local().assign(
+      static_cast<std::size_t>(this->Tables.GetNumberOfPixels()) * Channels, 0.0);
+  }
+
+  void operator()(vtkIdType begin, vtkIdType end)
+  {
+    std::vector<double>& collection = this->Collection.Local();
+    std::vector<double>& weights = this->Weights.Local();
+    const std::array<int, 3>& extent = this->TheMedium.GetExtent();
+    const int pixels = this->Tables.GetNumberOfPixels();
+    const bool shadeAll = this->Cell.GetOptions().ShadeAllFaces;
+    for (vtkIdType p = begin; p < end; ++p)
+    {
+      const float* sigma = this->TheMedium.Extinction.data() + p * Channels;
+      if (std::all_of(sigma, sigma + Channels, [](float s) { return s == 0.0f; }))
+      {
+        continue; // an empty voxel collects nothing and sends nothing
+      }
+      double uniformEscape[Channels];
+      for (int c = 0; c < Channels; ++c)
+      {
+        const CellModel::PowerWeights power = this->Cell.GetPowerWeights(sigma[c]);
+        uniformEscape[c] = power.UniformEscape;
+        for (int k = 0; k < pixels; ++k)
+        {
+          weights[k * Channels + c] = power.PerPixel[k];
+        }
+      }
+      const std::array<int, 3> ijk = { static_cast<int>(p % extent[0]),
+        static_cast<int>((p / extent[0]) % extent[1]),
+        static_cast<int>(p / (static_cast<vtkIdType>(extent[0]) * extent[1])) };
+      const ThickChannels<Channels> thick =
+        ThickChannelsOf<Channels>(this->TheMedium, static_cast<std::size_t>(p), shadeAll);
+      for (int k = 0; k < pixels; ++k)
+      {
+        this->Receive(static_cast<std::size_t>(p), ijk, k, weights.data() + k * Channels,
+          uniformEscape, thick, collection);
+      }
+    }
+  }
+
+  void Reduce() {}
+
+  /// The collection cross-sections summed over the threads.
+  void AddCollection(std::vector<double>& total)
+  {
+    total.assign(this->Escape.size(), 0.0);
+    for (const std::vector<double>& local : this->Collection)
+    {
+      for (std::size_t n = 0; n < total.size(); ++n)
+      {
+        total[n] += local[n];
+      }
+    }
+  }
+
+private:
+  /// Pixel @p k of receiver @p p, whose collided power weights it by @p weight per channel.
+  void Receive(std::size_t p, const std::array<int, 3>& ijk, int k, const double* weight,
+    const double* uniformEscape, const ThickChannels<Channels>& thick,
+    std::vector<double>& collection)
+  {
+    const CubePixel& pixel = this->Tables.GetPixel(k);
+    const std::array<int, 3>& extent = this->TheMedium.GetExtent();
+    SlotLight light[3];
+    double onRay[Channels];
+    for (int c = 0; c < Channels; ++c)
+    {
+      onRay[c] = 0.0;
+    }
+    for (int a = 0; a < 3; ++a)
+    {
+      light[a] = SlotLightOf(pixel, a, thick.Any, ijk, extent);
+      for (int c = 0; c < Channels; ++c)
+      {
+        const bool seesRay = light[a] == SlotLight::CentreRay ||
+          (light[a] == SlotLight::Neighbour && !thick.Channel[c]);
+        onRay[c] +=
+          weight[c] * pixel.FaceShare[a] * (uniformEscape[c] + (seesRay ? 1.0 - uniformEscape[c] : 0.0));
+      }
+    }
+    float centre[Channels];
+    this->ScatterRay(k, ijk, p, onRay, collection, centre);
+
+    const std::ptrdiff_t stride[3] = { 1, extent[0],
+      static_cast<std::ptrdiff_t>(extent[0]) * extent[1] };
+    const float halfChord = static_cast<float>(this->Tables.GetReceiverExit(k));
+    for (int a = 0; a < 3; ++a)
+    {
+      const double share = pixel.FaceShare[a];
+      if (share == 0.0)
+      {
+        continue;
+      }
+      float slot[Channels];
+      std::copy(centre, centre + Channels, slot);
+      if (light[a] == SlotLight::Vacuum)
+      {
+        std::fill(slot, slot + Channels, 1.0f);
+      }
+      else if (light[a] == SlotLight::Neighbour)
+      {
+        const std::size_t n = p + (pixel.Direction[a] > 0.0 ? 1 : -1) * stride[a];
+        const float* sigma = this->TheMedium.Extinction.data() + n * Channels;
+        float through[Channels];
+        double onNeighbourRay[Channels];
+        for (int c = 0; c < Channels; ++c)
+        {
+          through[c] = std::exp(-sigma[c] * halfChord);
+          const double faceWeight = thick.Channel[c]
+            ? weight[c] * share * (1.0 - uniformEscape[c])
+            : 0.0;
+          onNeighbourRay[c] = faceWeight * through[c];
+          collection[(n * FaceCount + pixel.SourceFace[a]) * Channels + c] +=
+            faceWeight * (1.0 - through[c]);
+        }
+        float beyond[Channels];
+        this->ScatterRay(k, NeighbourAlong(pixel, a, ijk), n, onNeighbourRay, collection, beyond);
+        for (int c = 0; c < Channels; ++c)
+        {
+          slot[c] = thick.Channel[c] ? through[c] * beyond[c] : centre[c];
+        }
+      }
+      for (int c = 0; c < Channels; ++c)
+      {
+        this->Escape[(p * FaceCount + pixel.ReceivingFace[a]) * Channels + c] +=
+          weight[c] * share * slot[c];
+      }
+    }
+  }
+
+  /**
+   * The ray of pixel @p k from voxel @p ijk (index @p start), which a collided power weights by
+   * @p weight: every face it composites gets its share of that weight. @p transmittance is the
+   * ray's transmittance to the boundary.
+   */
+  void ScatterRay(int k, const std::array<int, 3>& ijk, std::size_t start, const double* weight,
+    std::vector<double>& collection, float* transmittance) const
+  {
+    const CubePixel& pixel = this->Tables.GetPixel(k);
+    const float* extinction = this->TheMedium.Extinction.data();
+    for (int c = 0; c < Channels; ++c)
+    {
+      transmittance[c] = 1.0f;
+    }
+    WalkRay(this->Tables, k, this->Walks[k], ijk, this->TheMedium.GetExtent(), start,
+      [&](std::ptrdiff_t q, float chord, const std::array<float, 3>& share)
+      {
+        bool blocked = true;
+        for (int c = 0; c < Channels; ++c)
+        {
+          const float through = ExpNegative(extinction[q * Channels + c] * chord);
+          const double composited = weight[c] * transmittance[c] * (1.0f - through);
+          for (int b = 0; b < 3; ++b)
+          {
+            if (share[b] != 0.0f)
+            {
+              collection[(q * FaceCount + pixel.SourceFace[b]) * Channels + c] +=
+                composited * share[b];
+            }
+          }
+          transmittance[c] *= through;
+          blocked = blocked && transmittance[c] == 0.0f;
+        }
+        return !blocked;
+      });
+  }
+
+  const Medium& TheMedium;
+  const CubeTables& Tables;
+  const CellModel& Cell;
+  std::vector<double>& Escape;
+  std::vector<PixelWalk> Walks;
+  vtkSMPThreadLocal<std::vector<double>> Collection;
+  vtkSMPThreadLocal<std::vector<double>> Weights;
+};
+
+template <int Channels>
+void Backwards(const Medium& medium, const CubeTables& tables, const CellModel& cell,
+  std::vector<double>& collection, std::vector<double>& escape)
+{
+  const std::size_t voxels = medium.GetNumberOfVoxels();
+  escape.assign(voxels * FaceCount * Channels, 0.0);
+  BackwardGather<Channels> backward(medium, tables, cell, escape);
+  vtkSMPTools::For(0, static_cast<vtkIdType>(voxels), backward);
+  backward.AddCollection(collection);
+}
+} // namespace
+
+void TransportBalance::Show(const std::vector<float>& faces, std::vector<float>& shown) const
+{
+  shown.resize(faces.size());
+  std::transform(faces.begin(), faces.end(), this->Correction.begin(), shown.begin(),
+    [](float face, float correction) { return face * correction; });
+}
+
+void TransportBalance::EscapedPower(
+  const std::vector<float>& faces, std::vector<double>& escaped) const
+{
+  const std::size_t channels = static_cast<std::size_t>(this->Channels);
+  escaped.assign(faces.size() / FaceCount, 0.0);
+  for (std::size_t n = 0; n < faces.size(); ++n)
+  {
+    // n = (voxel * FaceCount + face) * channels + channel.
+    escaped[n / (FaceCount * channels) * channels + n % channels] +=
+      static_cast<double>(this->ShownEscape[n]) * faces[n];
+  }
+}
+
+void GatherBackwards(const Medium& medium, const CubeTables& tables, const CellModel& cell,
+  std::vector<double>& collection, std::vector<double>& escape)
+{
+  if (medium.GetNumberOfChannels() == 3)
+  {
+    Backwards<3>(medium, tables, cell, collection, escape);
+  }
+  else
+  {
+    Backwards<1>(medium, tables, cell, collection, escape);
+  }
+}
+
+TransportBalance BalanceTransport(
+  const Medium& medium, const CubeTables& tables, const CellModel& cell)
+{
+  std::vector<double> collection;
+  std::vector<double> escape;
+  GatherBackwards(medium, tables, cell, collection, escape);
+  const int channels = medium.GetNumberOfChannels();
+  TransportBalance balance;
+  balance.Channels = channels;
+  balance.Correction.assign(escape.size(), 1.0f);
+  balance.ShownEscape.resize(escape.size());
+  bool any = false;
+  const auto record = [&](double correction)
+  {
+    balance.SmallestCorrection = any ? std::min(balance.SmallestCorrection, correction) : correction;
+    balance.LargestCorrection = any ? std::max(balance.LargestCorrection, correction) : correction;
+    any = true;
+  };
+  for (std::size_t v = 0; v < medium.GetNumberOfVoxels(); ++v)
+  {
+    for (int c = 0; c < channels; ++c)
+    {
+      const float sigma = medium.Extinction[v * channels + c];
+      const CellModel::PowerWeights power = cell.GetPowerWeights(sigma);
+      const auto at = [&](int f) { return (v * FaceCount + f) * channels + c; };
+      if (std::isinf(sigma))
+      {
+        // Each face of an opaque voxel is a surface of its own.
+        for (int f = 0; f < FaceCount; ++f)
+        {
+          const double seen = collection[at(f)] + escape[at(f)];
+          if (power.PerFace[f] > 0.0 && seen > 0.0)
+          {
+            balance.Correction[at(f)] = static_cast<float>(power.PerFace[f] / seen);
+            record(balance.Correction[at(f)]);
+          }
+        }
+      }
+      else
+      {
+        // The faces of a translucent voxel share its volume: one correction for all of them.
+        double sent = 0.0;
+        double seen = 0.0;
+        for (int f = 0; f < FaceCount; ++f)
+        {
+          sent += power.PerFace[f];
+          seen += collection[at(f)] + escape[at(f)];
+        }
+        if (sent > 0.0 && seen > 0.0)
+        {
+          for (int f = 0; f < FaceCount; ++f)
+          {
+            balance.Correction[at(f)] = static_cast<float>(sent / seen);
+          }
+          record(balance.Correction[at(0)]);
+        }
+      }
+      for (int f = 0; f < FaceCount; ++f)
+      {
+        balance.ShownEscape[at(f)] = static_cast<float>(balance.Correction[at(f)] * escape[at(f)]);
+      }
+    }
+  }
+  return balance;
+}
+
+std::size_t EstimateTransportBalanceMemory(std::size_t faceValues, std::size_t threads)
+{
+  return faceValues * ((threads + 2) * sizeof(double) + 2 * sizeof(float));
+}
+
+} // namespace globalcube

@@ -1,0 +1,164 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// The conservative gather (TransportBalance.h): its backward gather is the transpose of the
+// sweep's collided power, and its correction nearly vanishes where the transport is reciprocal.
+// (The energy balance it gives is in TestInvariants, TestHardCases and TestRandomizedCases.)
+#include "CellModel.h"
+#include "CpuSweep.h"
+#include "CubeTables.h"
+#include "FlatSolver.h"
+#include "Medium.h"
+#include "PhaseTables.h"
+#include "SceneLibrary.h"
+#include "TestHelpers.h"
+#include "TransportBalance.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+using namespace globalcube;
+
+namespace
+{
+/// A medium with every kind of voxel: empty, thin, thick, opaque (no emission, no scattering).
+Medium MixedMedium(int channels, std::mt19937& random)
+{
+  Medium medium({ 6, 5, 7 }, { 1.0, 1.3, 0.8 }, channels);
+  std::uniform_int_distribution<int> kind(0, 3);
+  std::uniform_real_distribution<float> thickness(0.0f, 1.0f);
+  for (float& sigma : medium.Extinction)
+  {
+    switch (kind(random))
+    {
+      case 0:
+        sigma = 0.0f;
+        break;
+      case 1:
+        sigma = 0.02f * thickness(random);
+        break;
+      case 2:
+        sigma = 0.1f + 3.0f * thickness(random);
+        break;
+      default:
+        sigma = INFINITY;
+    }
+  }
+  return medium;
+}
+} // namespace
+
+TEST(TransportBalance, BackwardGatherIsTheTransposeOfTheSweep)
+{
+  // Without emission or scattering a sweep's absorbed power is exactly the power it collected
+  // from the loaded faces x, which the gathers see as c x: the backward gather says that is
+  // sum_f c_f x_f W_f. Random faces on a random medium check every ray, slot and channel.
+  std::mt19937 random(7);
+  for (int channels : { 1, 3 })
+  {
+    SCOPED_TRACE(std::to_string(channels) + " channel(s)");
+    const Medium medium = MixedMedium(channels, random);
+    const CubeTables tables(4, medium.GetSpacing(), medium.GetExtent());
+    PhaseTables phase(tables);
+    phase.Prepare(medium.Anisotropy);
+    const CellModel cell(tables, &phase);
+    const TransportBalance balance = BalanceTransport(medium, tables, cell);
+    std::vector<double> collection;
+    std::vector<double> escape;
+    GatherBackwards(medium, tables, cell, collection, escape);
+    const SweepContext context = { medium, tables, phase, cell, balance };
+    std::vector<float> faces(medium.GetNumberOfVoxels() * FaceCount * channels);
+    std::uniform_real_distribution<float> value(0.0f, 1.0f);
+    for (float& face : faces)
+    {
+      face = value(random);
+    }
+    std::unique_ptr<SweepOperator> sweep = MakeCpuSweep(context);
+    sweep->LoadFaces(faces);
+    SweepTally tally;
+    ASSERT_TRUE(sweep->Sweep({}, tally));
+    SweepOutputs outputs;
+    sweep->StoreOutputs(outputs);
+    for (int c = 0; c < channels; ++c)
+    {
+      double collected = 0.0;
+      double transposed = 0.0;
+      for (std::size_t v = 0; v < medium.GetNumberOfVoxels(); ++v)
+      {
+        collected += outputs.Absorbed[v * channels + c];
+        for (int f = 0; f < FaceCount; ++f)
+        {
+          const std::size_t n = (v * FaceCount + f) * channels + c;
+          transposed += balance.Correction[n] * faces[n] * collection[n];
+        }
+      }
+      ASSERT_GT(collected, 0.0);
+      EXPECT_NEAR(transposed, collected, 1e-5 * collected) << "channel " << c;
+    }
+  }
+}
+
+TEST(TransportBalance, OpaqueFacesBalanceOneByOneTranslucentVoxelsAsAWhole)
+{
+  std::mt19937 random(11);
+  const Medium medium = MixedMedium(1, random);
+  const CubeTables tables(4, medium.GetSpacing(), medium.GetExtent());
+  const CellModel cell(tables);
+  const TransportBalance balance = BalanceTransport(medium, tables, cell);
+  std::vector<double> collection;
+  std::vector<double> escape;
+  GatherBackwards(medium, tables, cell, collection, escape);
+  int opaque = 0;
+  int translucent = 0;
+  for (std::size_t v = 0; v < medium.GetNumberOfVoxels(); ++v)
+  {
+    const float sigma = medium.Extinction[v];
+    const CellModel::PowerWeights power = cell.GetPowerWeights(sigma);
+    double sent = 0.0;
+    double seen = 0.0;
+    for (int f = 0; f < FaceCount; ++f)
+    {
+      const std::size_t n = v * FaceCount + f;
+      // What the gathers collect plus what escapes, as the gathers see the face.
+      const double shown = balance.Correction[n] * (collection[n] + escape[n]);
+      EXPECT_NEAR(balance.ShownEscape[n], balance.Correction[n] * escape[n], 1e-6 * shown + 1e-30);
+      if (std::isinf(sigma))
+      {
+        EXPECT_NEAR(shown, power.PerFace[f], 1e-6 * power.PerFace[f]) << "voxel " << v;
+        opaque += f == 0;
+      }
+      else
+      {
+        EXPECT_EQ(balance.Correction[n], balance.Correction[v * FaceCount]) << "voxel " << v;
+      }
+      sent += power.PerFace[f];
+      seen += shown;
+    }
+    if (!std::isinf(sigma) && sigma > 0.0f)
+    {
+      EXPECT_NEAR(seen, sent, 1e-6 * sent) << "voxel " << v;
+      ++translucent;
+    }
+  }
+  EXPECT_GT(opaque, 10);
+  EXPECT_GT(translucent, 10);
+  EXPECT_GT(balance.SmallestCorrection, 0.0);
+  EXPECT_TRUE(std::isfinite(balance.LargestCorrection));
+}
+
+TEST(TransportBalance, OpticallyThinMediaNeedAlmostNoCorrection)
+{
+  // Where every voxel is thin the gather is reciprocal up to its sampling: the correction stays
+  // within 1e-3 of one (it is what the energy balance missed before the correction).
+  const Medium medium =
+    ToMedium(SceneLibrary::Make("scattering-cube", 12, { { "beta", 0.5 }, { "albedo", 0.5 } }));
+  SolverSettings settings;
+  settings.FrameBufferSize = 8;
+  settings.ConvergenceTolerance = 1e-6;
+  SolverResult result;
+  ASSERT_TRUE(FlatSolver(medium, settings).Solve(result));
+  std::printf("thin scattering cube: correction %.6f .. %.6f\n",
+    result.SmallestTransportCorrection, result.LargestTransportCorrection);
+  EXPECT_GT(result.SmallestTransportCorrection, 1.0 - 1e-3);
+  EXPECT_LT(result.LargestTransportCorrection, 1.0 + 1e-3);
+}
