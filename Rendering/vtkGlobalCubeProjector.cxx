@@ -265,7 +265,8 @@ public:
     this->PlanBatches(atlasBytes);
     this->UploadTables();
     this->UploadMedium();
-    for (FaceTextures* faces : { &this->Input, &this->Output, &this->Correction })
+    for (FaceTextures* faces :
+      { &this->Input, &this->Output, &this->Correction, &this->Coupling, &this->MeanWeight })
     {
       faces->Low = NewFloatTexture(window, 4);
       faces->High = NewFloatTexture(window, 4);
@@ -295,6 +296,8 @@ public:
     this->MaximaBuffer->SetContext(window);
     this->TabulateSigmaFunctions();
     this->UploadFaceValues(context.Balance.Correction, this->Correction);
+    this->UploadFaceValues(context.Balance.Coupling, this->Coupling);
+    this->UploadFaceValues(context.Balance.MeanWeight, this->MeanWeight);
   }
 
   void LoadFaces(const std::vector<float>& faces) override
@@ -628,8 +631,8 @@ private:
     }
   }
 
-  /// The faces each octant sees (ExpandFS.glsl), from the input faces times the transport
-  /// balance's correction, layer by layer.
+  /// The faces each octant sees (ExpandFS.glsl), from the input faces as the transport balance
+  /// shows them, layer by layer.
   void Expand()
   {
     this->TargetBuffer->Bind();
@@ -641,6 +644,10 @@ private:
       this->Expansion.Bind("facesHighTexture", this->Input.High);
       this->Expansion.Bind("correctionLowTexture", this->Correction.Low);
       this->Expansion.Bind("correctionHighTexture", this->Correction.High);
+      this->Expansion.Bind("couplingLowTexture", this->Coupling.Low);
+      this->Expansion.Bind("couplingHighTexture", this->Coupling.High);
+      this->Expansion.Bind("meanWeightLowTexture", this->MeanWeight.Low);
+      this->Expansion.Bind("meanWeightHighTexture", this->MeanWeight.High);
       AttachLayers({ this->Octants }, layer);
       this->Window->GetState()->vtkglViewport(0, 0, 8 * this->Extent[0], this->Extent[1]);
       this->Expansion.Draw();
@@ -739,7 +746,10 @@ private:
   vtkSmartPointer<vtkTextureObject> Material;
   FaceTextures Input;
   FaceTextures Output;
-  FaceTextures Correction; ///< TransportBalance::Correction
+  /// TransportBalance's Correction, Coupling and MeanWeight.
+  FaceTextures Correction;
+  FaceTextures Coupling;
+  FaceTextures MeanWeight;
   vtkSmartPointer<vtkTextureObject> Outputs;
   vtkSmartPointer<vtkTextureObject> Tally;
   vtkSmartPointer<vtkTextureObject> Octants;

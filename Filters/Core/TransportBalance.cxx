@@ -12,6 +12,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 
 namespace globalcube
 {
@@ -27,9 +28,10 @@ namespace
  *   L_k      = sum_steps tau (1 - t) sum_b EntryShare_b S_q,SourceFace_b       (CompositeRay),
  *   L_k,a    = L_k | 0 (vacuum) | (1 - t_n) S_n,SourceFace_a + t_n L^n_k        (FaceSlots.h).
  *
- * The light leaving face f along pixel k leaves through that face, so it escapes with the
- * transmittance of the face's slot: T_k where the slot sees the centre ray, 1 through the grid's
- * boundary, t_n T^n_k past a neighbour.
+ * The light leaving face f along pixel k escapes with the mirror of the same blend,
+ * P_u T_k + (1 - P_u) T_k,a: the part born in the volume along the centre ray, the part leaving
+ * at the face through the face's slot (T_k,a = T_k where the slot sees the centre ray, 1 through
+ * the grid's boundary, t_n T^n_k past a neighbour).
  */
 template <int Channels>
 class BackwardGather
@@ -42,6 +44,11 @@ public:
     , Cell(cell)
     , Escape(escape)
   {
+    // Every receiver's cross-section is at most pi times its surface (Cauchy), and a face
+    // collects at most from every receiver: 2^-50 of that is far below float resolution, and the
+    // sums stay far below 2^63.
+    const std::array<double, 3>& h = medium.GetSpacing();
+    this->Quantum = M_PI * 2.0 * (h[0] * h[1] + h[1] * h[2] + h[2] * h[0]) / std::ldexp(1.0, 50);
     for (const CubePixel& pixel : tables.GetPixels())
     {
       this->Walks.push_back(MakePixelWalk(pixel, medium.GetExtent()));
@@ -50,14 +57,14 @@ public:
 
   void Initialize()
   {
-    this->Collection.Local().assign(this->Escape.size(), 0.0);
+    this->Collection.Local().assign(this->Escape.size(), 0);
     this->Weights.Local().assign(
       static_cast<std::size_t>(this->Tables.GetNumberOfPixels()) * Channels, 0.0);
   }
 
   void operator()(vtkIdType begin, vtkIdType end)
   {
-    std::vector<double>& collection = this->Collection.Local();
+    std::vector<std::int64_t>& collection = this->Collection.Local();
     std::vector<double>& weights = this->Weights.Local();
     const std::array<int, 3>& extent = this->TheMedium.GetExtent();
     const int pixels = this->Tables.GetNumberOfPixels();
@@ -97,21 +104,24 @@ public:
   /// The collection cross-sections summed over the threads.
   void AddCollection(std::vector<double>& total)
   {
-    total.assign(this->Escape.size(), 0.0);
-    for (const std::vector<double>& local : this->Collection)
+    std::vector<std::int64_t> sum(this->Escape.size(), 0);
+    for (const std::vector<std::int64_t>& local : this->Collection)
     {
-      for (std::size_t n = 0; n < total.size(); ++n)
+      for (std::size_t n = 0; n < sum.size(); ++n)
       {
-        total[n] += local[n];
+        sum[n] += local[n];
       }
     }
+    total.resize(sum.size());
+    std::transform(sum.begin(), sum.end(), total.begin(),
+      [this](std::int64_t quanta) { return static_cast<double>(quanta) * this->Quantum; });
   }
 
 private:
   /// Pixel @p k of receiver @p p, whose collided power weights it by @p weight per channel.
   void Receive(std::size_t p, const std::array<int, 3>& ijk, int k, const double* weight,
     const double* uniformEscape, const ThickChannels<Channels>& thick,
-    std::vector<double>& collection)
+    std::vector<std::int64_t>& collection)
   {
     const CubePixel& pixel = this->Tables.GetPixel(k);
     const std::array<int, 3>& extent = this->TheMedium.GetExtent();
@@ -165,7 +175,7 @@ private:
             : 0.0;
           onNeighbourRay[c] = faceWeight * through[c];
           collection[(n * FaceCount + pixel.SourceFace[a]) * Channels + c] +=
-            faceWeight * (1.0 - through[c]);
+            this->Quanta(faceWeight * (1.0 - through[c]));
         }
         float beyond[Channels];
         this->ScatterRay(k, NeighbourAlong(pixel, a, ijk), n, onNeighbourRay, collection, beyond);
@@ -176,8 +186,8 @@ private:
       }
       for (int c = 0; c < Channels; ++c)
       {
-        this->Escape[(p * FaceCount + pixel.ReceivingFace[a]) * Channels + c] +=
-          weight[c] * share * slot[c];
+        this->Escape[(p * FaceCount + pixel.ReceivingFace[a]) * Channels + c] += weight[c] *
+          share * (uniformEscape[c] * centre[c] + (1.0 - uniformEscape[c]) * slot[c]);
       }
     }
   }
@@ -188,7 +198,7 @@ private:
    * ray's transmittance to the boundary.
    */
   void ScatterRay(int k, const std::array<int, 3>& ijk, std::size_t start, const double* weight,
-    std::vector<double>& collection, float* transmittance) const
+    std::vector<std::int64_t>& collection, float* transmittance) const
   {
     const CubePixel& pixel = this->Tables.GetPixel(k);
     const float* extinction = this->TheMedium.Extinction.data();
@@ -209,7 +219,7 @@ private:
             if (share[b] != 0.0f)
             {
               collection[(q * FaceCount + pixel.SourceFace[b]) * Channels + c] +=
-                composited * share[b];
+                this->Quanta(composited * share[b]);
             }
           }
           transmittance[c] *= through;
@@ -219,12 +229,23 @@ private:
       });
   }
 
+  /**
+   * A non-negative cross-section in fixed point: integer sums do not depend on the order of
+   * their terms, so the result is the same for any number of threads and any partition of the
+   * receivers among them.
+   */
+  std::int64_t Quanta(double crossSection) const
+  {
+    return static_cast<std::int64_t>(crossSection / this->Quantum + 0.5);
+  }
+
   const Medium& TheMedium;
   const CubeTables& Tables;
   const CellModel& Cell;
   std::vector<double>& Escape;
   std::vector<PixelWalk> Walks;
-  vtkSMPThreadLocal<std::vector<double>> Collection;
+  double Quantum = 0.0; ///< the cross-section of one fixed-point unit
+  vtkSMPThreadLocal<std::vector<std::int64_t>> Collection;
   vtkSMPThreadLocal<std::vector<double>> Weights;
 };
 
@@ -243,20 +264,38 @@ void Backwards(const Medium& medium, const CubeTables& tables, const CellModel& 
 void TransportBalance::Show(const std::vector<float>& faces, std::vector<float>& shown) const
 {
   shown.resize(faces.size());
-  std::transform(faces.begin(), faces.end(), this->Correction.begin(), shown.begin(),
-    [](float face, float correction) { return face * correction; });
+  const std::size_t channels = static_cast<std::size_t>(this->Channels);
+  for (std::size_t n = 0; n < faces.size(); n += FaceCount * channels)
+  {
+    for (std::size_t c = 0; c < channels; ++c)
+    {
+      const std::size_t first = n + c;
+      double mean = 0.0;
+      for (int f = 0; f < FaceCount; ++f)
+      {
+        mean += static_cast<double>(this->MeanWeight[first + f * channels]) * faces[first + f * channels];
+      }
+      for (int f = 0; f < FaceCount; ++f)
+      {
+        const std::size_t m = first + f * channels;
+        shown[m] = static_cast<float>(this->Correction[m] * faces[m] + this->Coupling[m] * mean);
+      }
+    }
+  }
 }
 
 void TransportBalance::EscapedPower(
   const std::vector<float>& faces, std::vector<double>& escaped) const
 {
+  std::vector<float> shown;
+  this->Show(faces, shown);
   const std::size_t channels = static_cast<std::size_t>(this->Channels);
   escaped.assign(faces.size() / FaceCount, 0.0);
   for (std::size_t n = 0; n < faces.size(); ++n)
   {
     // n = (voxel * FaceCount + face) * channels + channel.
     escaped[n / (FaceCount * channels) * channels + n % channels] +=
-      static_cast<double>(this->ShownEscape[n]) * faces[n];
+      static_cast<double>(this->Escape[n]) * shown[n];
   }
 }
 
@@ -283,7 +322,9 @@ TransportBalance BalanceTransport(
   TransportBalance balance;
   balance.Channels = channels;
   balance.Correction.assign(escape.size(), 1.0f);
-  balance.ShownEscape.resize(escape.size());
+  balance.Coupling.assign(escape.size(), 0.0f);
+  balance.MeanWeight.assign(escape.size(), 0.0f);
+  balance.Escape.assign(escape.begin(), escape.end());
   bool any = false;
   const auto record = [&](double correction)
   {
@@ -298,41 +339,56 @@ TransportBalance BalanceTransport(
       const float sigma = medium.Extinction[v * channels + c];
       const CellModel::PowerWeights power = cell.GetPowerWeights(sigma);
       const auto at = [&](int f) { return (v * FaceCount + f) * channels + c; };
+      double sent = 0.0;
+      double seen = 0.0;
+      for (int f = 0; f < FaceCount; ++f)
+      {
+        const double face = collection[at(f)] + escape[at(f)];
+        sent += power.PerFace[f];
+        seen += face;
+        if (power.PerFace[f] > 0.0 && face > 0.0)
+        {
+          balance.Correction[at(f)] = static_cast<float>(power.PerFace[f] / face);
+        }
+      }
+      if (!(sent > 0.0 && seen > 0.0))
+      {
+        continue; // empty: sends nothing, shows nothing
+      }
+      const double whole = sent / seen;
+      // How much of the voxel's mean face is corrected as a whole (the faces' departures from it
+      // are corrected face by face; any share keeps the balance exact). As much as keeps every
+      // face the cell model can produce non-negative: with isotropic scattering a face is at
+      // least P_u times the mean (S_f = Q e + R (P_u cbar + (1 - P_u) c_f), cbar the mean of the
+      // c_f). Opaque voxels (P_u = 0) and anisotropic ones are corrected face by face.
+      double shared = medium.Anisotropy[v * channels + c] == 0.0f ? 1.0 : 0.0;
+      for (int f = 0; f < FaceCount; ++f)
+      {
+        const double excess = balance.Correction[at(f)] - whole;
+        if (excess > 0.0)
+        {
+          shared = std::min(shared, balance.Correction[at(f)] * power.UniformEscape / excess);
+        }
+      }
+      for (int f = 0; f < FaceCount; ++f)
+      {
+        balance.Coupling[at(f)] =
+          static_cast<float>(shared * (whole - balance.Correction[at(f)]));
+        balance.MeanWeight[at(f)] = static_cast<float>(power.PerFace[f] / sent);
+      }
       if (std::isinf(sigma))
       {
-        // Each face of an opaque voxel is a surface of its own.
         for (int f = 0; f < FaceCount; ++f)
         {
-          const double seen = collection[at(f)] + escape[at(f)];
-          if (power.PerFace[f] > 0.0 && seen > 0.0)
+          if (power.PerFace[f] > 0.0)
           {
-            balance.Correction[at(f)] = static_cast<float>(power.PerFace[f] / seen);
             record(balance.Correction[at(f)]);
           }
         }
       }
       else
       {
-        // The faces of a translucent voxel share its volume: one correction for all of them.
-        double sent = 0.0;
-        double seen = 0.0;
-        for (int f = 0; f < FaceCount; ++f)
-        {
-          sent += power.PerFace[f];
-          seen += collection[at(f)] + escape[at(f)];
-        }
-        if (sent > 0.0 && seen > 0.0)
-        {
-          for (int f = 0; f < FaceCount; ++f)
-          {
-            balance.Correction[at(f)] = static_cast<float>(sent / seen);
-          }
-          record(balance.Correction[at(0)]);
-        }
-      }
-      for (int f = 0; f < FaceCount; ++f)
-      {
-        balance.ShownEscape[at(f)] = static_cast<float>(balance.Correction[at(f)] * escape[at(f)]);
+        record(whole);
       }
     }
   }

@@ -38,15 +38,19 @@ class Medium;
 struct TransportBalance
 {
   int Channels = 1;
-  /// c_f per face value ((voxel * FaceCount + face) * channels + channel): the gathers see c_f S_f.
+  /// Per face value ((voxel * FaceCount + face) * channels + channel): the gathers see
+  /// Correction S_f + Coupling sum_g MeanWeight_g S_g of the voxel's faces S (Show).
   std::vector<float> Correction;
-  /// c_f E_f per face value: the power that escapes the grid per unit radiance of the face.
-  std::vector<float> ShownEscape;
-  /// The smallest and largest c_f over the faces that send light (1, 1 without any).
+  std::vector<float> Coupling;
+  std::vector<float> MeanWeight;
+  /// E_f per face value: the power that escapes the grid per unit radiance the gathers see.
+  std::vector<float> Escape;
+  /// The smallest and largest per-face correction over the faces that send light (1, 1 without
+  /// any).
   double SmallestCorrection = 1.0;
   double LargestCorrection = 1.0;
 
-  /// The faces as the gathers see them: @p faces times Correction.
+  /// The faces as the gathers see them.
   void Show(const std::vector<float>& faces, std::vector<float>& shown) const;
   /**
    * The power escaping from each voxel and channel (index voxel * channels + channel) with face

@@ -51,8 +51,9 @@ Medium MixedMedium(int channels, std::mt19937& random)
 TEST(TransportBalance, BackwardGatherIsTheTransposeOfTheSweep)
 {
   // Without emission or scattering a sweep's absorbed power is exactly the power it collected
-  // from the loaded faces x, which the gathers see as c x: the backward gather says that is
-  // sum_f c_f x_f W_f. Random faces on a random medium check every ray, slot and channel.
+  // from the loaded faces x, as the gathers see them (TransportBalance::Show): the backward
+  // gather says that is sum_f shown_f W_f. Random faces on a random medium check every ray, slot
+  // and channel.
   std::mt19937 random(7);
   for (int channels : { 1, 3 })
   {
@@ -79,6 +80,8 @@ TEST(TransportBalance, BackwardGatherIsTheTransposeOfTheSweep)
     ASSERT_TRUE(sweep->Sweep({}, tally));
     SweepOutputs outputs;
     sweep->StoreOutputs(outputs);
+    std::vector<float> shown;
+    balance.Show(faces, shown);
     for (int c = 0; c < channels; ++c)
     {
       double collected = 0.0;
@@ -89,7 +92,7 @@ TEST(TransportBalance, BackwardGatherIsTheTransposeOfTheSweep)
         for (int f = 0; f < FaceCount; ++f)
         {
           const std::size_t n = (v * FaceCount + f) * channels + c;
-          transposed += balance.Correction[n] * faces[n] * collection[n];
+          transposed += shown[n] * collection[n];
         }
       }
       ASSERT_GT(collected, 0.0);
@@ -98,8 +101,10 @@ TEST(TransportBalance, BackwardGatherIsTheTransposeOfTheSweep)
   }
 }
 
-TEST(TransportBalance, OpaqueFacesBalanceOneByOneTranslucentVoxelsAsAWhole)
+TEST(TransportBalance, WhatIsCollectedAndEscapesIsWhatLeaves)
 {
+  // For any faces S: every opaque face, and every translucent voxel as a whole, is seen by the
+  // gathers and the escape with exactly the power the cell model lets it send (sum_f P_f S_f).
   std::mt19937 random(11);
   const Medium medium = MixedMedium(1, random);
   const CubeTables tables(4, medium.GetSpacing(), medium.GetExtent());
@@ -108,6 +113,14 @@ TEST(TransportBalance, OpaqueFacesBalanceOneByOneTranslucentVoxelsAsAWhole)
   std::vector<double> collection;
   std::vector<double> escape;
   GatherBackwards(medium, tables, cell, collection, escape);
+  std::vector<float> faces(medium.GetNumberOfVoxels() * FaceCount);
+  std::uniform_real_distribution<float> value(0.0f, 1.0f);
+  for (float& face : faces)
+  {
+    face = value(random);
+  }
+  std::vector<float> shown;
+  balance.Show(faces, shown);
   int opaque = 0;
   int translucent = 0;
   for (std::size_t v = 0; v < medium.GetNumberOfVoxels(); ++v)
@@ -119,22 +132,20 @@ TEST(TransportBalance, OpaqueFacesBalanceOneByOneTranslucentVoxelsAsAWhole)
     for (int f = 0; f < FaceCount; ++f)
     {
       const std::size_t n = v * FaceCount + f;
-      // What the gathers collect plus what escapes, as the gathers see the face.
-      const double shown = balance.Correction[n] * (collection[n] + escape[n]);
-      EXPECT_NEAR(balance.ShownEscape[n], balance.Correction[n] * escape[n], 1e-6 * shown + 1e-30);
+      const double faceSent = power.PerFace[f] * faces[n];
+      const double faceSeen = (collection[n] + escape[n]) * shown[n];
       if (std::isinf(sigma))
       {
-        EXPECT_NEAR(shown, power.PerFace[f], 1e-6 * power.PerFace[f]) << "voxel " << v;
-        opaque += f == 0;
+        EXPECT_NEAR(faceSeen, faceSent, 1e-6 * faceSent) << "voxel " << v << " face " << f;
       }
-      else
-      {
-        EXPECT_EQ(balance.Correction[n], balance.Correction[v * FaceCount]) << "voxel " << v;
-      }
-      sent += power.PerFace[f];
-      seen += shown;
+      sent += faceSent;
+      seen += faceSeen;
     }
-    if (!std::isinf(sigma) && sigma > 0.0f)
+    if (std::isinf(sigma))
+    {
+      ++opaque;
+    }
+    else if (sigma > 0.0f)
     {
       EXPECT_NEAR(seen, sent, 1e-6 * sent) << "voxel " << v;
       ++translucent;
@@ -144,6 +155,24 @@ TEST(TransportBalance, OpaqueFacesBalanceOneByOneTranslucentVoxelsAsAWhole)
   EXPECT_GT(translucent, 10);
   EXPECT_GT(balance.SmallestCorrection, 0.0);
   EXPECT_TRUE(std::isfinite(balance.LargestCorrection));
+}
+
+TEST(TransportBalance, AUniformFieldStaysUniformInAHomogeneousMedium)
+{
+  // Deep in a homogeneous medium the gathers collect what a voxel sends, face by face up to the
+  // sampling and as a whole exactly: a uniform field is shown as it is.
+  const Medium medium =
+    ToMedium(SceneLibrary::Make("scattering-cube", 12, { { "beta", 12.0 }, { "albedo", 0.9 } }));
+  const CubeTables tables(4, medium.GetSpacing(), medium.GetExtent());
+  const CellModel cell(tables);
+  const TransportBalance balance = BalanceTransport(medium, tables, cell);
+  const std::vector<float> uniform(medium.GetNumberOfVoxels() * FaceCount, 1.0f);
+  std::vector<float> shown;
+  balance.Show(uniform, shown);
+  for (int f = 0; f < FaceCount; ++f)
+  {
+    EXPECT_NEAR(shown[medium.Index(6, 6, 6) * FaceCount + f], 1.0f, 1e-4) << "face " << f;
+  }
 }
 
 TEST(TransportBalance, OpticallyThinMediaNeedAlmostNoCorrection)
