@@ -6,15 +6,19 @@
 #include "CommandLine.h"
 #include "Studies.h"
 
+#include "CellModel.h"
+#include "CubeTables.h"
 #include "FlatSolver.h"
 #include "Medium.h"
 #include "SceneLibrary.h"
+#include "TransportBalance.h"
 #include "vtkGlobalCubeOffscreenWindow.h"
 #include "vtkGlobalCubeProjector.h"
 
 #include <vtkNew.h>
 #include <vtkSMPTools.h>
 
+#include <chrono>
 #include <cstdio>
 #include <iostream>
 #include <map>
@@ -147,6 +151,22 @@ int BenchBackends(const Options& options)
   return 0;
 }
 
+/// Seconds of the backward gather that makes the sweeps conservative (TransportBalance.h).
+double MeasureTransportBalance(const Medium& medium, const SolverSettings& settings)
+{
+  const CubeTables tables(settings.FrameBufferSize, medium.GetSpacing(), medium.GetExtent());
+  const CellModel cell(tables);
+  double seconds = 0.0;
+  vtkSMPTools::LocalScope(vtkSMPTools::Config(settings.NumberOfThreads, "STDThread", false),
+    [&]()
+    {
+      const auto start = std::chrono::steady_clock::now();
+      const TransportBalance balance = BalanceTransport(medium, tables, cell);
+      seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    });
+  return seconds;
+}
+
 int BenchFlat(const Options& options)
 {
   const std::vector<int> sizes = ParseSizes(options.String("--sizes", "32,64"));
@@ -155,15 +175,16 @@ int BenchFlat(const Options& options)
   std::printf("bench flat: haze-block, R = %d, %d relaxation step(s) per size, CPU backend, "
               "%d thread(s)\n",
     settings.FrameBufferSize, settings.MaximumIterations, threads);
-  std::printf("%6s %10s %12s %14s %12s %14s %14s %12s\n", "size", "voxels", "rays/step", "s/step",
-    "rays/s", "voxel steps/s", "steps/ray", "peak MiB");
+  std::printf("%6s %10s %12s %14s %12s %14s %14s %12s %12s\n", "size", "voxels", "rays/step",
+    "s/step", "rays/s", "voxel steps/s", "steps/ray", "balance s", "peak MiB");
   for (int size : sizes)
   {
     const Medium medium = ToMedium(SceneLibrary::Make("haze-block", size));
     const SweepRate rate = MeasureSweeps(medium, settings);
-    std::printf("%6d %10zu %12.4g %14.3f %12.4g %14.4g %14.1f %12.1f\n", size,
+    const double balance = MeasureTransportBalance(medium, settings);
+    std::printf("%6d %10zu %12.4g %14.3f %12.4g %14.4g %14.1f %12.3f %12.1f\n", size,
       medium.GetNumberOfVoxels(), rate.Rays, rate.Seconds, rate.Rays / rate.Seconds,
-      rate.VoxelSteps / rate.Seconds, rate.VoxelSteps / rate.Rays, PeakMemoryMiB());
+      rate.VoxelSteps / rate.Seconds, rate.VoxelSteps / rate.Rays, balance, PeakMemoryMiB());
     std::fflush(stdout);
   }
   return 0;

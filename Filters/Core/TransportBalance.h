@@ -8,20 +8,21 @@
  * reciprocal. Next to opaque surfaces the difference reaches per cent, and more may be collected
  * than leaves -- energy created. Walking every gather backwards gives, per voxel face f and
  * channel, the cross-section W_f with which all receivers together collect that face, and the
- * cross-section E_f with which the light leaving through it escapes the grid (through the same
- * rays and face slots). The cell model lets the face send P_f per unit radiance
- * (CellModel::GetPowerWeights). The gathers then see the face as c_f S_f, with
+ * cross-section E_f with which its light escapes the grid (through the same rays and face
+ * slots). The cell model lets the face send P_f per unit radiance (CellModel::GetPowerWeights).
+ * With the face's own factor c_f = P_f / (W_f + E_f), the voxel's c = sum P / sum (W + E), and the
+ * voxel's power-weighted mean face Sbar = sum_g P_g S_g / sum_g P_g, the gathers see
  *
- *     c_f = P_f / (W_f + E_f)                      for each face of an opaque voxel,
- *     c_f = sum_g P_g / sum_g (W_g + E_g)          for every face of any other voxel.
+ *     shown_f = c_f S_f + lambda (c - c_f) Sbar.
  *
- * The faces of an opaque voxel are separate surfaces; the faces of a translucent voxel share its
- * volume, and a per-face factor would redistribute light between them even where the voxel as a
- * whole is balanced (in a homogeneous medium, where c = 1 keeps a uniform field uniform). With it
- * the collected plus the escaped power equals the power that leaves, for every opaque face and
- * for every translucent voxel whose faces are equal; what remains of the global balance is the
- * translucent voxels' per-face mismatch times the spread of their faces. c - 1 is the transport's
- * local reciprocity error, reported in the run summary.
+ * For any lambda, sum_f (W_f + E_f) shown_f = sum_f P_f S_f: what is collected plus what escapes
+ * is what leaves, so emitted = absorbed + escaped holds to round-off at the fixed point and the
+ * transport can never create energy. lambda = 1 corrects the mean face as a whole and only the
+ * faces' departures from it face by face, so a uniform field stays uniform (in a homogeneous
+ * medium c = 1 while the c_f differ); lambda is lowered where that could make a face the cell
+ * model produces negative (opaque voxels, P_u = 0: lambda = 0, each face a surface of its own;
+ * anisotropic voxels: 0). c - 1 and c_f - 1 are the transport's local reciprocity error, reported
+ * in the run summary.
  */
 #ifndef globalcube_TransportBalance_h
 #define globalcube_TransportBalance_h
@@ -45,8 +46,8 @@ struct TransportBalance
   std::vector<float> MeanWeight;
   /// E_f per face value: the power that escapes the grid per unit radiance the gathers see.
   std::vector<float> Escape;
-  /// The smallest and largest per-face correction over the faces that send light (1, 1 without
-  /// any).
+  /// The smallest and largest c of the translucent voxels and c_f of the opaque faces that send
+  /// light (1, 1 without any).
   double SmallestCorrection = 1.0;
   double LargestCorrection = 1.0;
 

@@ -60,9 +60,9 @@ TEST(Invariants, EnergyBalanceWithAnisotropicScattering)
 TEST(Invariants, EnergyBalanceNextToOpaqueSurfaces)
 {
   // The near field of an opaque surface is where the gather is least reciprocal: before the
-  // conservative gather it collected 13% more than the Monte Carlo walk next to the wall and the
-  // balance missed by 1.3e-2 (docs/method.md §6). The correction departs from one there, and the
-  // balance holds.
+  // conservative gather the balance missed by 1.2e-2 at the wall and the wall scene absorbed 1.4%
+  // more than the Monte Carlo walk (docs/method.md §6). The correction departs from one there,
+  // the balance holds, and the absorbed power is the walk's.
   for (const char* name : { "haze-block", "wall" })
   {
     const Medium medium = ToMedium(SceneLibrary::Make(name, 12));
@@ -73,6 +73,17 @@ TEST(Invariants, EnergyBalanceNextToOpaqueSurfaces)
       test::EnergyImbalance(result));
     EXPECT_LT(test::EnergyImbalance(result), 1e-3) << name;
     EXPECT_LT(result.SmallestTransportCorrection, 0.99) << name;
+    if (name == std::string("wall"))
+    {
+      MonteCarloSettings settings;
+      settings.Histories = 4000000;
+      settings.Seed = 5;
+      MonteCarloResult walk;
+      ASSERT_TRUE(MonteCarlo(medium, settings).Solve(walk));
+      std::printf("wall: absorbed %.5f, Monte Carlo %.5f\n", result.AbsorbedPower[0],
+        walk.AbsorbedPower[0]);
+      EXPECT_NEAR(result.AbsorbedPower[0], walk.AbsorbedPower[0], 0.01 * walk.AbsorbedPower[0]);
+    }
   }
 }
 

@@ -15,13 +15,16 @@ using namespace globalcube;
 
 namespace
 {
-/// Solve @p medium on both backends (Jacobi, tight tolerance so that the iteration error is far
-/// below the comparison) and return the largest relative difference of G over the bright voxels.
+/// Run the same 12 Jacobi sweeps of @p medium on both backends (a fixed count: where a
+/// tolerance decides, round-off can stop one backend a sweep earlier -- at 1e-6 the last update
+/// was 7.0e-7 on one and 1.05e-6 on the other) and return the largest relative difference of G
+/// over the bright voxels.
 double CompareBackends(const Medium& medium, int frameBufferSize, SolverResult& gpu)
 {
   SolverSettings settings;
   settings.FrameBufferSize = frameBufferSize;
-  settings.ConvergenceTolerance = 1e-6;
+  settings.ConvergenceTolerance = 1e-30;
+  settings.MaximumIterations = 12;
   settings.Acceleration = SolverSettings::AccelerationType::Jacobi;
   SolverResult cpu;
   EXPECT_TRUE(FlatSolver(medium, settings).Solve(cpu));

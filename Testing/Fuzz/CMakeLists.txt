@@ -52,17 +52,23 @@ set(_gc_fuzz_run
   -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}
   -DBINARY_DIR=${_gc_fuzz_dir}
   -DGENERATOR=${CMAKE_GENERATOR})
-# Bounded runs: a minute (with the clang build of the module, 1.5 to 2.5 minutes on two cores),
-# and a quarter of an hour under label long.
+# Bounded runs: a fixed sequence of 2000 inputs from seed 1 in the default suite (the same inputs
+# every time, so a pass is not luck), a minute of random search, and a quarter of an hour (with
+# the clang build of the module, 1.5 to 2.5 minutes more on two cores).
+add_test(NAME Fuzz.ImageInput.Deterministic
+  COMMAND "${CMAKE_COMMAND}" ${_gc_fuzz_run} -DNAME=deterministic -DRUNS=2000
+    -P "${CMAKE_CURRENT_SOURCE_DIR}/RunFuzz.cmake")
 add_test(NAME Fuzz.ImageInput
   COMMAND "${CMAKE_COMMAND}" ${_gc_fuzz_run} -DNAME=short -DSECONDS=60
     -P "${CMAKE_CURRENT_SOURCE_DIR}/RunFuzz.cmake")
 add_test(NAME Fuzz.ImageInput.Long
   COMMAND "${CMAKE_COMMAND}" ${_gc_fuzz_run} -DNAME=long -DSECONDS=900
     -P "${CMAKE_CURRENT_SOURCE_DIR}/RunFuzz.cmake")
-# Both build the same clang project: never at the same time. libFuzzer's search is random, and it
-# still finds VTK 9.2 reader crashes that ReaderHazards does not refuse yet, at random times: both
-# runs are outside the default suite (label long) until it finds none.
+# All build the same clang project: never at the same time. libFuzzer's random search still finds
+# VTK 9.2 reader crashes that ReaderHazards does not refuse yet, at random times: the timed runs
+# are outside the default suite (label long) until it finds none.
+set_tests_properties(Fuzz.ImageInput.Deterministic PROPERTIES TIMEOUT 600 LABELS "fuzz"
+  RESOURCE_LOCK globalcube_fuzz_build ENVIRONMENT_MODIFICATION "DISPLAY=unset:")
 set_tests_properties(Fuzz.ImageInput PROPERTIES TIMEOUT 600 LABELS "fuzz;long"
   RESOURCE_LOCK globalcube_fuzz_build ENVIRONMENT_MODIFICATION "DISPLAY=unset:")
 set_tests_properties(Fuzz.ImageInput.Long PROPERTIES TIMEOUT 1500 LABELS "fuzz;long"

@@ -1,13 +1,21 @@
 # Driver of the Fuzz.ImageInput tests (cmake -P; see CMakeLists.txt): build the clang project,
-# then fuzz a fresh copy of the seed corpus for SECONDS. Passes when libFuzzer exits 0, i.e. no
-# crash, hang, abort, leak or out-of-memory in that time; else the input that did it is kept in
+# then fuzz a fresh copy of the seed corpus for SECONDS, or for RUNS inputs from seed 1 (the same
+# inputs on every run of the same build). Passes when libFuzzer exits 0, i.e. no crash, hang,
+# abort, leak or out-of-memory; else the input that did it is kept in
 # ${BINARY_DIR}/artifacts-${NAME}/.
 #   cmake -DSOURCE_DIR=... -DBINARY_DIR=... -DGENERATOR=... -DNAME=short -DSECONDS=60 -P RunFuzz.cmake
-foreach (_gc_variable IN ITEMS SOURCE_DIR BINARY_DIR GENERATOR NAME SECONDS)
+foreach (_gc_variable IN ITEMS SOURCE_DIR BINARY_DIR GENERATOR NAME)
   if (NOT DEFINED ${_gc_variable})
     message(FATAL_ERROR "RunFuzz.cmake needs -D${_gc_variable}=...")
   endif ()
 endforeach ()
+if (DEFINED RUNS)
+  set(bound -seed=1 -runs=${RUNS})
+elseif (DEFINED SECONDS)
+  set(bound -max_total_time=${SECONDS})
+else ()
+  message(FATAL_ERROR "RunFuzz.cmake needs -DSECONDS=... or -DRUNS=...")
+endif ()
 
 function (gc_fuzz_run what)
   execute_process(COMMAND ${ARGN} RESULT_VARIABLE result)
@@ -32,7 +40,7 @@ file(COPY ${seeds} DESTINATION "${corpus}")
 
 # -timeout: no input may take 10 s (they take milliseconds); -rss_limit_mb: nor 4 GiB.
 execute_process(COMMAND "${build}/FuzzImageInput" "${corpus}" "-dict=${SOURCE_DIR}/vti.dict"
-    -max_total_time=${SECONDS} -timeout=10 -rss_limit_mb=4096 -print_final_stats=1
+    ${bound} -timeout=10 -rss_limit_mb=4096 -print_final_stats=1
     "-artifact_prefix=${artifacts}/"
   RESULT_VARIABLE result)
 if (NOT result EQUAL 0)
