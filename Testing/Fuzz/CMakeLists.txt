@@ -52,11 +52,11 @@ set(_gc_fuzz_run
   -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}
   -DBINARY_DIR=${_gc_fuzz_dir}
   -DGENERATOR=${CMAKE_GENERATOR})
-# Bounded runs: a fixed sequence of 2000 inputs from seed 1 in the default suite (the same inputs
+# Bounded runs: a fixed sequence of 20000 inputs from seed 1 in the default suite (the same inputs
 # every time, so a pass is not luck), a minute of random search, and a quarter of an hour (with
 # the clang build of the module, 1.5 to 2.5 minutes more on two cores).
 add_test(NAME Fuzz.ImageInput.Deterministic
-  COMMAND "${CMAKE_COMMAND}" ${_gc_fuzz_run} -DNAME=deterministic -DRUNS=2000
+  COMMAND "${CMAKE_COMMAND}" ${_gc_fuzz_run} -DNAME=deterministic -DRUNS=20000
     -P "${CMAKE_CURRENT_SOURCE_DIR}/RunFuzz.cmake")
 add_test(NAME Fuzz.ImageInput
   COMMAND "${CMAKE_COMMAND}" ${_gc_fuzz_run} -DNAME=short -DSECONDS=60
