@@ -78,7 +78,7 @@ public:
    */
   struct Gather
   {
-    const float* Radiance = nullptr;              ///< L_k along the pixel's ray from the centre
+    const float* Radiance = nullptr;     ///< L_k along the pixel's ray from the centre
     const float* FaceRadiance = nullptr; ///< light entering through each receiving face
     int Stride = 1;
   };

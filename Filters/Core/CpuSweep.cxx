@@ -23,7 +23,8 @@ template <int Channels>
 class SweepFunctor
 {
 public:
-  /// @p previous: the faces gathered, @p shown: the same as the gathers see them (TransportBalance).
+  /// @p previous: the faces gathered, @p shown: the same as the gathers see them
+  /// (TransportBalance).
   SweepFunctor(const Medium& medium, const CubeTables& tables, const CellModel& cell,
     const std::vector<PixelWalk>& walks, const float* previous, const float* shown,
     const std::size_t* receivers, SweepOutputs& outputs)
@@ -164,9 +165,8 @@ private:
       }
       const std::ptrdiff_t n = p + (pixel.Direction[a] > 0.0 ? 1 : -1) * stride[a];
       RayResult<Channels> beyond;
-      CompositeRay<Channels>(this->Tables, k, this->Walks[k], NeighbourAlong(pixel, a, ijk),
-        extent, static_cast<std::size_t>(n), this->TheMedium.Extinction.data(), this->Shown,
-        beyond);
+      CompositeRay<Channels>(this->Tables, k, this->Walks[k], NeighbourAlong(pixel, a, ijk), extent,
+        static_cast<std::size_t>(n), this->TheMedium.Extinction.data(), this->Shown, beyond);
       steps += beyond.Steps;
       const float* sigma = this->TheMedium.Extinction.data() + n * Channels;
       const float* shown = this->Shown + (n * FaceCount + pixel.SourceFace[a]) * Channels;

@@ -2,8 +2,8 @@
 /**
  * @file Discretisation.h
  * The global cube on one grid at one frame-buffer size: the pixel and traversal tables, the
- * phase tables, the cell model, the transport balance, and the sweep operator over them. The flat solver has one, the
- * hierarchical solver one per level.
+ * phase tables, the cell model, the transport balance, and the sweep operator over them. The flat
+ * solver has one, the hierarchical solver one per level.
  */
 #ifndef globalcube_Discretisation_h
 #define globalcube_Discretisation_h

@@ -44,11 +44,13 @@ public:
     , Cell(cell)
     , Escape(escape)
   {
-    // Every receiver's cross-section is at most pi times its surface (Cauchy), and a face
-    // collects at most from every receiver: 2^-50 of that is far below float resolution, and the
-    // sums stay far below 2^63.
+    // The unit: 2^-58 of pi times a voxel's surface, the largest cross-section a voxel has
+    // (Cauchy), about the resolution of a double there. A face's collection is about its own
+    // cross-section (the corrections measured lie between 0.88 and 1.43), far below the 2^63
+    // units = 32 pi S an int64 holds.
     const std::array<double, 3>& h = medium.GetSpacing();
-    this->Quantum = M_PI * 2.0 * (h[0] * h[1] + h[1] * h[2] + h[2] * h[0]) / std::ldexp(1.0, 50);
+    this->Quantum = M_PI * 2.0 * (h[0] * h[1] + h[1] * h[2] + h[2] * h[0]) / std::ldexp(1.0, 58);
+    this->UnitsPerCrossSection = 1.0 / this->Quantum;
     for (const CubePixel& pixel : tables.GetPixels())
     {
       this->Walks.push_back(MakePixelWalk(pixel, medium.GetExtent()));
@@ -138,8 +140,8 @@ private:
       {
         const bool seesRay = light[a] == SlotLight::CentreRay ||
           (light[a] == SlotLight::Neighbour && !thick.Channel[c]);
-        onRay[c] +=
-          weight[c] * pixel.FaceShare[a] * (uniformEscape[c] + (seesRay ? 1.0 - uniformEscape[c] : 0.0));
+        onRay[c] += weight[c] * pixel.FaceShare[a] *
+          (uniformEscape[c] + (seesRay ? 1.0 - uniformEscape[c] : 0.0));
       }
     }
     float centre[Channels];
@@ -170,9 +172,8 @@ private:
         for (int c = 0; c < Channels; ++c)
         {
           through[c] = std::exp(-sigma[c] * halfChord);
-          const double faceWeight = thick.Channel[c]
-            ? weight[c] * share * (1.0 - uniformEscape[c])
-            : 0.0;
+          const double faceWeight =
+            thick.Channel[c] ? weight[c] * share * (1.0 - uniformEscape[c]) : 0.0;
           onNeighbourRay[c] = faceWeight * through[c];
           collection[(n * FaceCount + pixel.SourceFace[a]) * Channels + c] +=
             this->Quanta(faceWeight * (1.0 - through[c]));
@@ -186,8 +187,8 @@ private:
       }
       for (int c = 0; c < Channels; ++c)
       {
-        this->Escape[(p * FaceCount + pixel.ReceivingFace[a]) * Channels + c] += weight[c] *
-          share * (uniformEscape[c] * centre[c] + (1.0 - uniformEscape[c]) * slot[c]);
+        this->Escape[(p * FaceCount + pixel.ReceivingFace[a]) * Channels + c] +=
+          weight[c] * share * (uniformEscape[c] * centre[c] + (1.0 - uniformEscape[c]) * slot[c]);
       }
     }
   }
@@ -236,7 +237,7 @@ private:
    */
   std::int64_t Quanta(double crossSection) const
   {
-    return static_cast<std::int64_t>(crossSection / this->Quantum + 0.5);
+    return static_cast<std::int64_t>(crossSection * this->UnitsPerCrossSection + 0.5);
   }
 
   const Medium& TheMedium;
@@ -245,6 +246,7 @@ private:
   std::vector<double>& Escape;
   std::vector<PixelWalk> Walks;
   double Quantum = 0.0; ///< the cross-section of one fixed-point unit
+  double UnitsPerCrossSection = 0.0;
   vtkSMPThreadLocal<std::vector<std::int64_t>> Collection;
   vtkSMPThreadLocal<std::vector<double>> Weights;
 };
@@ -273,7 +275,8 @@ void TransportBalance::Show(const std::vector<float>& faces, std::vector<float>&
       double mean = 0.0;
       for (int f = 0; f < FaceCount; ++f)
       {
-        mean += static_cast<double>(this->MeanWeight[first + f * channels]) * faces[first + f * channels];
+        mean +=
+          static_cast<double>(this->MeanWeight[first + f * channels]) * faces[first + f * channels];
       }
       for (int f = 0; f < FaceCount; ++f)
       {
@@ -328,7 +331,8 @@ TransportBalance BalanceTransport(
   bool any = false;
   const auto record = [&](double correction)
   {
-    balance.SmallestCorrection = any ? std::min(balance.SmallestCorrection, correction) : correction;
+    balance.SmallestCorrection =
+      any ? std::min(balance.SmallestCorrection, correction) : correction;
     balance.LargestCorrection = any ? std::max(balance.LargestCorrection, correction) : correction;
     any = true;
   };
@@ -372,8 +376,7 @@ TransportBalance BalanceTransport(
       }
       for (int f = 0; f < FaceCount; ++f)
       {
-        balance.Coupling[at(f)] =
-          static_cast<float>(shared * (whole - balance.Correction[at(f)]));
+        balance.Coupling[at(f)] = static_cast<float>(shared * (whole - balance.Correction[at(f)]));
         balance.MeanWeight[at(f)] = static_cast<float>(power.PerFace[f] / sent);
       }
       if (std::isinf(sigma))

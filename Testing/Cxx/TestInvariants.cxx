@@ -80,8 +80,8 @@ TEST(Invariants, EnergyBalanceNextToOpaqueSurfaces)
       settings.Seed = 5;
       MonteCarloResult walk;
       ASSERT_TRUE(MonteCarlo(medium, settings).Solve(walk));
-      std::printf("wall: absorbed %.5f, Monte Carlo %.5f\n", result.AbsorbedPower[0],
-        walk.AbsorbedPower[0]);
+      std::printf(
+        "wall: absorbed %.5f, Monte Carlo %.5f\n", result.AbsorbedPower[0], walk.AbsorbedPower[0]);
       EXPECT_NEAR(result.AbsorbedPower[0], walk.AbsorbedPower[0], 0.01 * walk.AbsorbedPower[0]);
     }
   }

@@ -43,8 +43,8 @@ RandomCase MakeCase(std::mt19937& random)
   const bool anisotropic = unit(random) < 0.3;
   const float g = static_cast<float>(-0.8 + 1.6 * unit(random));
   bool emitting = false;
-  // A third of the cases only empty and thin voxels (where the gather is nearly reciprocal), the rest
-  // all kinds side by side.
+  // A third of the cases only empty and thin voxels (where the gather is nearly reciprocal), the
+  // rest all kinds side by side.
   const bool thinOnly = unit(random) < 1.0 / 3.0;
   for (std::size_t n = 0; n < medium.GetNumberOfVoxels(); ++n)
   {

@@ -186,8 +186,8 @@ TEST(TransportBalance, OpticallyThinMediaNeedAlmostNoCorrection)
   settings.ConvergenceTolerance = 1e-6;
   SolverResult result;
   ASSERT_TRUE(FlatSolver(medium, settings).Solve(result));
-  std::printf("thin scattering cube: correction %.6f .. %.6f\n",
-    result.SmallestTransportCorrection, result.LargestTransportCorrection);
+  std::printf("thin scattering cube: correction %.6f .. %.6f\n", result.SmallestTransportCorrection,
+    result.LargestTransportCorrection);
   EXPECT_GT(result.SmallestTransportCorrection, 1.0 - 1e-3);
   EXPECT_LT(result.LargestTransportCorrection, 1.0 + 1e-3);
 }
