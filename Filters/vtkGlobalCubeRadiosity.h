@@ -217,10 +217,10 @@ public:
   enum AccuracyType
   {
     CUSTOM = 0,   ///< the properties as set (their defaults are the PRECISE settings)
-    DRAFT = 1,    ///< R 4, tolerance 1e-2: 9.5% / 4.4% at 6% / 5% of the time
-    BALANCED = 2, ///< R 8, tolerance 1e-3: 3.0% / 1.2% at 20% / 26% of the time
+    DRAFT = 1,    ///< R 4, tolerance 1e-2: 9.5% / 4.3% at 4% / 5% of the time
+    BALANCED = 2, ///< R 8, tolerance 1e-3: 3.0% / 1.1% at 21% / 23% of the time
     PRECISE = 3,  ///< R 16, tolerance 1e-4, flat: 0.8% / 0.3%
-    REFERENCE = 4 ///< R 64, tolerance 1e-6, flat: 0.09% / 0.03% at 18x / 23x the time
+    REFERENCE = 4 ///< R 64, tolerance 1e-6, flat: 0.09% / 0.07% at 21x / 23x the time
   };
 
   ///@{
