@@ -181,11 +181,8 @@ TEST(TransportBalance, OpticallyThinMediaNeedAlmostNoCorrection)
   // within 1e-3 of one (it is what the energy balance missed before the correction).
   const Medium medium =
     ToMedium(SceneLibrary::Make("scattering-cube", 12, { { "beta", 0.5 }, { "albedo", 0.5 } }));
-  SolverSettings settings;
-  settings.FrameBufferSize = 8;
-  settings.ConvergenceTolerance = 1e-6;
-  SolverResult result;
-  ASSERT_TRUE(FlatSolver(medium, settings).Solve(result));
+  const SolverResult result = test::Solve(medium, 8, 1e-6);
+  ASSERT_TRUE(result.Converged);
   std::printf("thin scattering cube: correction %.6f .. %.6f\n", result.SmallestTransportCorrection,
     result.LargestTransportCorrection);
   EXPECT_GT(result.SmallestTransportCorrection, 1.0 - 1e-3);
