@@ -2,6 +2,7 @@ add_executable(globalcube
   globalcube.cxx
   CommandLine.cxx
   ReaderHazards.cxx
+  ChildProcess.cxx
   BenchCommand.cxx
   Studies.cxx
   HierarchyStudies.cxx

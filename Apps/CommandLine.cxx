@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "CommandLine.h"
 
+#include "ChildProcess.h"
 #include "ReaderHazards.h"
 
 #include "vtkGlobalCubeOffscreenWindow.h"
@@ -162,6 +163,37 @@ void ErrorCollector::ThrowIfError(const std::string& context) const
   }
 }
 
+namespace
+{
+/// Read @p path with VTK's reader; the image as a .vti of our own writer (uncompressed, raw).
+std::string ReadAndReencode(const std::string& path)
+{
+  vtkNew<vtkXMLImageDataReader> reader;
+  ErrorCollector errors;
+  errors.Watch(reader);
+  reader->SetFileName(path.c_str());
+  reader->Update();
+  errors.ThrowIfError("cannot read '" + path + "': ");
+  if (reader->GetErrorCode() != 0 || !reader->GetOutput() ||
+    reader->GetOutput()->GetNumberOfPoints() == 0)
+  {
+    throw UsageError("cannot read '" + path + "': the file is truncated or holds no image");
+  }
+  vtkNew<vtkXMLImageDataWriter> writer;
+  writer->SetInputData(reader->GetOutput());
+  writer->WriteToOutputStringOn();
+  writer->SetDataModeToAppended();
+  writer->EncodeAppendedDataOff();
+  writer->SetCompressorTypeToNone();
+  writer->SetHeaderTypeToUInt64();
+  if (!writer->Write())
+  {
+    throw UsageError("cannot read '" + path + "': its image cannot be passed on");
+  }
+  return writer->GetOutputString();
+}
+} // namespace
+
 vtkSmartPointer<vtkImageData> ReadImage(const std::string& path)
 {
   std::ifstream probe(path, std::ios::binary);
@@ -181,18 +213,30 @@ vtkSmartPointer<vtkImageData> ReadImage(const std::string& path)
   {
     throw UsageError("cannot read '" + path + "': " + hazard);
   }
+  // The reader runs in a child process (ChildProcess.h): here only its well-formed re-encoding
+  // is parsed.
+  std::string image;
+  try
+  {
+    image = RunInChildProcess([&path]() { return ReadAndReencode(path); });
+  }
+  catch (const ChildProcessFailed& error)
+  {
+    throw UsageError(error.what());
+  }
+  catch (const ChildProcessDied& error)
+  {
+    throw UsageError("cannot read '" + path + "': VTK's XML reader crashed on it (" + error.what() +
+      "); the file is malformed");
+  }
+  reader->ReadFromInputStringOn();
+  reader->SetInputString(image);
+  image.clear();
   ErrorCollector errors;
   errors.Watch(reader);
-  reader->SetFileName(path.c_str());
   reader->Update();
   errors.ThrowIfError("cannot read '" + path + "': ");
-  if (reader->GetErrorCode() != 0 || !reader->GetOutput() ||
-    reader->GetOutput()->GetNumberOfPoints() == 0)
-  {
-    throw UsageError("cannot read '" + path + "': the file is truncated or holds no image");
-  }
-  vtkSmartPointer<vtkImageData> image = reader->GetOutput();
-  return image;
+  return reader->GetOutput();
 }
 
 void WriteImage(vtkImageData* image, const std::string& path)

@@ -8,6 +8,9 @@
  * its tuples (vtkXMLDataReader::ReadPieceData); and it allocates whatever the
  * header of a compressed array announces (one word per block) before reading any of it, so a
  * file of 1 KiB can make it take 16 GiB.
+ *
+ * These are refused with a reason that names the fault. Every other crash of the reader ends in
+ * the child process the command line reads in (ChildProcess.h), with a generic reason.
  */
 #ifndef globalcube_ReaderHazards_h
 #define globalcube_ReaderHazards_h

@@ -4,3 +4,9 @@ add_test(NAME CommandLine.ErrorsAndOutputs
     "${CMAKE_CURRENT_BINARY_DIR}/work" "${CMAKE_SOURCE_DIR}/Data")
 set_tests_properties(CommandLine.ErrorsAndOutputs PROPERTIES TIMEOUT 300
   ENVIRONMENT_MODIFICATION "DISPLAY=unset:")
+
+# The child process the command line reads in (GoogleTest, the Apps source compiled in).
+add_executable(TestChildProcess TestChildProcess.cxx "${CMAKE_SOURCE_DIR}/Apps/ChildProcess.cxx")
+target_include_directories(TestChildProcess PRIVATE "${CMAKE_SOURCE_DIR}/Apps")
+target_link_libraries(TestChildProcess PRIVATE GTest::gtest GTest::gtest_main)
+gtest_discover_tests(TestChildProcess DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120)

@@ -105,6 +105,11 @@ corpus="$data/../Testing/Fuzz/corpus"
 expect_error "piece outside the whole extent" "a Piece's Extent (0 4 0 3 0 3) is not inside the WholeExtent" "$globalcube" solve "$corpus/segv-piece-outside-whole-extent.vti" -o out.vti
 expect_error "short ascii cell array" "the ascii array 'A' of a Piece's CellData holds" "$globalcube" solve "$corpus/segv-short-ascii-celldata.vti" -o out.vti
 expect_error "two cell arrays of one name" "a Piece's CellData holds two arrays named 'A'" "$globalcube" solve "$corpus/segv-duplicate-celldata-array-name.vti" -o out.vti
+# Crashes no check recognises end in the child process that reads (Apps/ChildProcess.h).
+for crash in segv-truncated-base64-celldata segv-offset-without-appended-data segv-short-base64-vector-celldata; do
+  expect_error "reader crash: $crash" "cannot read '$corpus/$crash.vti': VTK's XML reader crashed on it (killed by signal 11" "$globalcube" solve "$corpus/$crash.vti" -o out.vti --json summary.json
+  expect_error "reader crash (picture): $crash" "VTK's XML reader crashed on it" "$globalcube" picture "$corpus/$crash.vti" Source -o out.vti
+done
 expect_error "compression header" "a compressed array's header announces more blocks than the whole file holds" "$globalcube" solve "$corpus/oom-compression-header-block-count.vti" -o out.vti
 expect_error "Source beyond single precision" "must be finite, >= 0 and at most 1e30" "$globalcube" solve "$corpus/inf-source-3.4e38-isothermal-cube-cells.vti" -o out.vti
 expect_error "unknown option" "unknown option '--frame'" "$globalcube" solve scene.vti -o out.vti --frame 4

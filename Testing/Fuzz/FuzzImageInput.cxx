@@ -8,7 +8,8 @@
  * the run must end in a UsageError, in filter errors with no output, or in finite results: a
  * crash, a hang, an uncaught exception or a NaN/Inf in the outputs (abort() here) is a bug, and
  * libFuzzer keeps the input that did it. Its first findings are refused by ReadImage now (VTK
- * reader crashes, Apps/ReaderHazards.h) or fixed in the solver (Anisotropy near +-1, Sources near
+ * reader crashes, Apps/ReaderHazards.h; any other reader crash ends in ReadImage's child process,
+ * Apps/ChildProcess.h) or fixed in the solver (Anisotropy near +-1, Sources near
  * the float range); the corpus keeps them.
  *
  * The file goes through a real temporary file (not vtkXMLReader's input string) because

@@ -45,11 +45,12 @@ add_executable(FuzzImageInput
   "${CMAKE_CURRENT_SOURCE_DIR}/../FuzzImageInput.cxx"
   "${GLOBALCUBE_FUZZ_APPS_DIR}/CommandLine.cxx" # the command line's own ReadImage
   "${GLOBALCUBE_FUZZ_APPS_DIR}/ReaderHazards.cxx"
+  "${GLOBALCUBE_FUZZ_APPS_DIR}/ChildProcess.cxx"
   ${_gc_module_sources})
 # Their warnings are the main build's business (g++, its own flags).
 set_source_files_properties("${GLOBALCUBE_FUZZ_APPS_DIR}/CommandLine.cxx"
-  "${GLOBALCUBE_FUZZ_APPS_DIR}/ReaderHazards.cxx" ${_gc_module_sources}
-  PROPERTIES COMPILE_OPTIONS -w)
+  "${GLOBALCUBE_FUZZ_APPS_DIR}/ReaderHazards.cxx" "${GLOBALCUBE_FUZZ_APPS_DIR}/ChildProcess.cxx"
+  ${_gc_module_sources} PROPERTIES COMPILE_OPTIONS -w)
 target_include_directories(FuzzImageInput PRIVATE "${GLOBALCUBE_FUZZ_APPS_DIR}" ${_gc_include_dirs})
 list(TRANSFORM _gc_components PREPEND "VTK::" OUTPUT_VARIABLE _gc_vtk_libraries)
 target_link_libraries(FuzzImageInput PRIVATE ${_gc_vtk_libraries} ${_gc_other_libraries})
