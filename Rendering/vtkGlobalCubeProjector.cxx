@@ -808,7 +808,7 @@ std::string vtkGlobalCubeProjector::CheckSupport(
   if (GetInteger(GL_MAX_DRAW_BUFFERS) < AtlasTargets ||
     GetInteger(GL_MAX_COLOR_ATTACHMENTS) < AtlasTargets)
   {
-    return "the OpenGL context has fewer than 5 draw buffers";
+    return "the OpenGL context has fewer than " + std::to_string(AtlasTargets) + " draw buffers";
   }
   if (GetInteger(GL_MAX_TEXTURE_IMAGE_UNITS) < TexturesPerPass)
   {

@@ -4,8 +4,9 @@
 // hazy, thick and opaque voxels side by side, albedo up to 0.95, sparse sources over 24 decades,
 // Henyey-Greenstein g -- and on every case the invariants a user relies on: finite non-negative
 // outputs, no energy created, a residual that does not grow, the same answer twice and for one or
-// two threads. GLOBALCUBE_RANDOM_CASES sets the number of cases (default 300);
-// GLOBALCUBE_TEST_BACKEND=opengl runs them on the OpenGL backend.
+// two threads. GLOBALCUBE_RANDOM_CASES sets the number of cases (default 300), and
+// GLOBALCUBE_RANDOM_FIRST_CASE the first one solved (default 0: a failing case i reruns alone with
+// first case i and i + 1 cases); GLOBALCUBE_TEST_BACKEND=opengl runs them on the OpenGL backend.
 #include "TestHelpers.h"
 
 #include <gtest/gtest.h>
@@ -87,18 +88,29 @@ int NumberOfCases()
   const char* text = std::getenv("GLOBALCUBE_RANDOM_CASES");
   return text ? std::max(1, std::atoi(text)) : 300;
 }
+
+int FirstCase()
+{
+  const char* text = std::getenv("GLOBALCUBE_RANDOM_FIRST_CASE");
+  return text ? std::max(0, std::atoi(text)) : 0;
+}
 } // namespace
 
 TEST(RandomizedCases, InvariantsHoldOnEveryCase)
 {
   std::mt19937 random(20261212);
   const int cases = NumberOfCases();
+  const int first = FirstCase();
   double worstImbalance = 0.0;
   double worstThinImbalance = 0.0;
   int thinCases = 0;
   for (int i = 0; i < cases; ++i)
   {
-    const RandomCase c = MakeCase(random);
+    const RandomCase c = MakeCase(random); // every case, so that case i is the same from any first
+    if (i < first)
+    {
+      continue;
+    }
     SCOPED_TRACE("case " + std::to_string(i) + ": " + c.Description);
     ASSERT_EQ(c.TheMedium.Validate(), "");
     thinCases += c.Thin ? 1 : 0;
@@ -150,5 +162,5 @@ TEST(RandomizedCases, InvariantsHoldOnEveryCase)
   }
   std::printf("%d random cases: %d without thick or opaque voxels, largest |imbalance| %.3e; with "
               "them, %.3e\n",
-    cases, thinCases, worstThinImbalance, worstImbalance);
+    cases - first, thinCases, worstThinImbalance, worstImbalance);
 }
