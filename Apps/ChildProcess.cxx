@@ -1,11 +1,13 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "ChildProcess.h"
 
+#include <cmath>
 #include <cstdint>
 #include <cstring>
 
 #ifndef _WIN32
 #include <csignal>
+#include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -17,7 +19,7 @@ namespace globalcube
 namespace cli
 {
 #ifdef _WIN32
-std::string RunInChildProcess(const std::function<std::string()>& work)
+std::string RunInChildProcess(const std::function<std::string()>& work, double)
 {
   try
   {
@@ -55,8 +57,15 @@ bool WriteAll(int descriptor, const char* data, std::size_t size)
   return true;
 }
 
-[[noreturn]] void RunChild(int descriptor, const std::function<std::string()>& work)
+[[noreturn]] void RunChild(
+  int descriptor, const std::function<std::string()>& work, double cpuSeconds)
 {
+  if (cpuSeconds > 0.0)
+  {
+    const rlim_t seconds = static_cast<rlim_t>(std::ceil(cpuSeconds));
+    const rlimit limit = { seconds, seconds + 1 };
+    ::setrlimit(RLIMIT_CPU, &limit);
+  }
   // A crash must end the child plainly, not in handlers it inherited (a sanitizer's or a
   // fuzzer's, which would report the parent's input as their own finding).
   for (int fatal : { SIGSEGV, SIGBUS, SIGABRT, SIGFPE, SIGILL })
@@ -121,7 +130,7 @@ std::string DescribeEnd(int status)
 }
 } // namespace
 
-std::string RunInChildProcess(const std::function<std::string()>& work)
+std::string RunInChildProcess(const std::function<std::string()>& work, double cpuSeconds)
 {
   int pipeEnds[2];
   if (::pipe(pipeEnds) != 0)
@@ -139,7 +148,7 @@ std::string RunInChildProcess(const std::function<std::string()>& work)
   if (child == 0)
   {
     ::close(pipeEnds[0]);
-    RunChild(pipeEnds[1], work);
+    RunChild(pipeEnds[1], work, cpuSeconds);
   }
   ::close(pipeEnds[1]);
   std::string received = ReadAll(pipeEnds[0]);
@@ -157,7 +166,7 @@ std::string RunInChildProcess(const std::function<std::string()>& work)
     WIFEXITED(status) && WEXITSTATUS(status) == 0;
   if (!complete)
   {
-    throw ChildProcessDied(DescribeEnd(status));
+    throw ChildProcessDied(DescribeEnd(status), WIFSIGNALED(status) ? WTERMSIG(status) : 0);
   }
   const char tag = received[0];
   received.erase(0, HeaderSize);

@@ -30,6 +30,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <csignal>
 #include <cstdio>
 #include <fstream>
 #include <iomanip>
@@ -215,10 +216,13 @@ vtkSmartPointer<vtkImageData> ReadImage(const std::string& path)
   }
   // The reader runs in a child process (ChildProcess.h): here only its well-formed re-encoding
   // is parsed.
+  // VTK's reader also loops for hours on some malformed files (a NumberOfComponents of 2^31):
+  // it gets 5 s of CPU time and 1 s per MiB, far more than any well-formed file needs.
+  const double cpuSeconds = 5.0 + static_cast<double>(bytes.size()) / (1 << 20);
   std::string image;
   try
   {
-    image = RunInChildProcess([&path]() { return ReadAndReencode(path); });
+    image = RunInChildProcess([&path]() { return ReadAndReencode(path); }, cpuSeconds);
   }
   catch (const ChildProcessFailed& error)
   {
@@ -226,6 +230,12 @@ vtkSmartPointer<vtkImageData> ReadImage(const std::string& path)
   }
   catch (const ChildProcessDied& error)
   {
+    if (error.Signal == SIGXCPU)
+    {
+      throw UsageError("cannot read '" + path + "': VTK's XML reader did not finish it in " +
+        std::to_string(static_cast<int>(std::ceil(cpuSeconds))) +
+        " s of CPU time; the file is malformed");
+    }
     throw UsageError("cannot read '" + path + "': VTK's XML reader crashed on it (" + error.what() +
       "); the file is malformed");
   }

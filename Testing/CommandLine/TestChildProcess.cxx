@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // The child process the command line reads its input in (Apps/ChildProcess.h): what the work
-// returns comes back whole, what it throws comes back as its message, and a child that dies is
-// an error in the parent, not a crash of it.
+// returns comes back whole, what it throws comes back as its message, and a child that dies or
+// runs past its CPU time is an error in the parent, not a crash or a hang of it.
 #include "ChildProcess.h"
 
 #include <gtest/gtest.h>
@@ -71,5 +71,26 @@ TEST(ChildProcess, ExitWithoutResultIsAnError)
   catch (const ChildProcessDied& error)
   {
     EXPECT_STREQ(error.what(), "exited with status 3 before its result");
+    EXPECT_EQ(error.Signal, 0);
+  }
+}
+
+TEST(ChildProcess, WorkPastItsCpuTimeIsStopped)
+{
+  try
+  {
+    RunInChildProcess(
+      []() -> std::string
+      {
+        for (volatile unsigned long spin = 0;; spin = spin + 1)
+        {
+        }
+      },
+      1.0);
+    FAIL() << "no exception";
+  }
+  catch (const ChildProcessDied& error)
+  {
+    EXPECT_EQ(error.Signal, SIGXCPU) << error.what();
   }
 }

@@ -110,6 +110,7 @@ for crash in segv-truncated-base64-celldata segv-offset-without-appended-data se
   expect_error "reader crash: $crash" "cannot read '$corpus/$crash.vti': VTK's XML reader crashed on it (killed by signal 11" "$globalcube" solve "$corpus/$crash.vti" -o out.vti --json summary.json
   expect_error "reader crash (picture): $crash" "VTK's XML reader crashed on it" "$globalcube" picture "$corpus/$crash.vti" Source -o out.vti
 done
+expect_error "reader loop" "cannot read '$corpus/hang-component-count-beyond-int.vti': VTK's XML reader did not finish it in 6 s of CPU time" "$globalcube" solve "$corpus/hang-component-count-beyond-int.vti" -o out.vti --json summary.json
 expect_error "compression header" "a compressed array's header announces more blocks than the whole file holds" "$globalcube" solve "$corpus/oom-compression-header-block-count.vti" -o out.vti
 expect_error "Source beyond single precision" "must be finite, >= 0 and at most 1e30" "$globalcube" solve "$corpus/inf-source-3.4e38-isothermal-cube-cells.vti" -o out.vti
 expect_error "unknown option" "unknown option '--frame'" "$globalcube" solve scene.vti -o out.vti --frame 4

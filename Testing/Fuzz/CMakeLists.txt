@@ -64,11 +64,12 @@ add_test(NAME Fuzz.ImageInput
 add_test(NAME Fuzz.ImageInput.Long
   COMMAND "${CMAKE_COMMAND}" ${_gc_fuzz_run} -DNAME=long -DSECONDS=900
     -P "${CMAKE_CURRENT_SOURCE_DIR}/RunFuzz.cmake")
-# All build the same clang project: never at the same time. libFuzzer's search still finds VTK 9.2
-# reader crashes that ReaderHazards does not refuse yet (the seeded run passed at 5223de1 and found
-# a SIGSEGV in vtkXMLDataReader::ReadPieceData after 10064 inputs at ef81161, whose code differs
-# only in comments): all three runs are outside the default suite (label long) until it finds none.
-set_tests_properties(Fuzz.ImageInput.Deterministic PROPERTIES TIMEOUT 600 LABELS "fuzz;long"
+# All build the same clang project: never at the same time. Outside the default suite (label
+# long): the seeded search depends on the instrumented binary, so a finding at one commit says
+# nothing of the next. Since ReadImage reads in a child process (Apps/ChildProcess.h), a VTK reader
+# crash is a UsageError here too; the fork per input brought the seeded run from over 33 to about
+# 25 inputs a second on this machine, hence its 20 minutes.
+set_tests_properties(Fuzz.ImageInput.Deterministic PROPERTIES TIMEOUT 1200 LABELS "fuzz;long"
   RESOURCE_LOCK globalcube_fuzz_build ENVIRONMENT_MODIFICATION "DISPLAY=unset:")
 set_tests_properties(Fuzz.ImageInput PROPERTIES TIMEOUT 600 LABELS "fuzz;long"
   RESOURCE_LOCK globalcube_fuzz_build ENVIRONMENT_MODIFICATION "DISPLAY=unset:")
