@@ -4,7 +4,7 @@
  * Work that may crash the process, run in a forked child. VTK 9.2's XML readers crash (SIGSEGV,
  * heap corruption) on malformed files in more ways than can be recognised beforehand
  * (ReaderHazards.h lists the ones Fuzz.ImageInput found first, and each long fuzz run finds
- * another; some make it loop for hours), so the command line reads its input in a child: a
+ * another; some make it loop), so the command line reads its input in a child: a
  * reader that dies there, or runs past its CPU time, becomes a clear error here, and the parent
  * only ever parses what the child wrote itself.
  */

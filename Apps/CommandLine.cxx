@@ -216,8 +216,8 @@ vtkSmartPointer<vtkImageData> ReadImage(const std::string& path)
   }
   // The reader runs in a child process (ChildProcess.h): here only its well-formed re-encoding
   // is parsed.
-  // VTK's reader also loops for hours on some malformed files (a NumberOfComponents of 2^31):
-  // it gets 5 s of CPU time and 1 s per MiB, far more than any well-formed file needs.
+  // VTK's reader also loops on some malformed files (Fuzz corpus hang-component-count-beyond-int:
+  // still in vtkXMLReader::CreateArray after a minute): it gets 5 s of CPU time and 1 s per MiB.
   const double cpuSeconds = 5.0 + static_cast<double>(bytes.size()) / (1 << 20);
   std::string image;
   try
