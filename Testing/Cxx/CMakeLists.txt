@@ -33,28 +33,65 @@ foreach (_gc_test IN LISTS _gc_unit_tests _gc_physics_tests _gc_hierarchy_tests 
     GLOBALCUBE_REFERENCE_DIR="${GLOBALCUBE_REFERENCE_DIR}")
 endforeach ()
 
-# Everything that draws or computes with OpenGL runs headless: no DISPLAY, no X server.
-set(_gc_headless ENVIRONMENT_MODIFICATION "DISPLAY=unset:")
+# The environments of the discovered tests are set after discovery, by a script that ctest reads
+# after the discovered tests: gtest_discover_tests (CMake 3.25) flattens a list-valued property
+# (ENVIRONMENT "A=1;B=2" became ENVIRONMENT A=1 and a stray property "B=2", so the randomized
+# OpenGL test ran its default 300 cases instead of 100, with DISPLAY set where there was one).
+#   _gc_test_environment(<TEST_LIST variable> [ENVIRONMENT <VAR=value>...] [HEADLESS|THREADED])
+# HEADLESS: no DISPLAY, no X server, for everything that draws or computes with OpenGL; and Mesa's
+# llvmpipe rasterizes on the calling thread (LP_NUM_THREADS=0). Its rasterizer threads cost time
+# on these small grids (label opengl less the randomized cases: 218 s with them, 169 s without,
+# one run each on this 2-core machine with its other core busy), and with them Mesa 22.3
+# corrupted its heap in about one of 40 runs of the randomized OpenGL cases (inside
+# swrast_dri.so; ASAN and valgrind find nothing in this code). THREADED: headless with
+# llvmpipe's default threads (the .OpenGLThreads cases under label long).
+set(_gc_headless "DISPLAY=unset:;LP_NUM_THREADS=set:0")
+set(_gc_environment_script "")
+macro(_gc_test_environment test_list)
+  cmake_parse_arguments(_gc_env "HEADLESS;THREADED" "" "ENVIRONMENT" ${ARGN})
+  set(_gc_modification "")
+  if (_gc_env_HEADLESS)
+    set(_gc_modification "${_gc_headless}")
+  elseif (_gc_env_THREADED)
+    set(_gc_modification "DISPLAY=unset:;LP_NUM_THREADS=unset:")
+  endif ()
+  string(APPEND _gc_environment_script
+    "foreach (_gc_test IN LISTS ${test_list})\n"
+    "  set_tests_properties(\"\${_gc_test}\" PROPERTIES\n"
+    "    ENVIRONMENT \"${_gc_env_ENVIRONMENT}\" ENVIRONMENT_MODIFICATION \"${_gc_modification}\")\n"
+    "endforeach ()\n")
+endmacro()
+
 foreach (_gc_test IN LISTS _gc_unit_tests _gc_filter_tests)
   gtest_discover_tests(${_gc_test} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
 endforeach ()
-# The randomized cases: many more under label long, and a hundred on the OpenGL backend.
+# The randomized cases: many more under label long, and a hundred on the OpenGL backend (again with
+# llvmpipe's rasterizer threads under label long).
 gtest_discover_tests(TestRandomizedCases DISCOVERY_TIMEOUT 60 TEST_SUFFIX .Many
-  PROPERTIES TIMEOUT 3600 LABELS long ENVIRONMENT "GLOBALCUBE_RANDOM_CASES=3000")
+  TEST_LIST _gc_randomized_many PROPERTIES TIMEOUT 3600 LABELS long)
+_gc_test_environment(_gc_randomized_many ENVIRONMENT GLOBALCUBE_RANDOM_CASES=3000)
 gtest_discover_tests(TestRandomizedCases DISCOVERY_TIMEOUT 60 TEST_SUFFIX .OpenGL
-  PROPERTIES TIMEOUT 900 LABELS opengl
-  ENVIRONMENT "GLOBALCUBE_TEST_BACKEND=opengl;GLOBALCUBE_RANDOM_CASES=100" ${_gc_headless})
+  TEST_LIST _gc_randomized_opengl PROPERTIES TIMEOUT 900 LABELS opengl)
+_gc_test_environment(_gc_randomized_opengl HEADLESS
+  ENVIRONMENT GLOBALCUBE_TEST_BACKEND=opengl GLOBALCUBE_RANDOM_CASES=100)
+gtest_discover_tests(TestRandomizedCases DISCOVERY_TIMEOUT 60 TEST_SUFFIX .OpenGLThreads
+  TEST_LIST _gc_randomized_threads PROPERTIES TIMEOUT 900 LABELS long)
+_gc_test_environment(_gc_randomized_threads THREADED
+  ENVIRONMENT GLOBALCUBE_TEST_BACKEND=opengl GLOBALCUBE_RANDOM_CASES=100)
 # The hierarchy on both backends (issue: its convergence to the flat solve on each).
 gtest_discover_tests(TestHierarchicalSolver DISCOVERY_TIMEOUT 60
   PROPERTIES TIMEOUT 900 LABELS physics)
 gtest_discover_tests(TestHierarchicalSolver DISCOVERY_TIMEOUT 60 TEST_SUFFIX .OpenGL
-  PROPERTIES TIMEOUT 900 LABELS opengl ENVIRONMENT "GLOBALCUBE_TEST_BACKEND=opengl" ${_gc_headless})
+  TEST_LIST _gc_hierarchy_opengl PROPERTIES TIMEOUT 900 LABELS opengl)
+_gc_test_environment(_gc_hierarchy_opengl HEADLESS ENVIRONMENT GLOBALCUBE_TEST_BACKEND=opengl)
 # The hard cases again on the OpenGL backend (software renderer).
 gtest_discover_tests(TestHardCases DISCOVERY_TIMEOUT 60 TEST_SUFFIX .OpenGL
-  PROPERTIES TIMEOUT 900 LABELS opengl ENVIRONMENT "GLOBALCUBE_TEST_BACKEND=opengl" ${_gc_headless})
+  TEST_LIST _gc_hard_opengl PROPERTIES TIMEOUT 900 LABELS opengl)
+_gc_test_environment(_gc_hard_opengl HEADLESS ENVIRONMENT GLOBALCUBE_TEST_BACKEND=opengl)
 foreach (_gc_test IN LISTS _gc_rendering_tests)
   gtest_discover_tests(${_gc_test} DISCOVERY_TIMEOUT 60
-    PROPERTIES TIMEOUT 900 LABELS opengl ${_gc_headless})
+    TEST_LIST _gc_${_gc_test} PROPERTIES TIMEOUT 900 LABELS opengl)
+  _gc_test_environment(_gc_${_gc_test} HEADLESS)
 endforeach ()
 # The physics tests run on the CPU backend, and again on the OpenGL backend (software renderer,
 # about 4x slower here: label "long" alone -- gtest_discover_tests passes one label -- outside the
@@ -62,9 +99,13 @@ endforeach ()
 foreach (_gc_test IN LISTS _gc_physics_tests)
   gtest_discover_tests(${_gc_test} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900 LABELS physics)
   gtest_discover_tests(${_gc_test} DISCOVERY_TIMEOUT 60 TEST_SUFFIX .OpenGL
-    PROPERTIES TIMEOUT 3600 LABELS long
-    ENVIRONMENT "GLOBALCUBE_TEST_BACKEND=opengl" ${_gc_headless})
+    TEST_LIST _gc_${_gc_test}_opengl PROPERTIES TIMEOUT 3600 LABELS long)
+  _gc_test_environment(_gc_${_gc_test}_opengl HEADLESS ENVIRONMENT GLOBALCUBE_TEST_BACKEND=opengl)
 endforeach ()
+file(WRITE "${CMAKE_CURRENT_BINARY_DIR}/GlobalCubeTestEnvironment.cmake"
+  "${_gc_environment_script}")
+set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES
+  "${CMAKE_CURRENT_BINARY_DIR}/GlobalCubeTestEnvironment.cmake")
 
 # The regression images (vtkTesting, threshold 10): a failing run leaves the image and its
 # difference from the baseline in Testing/Temporary of the build tree.
@@ -81,5 +122,5 @@ foreach (_gc_picture IN ITEMS HazeBlockRadiositySlice LoungeVolume EntranceVolum
       "${CMAKE_SOURCE_DIR}/Testing/Data/Baseline/${_gc_picture}.png"
       "${CMAKE_BINARY_DIR}/Testing/Temporary")
   set_tests_properties(RegressionImage.${_gc_picture} PROPERTIES
-    TIMEOUT 300 LABELS "opengl;image" ${_gc_headless})
+    TIMEOUT 300 LABELS "opengl;image" ENVIRONMENT_MODIFICATION "${_gc_headless}")
 endforeach ()
