@@ -33,11 +33,13 @@ foreach (_gc_test IN LISTS _gc_unit_tests _gc_physics_tests _gc_hierarchy_tests 
     GLOBALCUBE_REFERENCE_DIR="${GLOBALCUBE_REFERENCE_DIR}")
 endforeach ()
 
-# The environments of the discovered tests are set after discovery, by a script that ctest reads
-# after the discovered tests: gtest_discover_tests (CMake 3.25) flattens a list-valued property
-# (ENVIRONMENT "A=1;B=2" became ENVIRONMENT A=1 and a stray property "B=2", so the randomized
-# OpenGL test ran its default 300 cases instead of 100, with DISPLAY set where there was one).
-#   _gc_test_environment(<TEST_LIST variable> [ENVIRONMENT <VAR=value>...] [HEADLESS|THREADED])
+# _gc_discover_tests(<target> TIMEOUT <s> [SUFFIX <suffix>] [LABEL <label>] [HEADLESS|THREADED]
+#                    [ENVIRONMENT <VAR=value>...])
+# gtest_discover_tests with an environment. gtest_discover_tests (CMake 3.25) flattens a
+# list-valued property (ENVIRONMENT "A=1;B=2" became ENVIRONMENT A=1 and a stray property "B=2",
+# so the randomized OpenGL test ran its default 300 cases instead of 100, with DISPLAY set where
+# there was one): the environment is set after discovery instead, by a script that ctest reads
+# after the discovered tests.
 # HEADLESS: no DISPLAY, no X server, for everything that draws or computes with OpenGL; and Mesa's
 # llvmpipe rasterizes on the calling thread (LP_NUM_THREADS=0). Its rasterizer threads cost time
 # on these small grids (label opengl less the randomized cases: 218 s with them, 169 s without,
@@ -47,60 +49,63 @@ endforeach ()
 # llvmpipe's default threads (the .OpenGLThreads cases under label long).
 set(_gc_headless "DISPLAY=unset:;LP_NUM_THREADS=set:0")
 set(_gc_environment_script "")
-macro(_gc_test_environment test_list)
-  cmake_parse_arguments(_gc_env "HEADLESS;THREADED" "" "ENVIRONMENT" ${ARGN})
-  set(_gc_modification "")
-  if (_gc_env_HEADLESS)
-    set(_gc_modification "${_gc_headless}")
-  elseif (_gc_env_THREADED)
-    set(_gc_modification "DISPLAY=unset:;LP_NUM_THREADS=unset:")
+function(_gc_discover_tests target)
+  cmake_parse_arguments(PARSE_ARGV 1 _gc "HEADLESS;THREADED" "SUFFIX;TIMEOUT;LABEL" "ENVIRONMENT")
+  string(MAKE_C_IDENTIFIER "_gc_tests_${target}${_gc_SUFFIX}" tests)
+  set(options TEST_LIST ${tests})
+  if (_gc_SUFFIX)
+    list(APPEND options TEST_SUFFIX ${_gc_SUFFIX})
   endif ()
-  string(APPEND _gc_environment_script
-    "foreach (_gc_test IN LISTS ${test_list})\n"
-    "  set_tests_properties(\"\${_gc_test}\" PROPERTIES\n"
-    "    ENVIRONMENT \"${_gc_env_ENVIRONMENT}\" ENVIRONMENT_MODIFICATION \"${_gc_modification}\")\n"
-    "endforeach ()\n")
-endmacro()
+  set(properties TIMEOUT ${_gc_TIMEOUT})
+  if (_gc_LABEL)
+    list(APPEND properties LABELS ${_gc_LABEL})
+  endif ()
+  gtest_discover_tests(${target} DISCOVERY_TIMEOUT 60 ${options} PROPERTIES ${properties})
+
+  set(modification "")
+  if (_gc_HEADLESS)
+    set(modification "${_gc_headless}")
+  elseif (_gc_THREADED)
+    set(modification "DISPLAY=unset:;LP_NUM_THREADS=unset:")
+  endif ()
+  if (_gc_ENVIRONMENT OR modification)
+    string(APPEND _gc_environment_script
+      "foreach (_gc_test IN LISTS ${tests})\n"
+      "  set_tests_properties(\"\${_gc_test}\" PROPERTIES\n"
+      "    ENVIRONMENT \"${_gc_ENVIRONMENT}\" ENVIRONMENT_MODIFICATION \"${modification}\")\n"
+      "endforeach ()\n")
+    set(_gc_environment_script "${_gc_environment_script}" PARENT_SCOPE)
+  endif ()
+endfunction()
 
 foreach (_gc_test IN LISTS _gc_unit_tests _gc_filter_tests)
-  gtest_discover_tests(${_gc_test} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
+  _gc_discover_tests(${_gc_test} TIMEOUT 900)
 endforeach ()
 # The randomized cases: many more under label long, and a hundred on the OpenGL backend (again with
 # llvmpipe's rasterizer threads under label long).
-gtest_discover_tests(TestRandomizedCases DISCOVERY_TIMEOUT 60 TEST_SUFFIX .Many
-  TEST_LIST _gc_randomized_many PROPERTIES TIMEOUT 3600 LABELS long)
-_gc_test_environment(_gc_randomized_many ENVIRONMENT GLOBALCUBE_RANDOM_CASES=3000)
-gtest_discover_tests(TestRandomizedCases DISCOVERY_TIMEOUT 60 TEST_SUFFIX .OpenGL
-  TEST_LIST _gc_randomized_opengl PROPERTIES TIMEOUT 900 LABELS opengl)
-_gc_test_environment(_gc_randomized_opengl HEADLESS
+_gc_discover_tests(TestRandomizedCases SUFFIX .Many TIMEOUT 3600 LABEL long
+  ENVIRONMENT GLOBALCUBE_RANDOM_CASES=3000)
+_gc_discover_tests(TestRandomizedCases SUFFIX .OpenGL TIMEOUT 900 LABEL opengl HEADLESS
   ENVIRONMENT GLOBALCUBE_TEST_BACKEND=opengl GLOBALCUBE_RANDOM_CASES=100)
-gtest_discover_tests(TestRandomizedCases DISCOVERY_TIMEOUT 60 TEST_SUFFIX .OpenGLThreads
-  TEST_LIST _gc_randomized_threads PROPERTIES TIMEOUT 900 LABELS long)
-_gc_test_environment(_gc_randomized_threads THREADED
+_gc_discover_tests(TestRandomizedCases SUFFIX .OpenGLThreads TIMEOUT 900 LABEL long THREADED
   ENVIRONMENT GLOBALCUBE_TEST_BACKEND=opengl GLOBALCUBE_RANDOM_CASES=100)
 # The hierarchy on both backends (issue: its convergence to the flat solve on each).
-gtest_discover_tests(TestHierarchicalSolver DISCOVERY_TIMEOUT 60
-  PROPERTIES TIMEOUT 900 LABELS physics)
-gtest_discover_tests(TestHierarchicalSolver DISCOVERY_TIMEOUT 60 TEST_SUFFIX .OpenGL
-  TEST_LIST _gc_hierarchy_opengl PROPERTIES TIMEOUT 900 LABELS opengl)
-_gc_test_environment(_gc_hierarchy_opengl HEADLESS ENVIRONMENT GLOBALCUBE_TEST_BACKEND=opengl)
+_gc_discover_tests(TestHierarchicalSolver TIMEOUT 900 LABEL physics)
+_gc_discover_tests(TestHierarchicalSolver SUFFIX .OpenGL TIMEOUT 900 LABEL opengl HEADLESS
+  ENVIRONMENT GLOBALCUBE_TEST_BACKEND=opengl)
 # The hard cases again on the OpenGL backend (software renderer).
-gtest_discover_tests(TestHardCases DISCOVERY_TIMEOUT 60 TEST_SUFFIX .OpenGL
-  TEST_LIST _gc_hard_opengl PROPERTIES TIMEOUT 900 LABELS opengl)
-_gc_test_environment(_gc_hard_opengl HEADLESS ENVIRONMENT GLOBALCUBE_TEST_BACKEND=opengl)
+_gc_discover_tests(TestHardCases SUFFIX .OpenGL TIMEOUT 900 LABEL opengl HEADLESS
+  ENVIRONMENT GLOBALCUBE_TEST_BACKEND=opengl)
 foreach (_gc_test IN LISTS _gc_rendering_tests)
-  gtest_discover_tests(${_gc_test} DISCOVERY_TIMEOUT 60
-    TEST_LIST _gc_${_gc_test} PROPERTIES TIMEOUT 900 LABELS opengl)
-  _gc_test_environment(_gc_${_gc_test} HEADLESS)
+  _gc_discover_tests(${_gc_test} TIMEOUT 900 LABEL opengl HEADLESS)
 endforeach ()
 # The physics tests run on the CPU backend, and again on the OpenGL backend (software renderer,
 # about 4x slower here: label "long" alone -- gtest_discover_tests passes one label -- outside the
 # default suite; `ctest -L long` runs them).
 foreach (_gc_test IN LISTS _gc_physics_tests)
-  gtest_discover_tests(${_gc_test} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900 LABELS physics)
-  gtest_discover_tests(${_gc_test} DISCOVERY_TIMEOUT 60 TEST_SUFFIX .OpenGL
-    TEST_LIST _gc_${_gc_test}_opengl PROPERTIES TIMEOUT 3600 LABELS long)
-  _gc_test_environment(_gc_${_gc_test}_opengl HEADLESS ENVIRONMENT GLOBALCUBE_TEST_BACKEND=opengl)
+  _gc_discover_tests(${_gc_test} TIMEOUT 900 LABEL physics)
+  _gc_discover_tests(${_gc_test} SUFFIX .OpenGL TIMEOUT 3600 LABEL long HEADLESS
+    ENVIRONMENT GLOBALCUBE_TEST_BACKEND=opengl)
 endforeach ()
 file(WRITE "${CMAKE_CURRENT_BINARY_DIR}/GlobalCubeTestEnvironment.cmake"
   "${_gc_environment_script}")
