@@ -26,7 +26,7 @@ set(CMAKE_INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
 if (NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
   set(Python3_EXECUTABLE /usr/bin/python3)
 endif ()
-# ParaView 5.11's VTK (DESIGN.md §8): VTK::mpi needs MPI::MPI_C to exist; ParaView's server
+# ParaView 5.11's VTK: VTK::mpi needs MPI::MPI_C to exist; ParaView's server
 # manager components build the plugin (no components would drag in Qt5 Svg/Help).
 find_package(MPI COMPONENTS C)
 find_package(ParaView REQUIRED COMPONENTS RemotingCore RemotingServerManager RemotingViews)
@@ -38,18 +38,19 @@ find_package(VTK REQUIRED COMPONENTS
 # The Python wrapping builds against the system Python that ParaView's VTK was built for.
 find_package(Python3 REQUIRED COMPONENTS Interpreter Development)
 
-# The module is defined by the top-level vtk.module. vtk_module_build() adds the directory that holds a
-# module's vtk.module as a subdirectory, and a project cannot add its own top level to itself. A small
-# forwarding directory in the build tree therefore carries a copy of vtk.module and includes
-# cmake/GlobalCubeModule.cmake, which declares the sources from Filters/ and Rendering/.
-set(_globalcube_module_dir "${CMAKE_BINARY_DIR}/module")
-configure_file(vtk.module "${_globalcube_module_dir}/vtk.module" COPYONLY)
-file(WRITE "${_globalcube_module_dir}/CMakeLists.txt"
-  "include(\"${CMAKE_SOURCE_DIR}/cmake/GlobalCubeModule.cmake\")\n")
-
+# The modules, one folder each: the core of the method, the VTK filters, the headless rendering
+# and the OpenGL backend (which implements the filters' sweep backend through VTK's object factory).
+# VTK_MODULE_AUTOINIT comes from vtkAutoInit.h: the module headers of GlobalCube::Filters (which is
+# IMPLEMENTABLE) and of its implementations include it.
+set_property(GLOBAL PROPERTY _vtk_module_autoinit_include "\"vtkAutoInit.h\"")
 vtk_module_scan(
-  MODULE_FILES      "${_globalcube_module_dir}/vtk.module"
-  REQUEST_MODULES   GlobalCube::GlobalCube
+  MODULE_FILES
+    "${CMAKE_SOURCE_DIR}/Core/vtk.module"
+    "${CMAKE_SOURCE_DIR}/Filters/vtk.module"
+    "${CMAKE_SOURCE_DIR}/Rendering/vtk.module"
+    "${CMAKE_SOURCE_DIR}/Backends/OpenGL/vtk.module"
+  REQUEST_MODULES   GlobalCube::Core GlobalCube::Filters GlobalCube::Rendering
+                    GlobalCube::BackendOpenGL
   PROVIDES_MODULES  globalcube_modules
   ENABLE_TESTS      OFF)
 vtk_module_build(

@@ -32,7 +32,7 @@
 #include "HaarPyramid.h"
 #include "MonteCarlo.h"
 #include "SceneLibrary.h"
-#include "vtkGlobalCubeProjector.h"
+#include "vtkGlobalCubeOpenGLSweepBackend.h"
 
 #include <vtkNew.h>
 
@@ -367,7 +367,7 @@ int BenchAccuracy(const Options& options)
   // Every scene and its rows first, so that a bad option or an unusable OpenGL context fails
   // before the long runs.
   std::vector<Scene> scenes;
-  vtkNew<vtkGlobalCubeProjector> projector;
+  vtkNew<vtkGlobalCubeOpenGLSweepBackend> projector;
   projector->SetDevice(ParseDevice(options.String("--device", "auto")));
   for (const auto& item :
     ParseNamedNumbers(options, "--scenes", "haze-block:8,wall:8,lounge:16:64", 2))

@@ -13,7 +13,7 @@
 #include "SceneLibrary.h"
 #include "TransportBalance.h"
 #include "vtkGlobalCubeOffscreenWindow.h"
-#include "vtkGlobalCubeProjector.h"
+#include "vtkGlobalCubeOpenGLSweepBackend.h"
 
 #include <vtkNew.h>
 #include <vtkSMPTools.h>
@@ -115,7 +115,7 @@ int BenchBackends(const Options& options)
 {
   const std::vector<int> sizes = ParseSizes(options.String("--sizes", "32,64"));
   const SolverSettings settings = BenchSettings(options);
-  vtkNew<vtkGlobalCubeProjector> projector;
+  vtkNew<vtkGlobalCubeOpenGLSweepBackend> projector;
   projector->SetDevice(ParseDevice(options.String("--device", "auto")));
   const std::string unsupported =
     projector->CheckSupport({ 64, 64, 64 }, 1, settings.FrameBufferSize);

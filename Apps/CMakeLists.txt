@@ -13,7 +13,10 @@ add_executable(globalcube
   PictureCommand.cxx)
 target_link_libraries(globalcube
   PRIVATE
-    GlobalCube::GlobalCube
+    GlobalCube::Core
+    GlobalCube::Filters
+    GlobalCube::Rendering
+    GlobalCube::BackendOpenGL
     VTK::CommonCore
     VTK::CommonDataModel
     VTK::CommonExecutionModel
@@ -28,6 +31,6 @@ target_link_libraries(globalcube
     VTK::RenderingContext2D
     VTK::RenderingContextOpenGL2
     VTK::RenderingVolumeOpenGL2)
-vtk_module_autoinit(TARGETS globalcube MODULES VTK::IOXML VTK::RenderingOpenGL2 VTK::RenderingFreeType
+vtk_module_autoinit(TARGETS globalcube MODULES GlobalCube::Filters GlobalCube::BackendOpenGL VTK::IOXML VTK::RenderingOpenGL2 VTK::RenderingFreeType
   VTK::RenderingContextOpenGL2 VTK::RenderingVolumeOpenGL2)
 install(TARGETS globalcube RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}")

@@ -13,10 +13,10 @@
 #ifndef vtkGlobalCubeMonteCarlo_h
 #define vtkGlobalCubeMonteCarlo_h
 
-#include "vtkGlobalCubeModule.h" // For export macro
+#include "vtkGlobalCubeFiltersModule.h" // For export macro
 #include "vtkGlobalCubeVolumeAlgorithm.h"
 
-class VTKGLOBALCUBE_EXPORT vtkGlobalCubeMonteCarlo : public vtkGlobalCubeVolumeAlgorithm
+class VTKGLOBALCUBEFILTERS_EXPORT vtkGlobalCubeMonteCarlo : public vtkGlobalCubeVolumeAlgorithm
 {
 public:
   static vtkGlobalCubeMonteCarlo* New();

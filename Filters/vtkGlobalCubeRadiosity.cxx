@@ -8,8 +8,7 @@
 #include "CubeTables.h"
 #include "HaarPyramid.h"
 #include "HierarchicalSolver.h"
-#include "vtkGlobalCubeOffscreenWindow.h"
-#include "vtkGlobalCubeProjector.h"
+#include "vtkGlobalCubeSweepBackend.h"
 
 #include <vtkCellData.h>
 #include <vtkDataSetAttributes.h>
@@ -279,13 +278,17 @@ int vtkGlobalCubeRadiosity::RequestData(
   globalcube::SweepOperatorFactory openGL;
   if (this->Backend != CPU)
   {
-    if (!this->Projector)
+    if (!this->SweepBackend)
     {
-      this->Projector = vtkSmartPointer<vtkGlobalCubeProjector>::New();
+      this->SweepBackend.TakeReference(vtkGlobalCubeSweepBackend::New());
     }
-    this->Projector->SetDevice(this->Device);
-    const std::string unsupported = this->Projector->CheckSupport(
-      medium.GetExtent(), medium.GetNumberOfChannels(), settings.FrameBufferSize);
+    std::string unsupported = "no accelerated backend is linked (GlobalCube::BackendOpenGL)";
+    if (this->SweepBackend)
+    {
+      this->SweepBackend->SetDevice(this->Device);
+      unsupported = this->SweepBackend->CheckSupport(
+        medium.GetExtent(), medium.GetNumberOfChannels(), settings.FrameBufferSize);
+    }
     if (!unsupported.empty() && this->Backend == OPENGL)
     {
       vtkErrorMacro(<< "Backend OpenGL: " << unsupported);
@@ -296,16 +299,14 @@ int vtkGlobalCubeRadiosity::RequestData(
       vtkWarningMacro(<< "Backend Auto runs the CPU backend: " << unsupported);
       backendNote = "Auto: " + unsupported;
     }
-    else if (this->Backend == AUTO && !this->Projector->IsHardware())
+    else if (this->Backend == AUTO && !this->SweepBackend->IsHardware())
     {
       backendNote = "Auto: the only OpenGL context is Mesa's software renderer, slower than the "
                     "CPU backend on the same cores";
     }
     else
     {
-      vtkGlobalCubeProjector* projector = this->Projector;
-      openGL = [projector](const globalcube::SweepContext& context)
-      { return projector->CreateSweep(context); };
+      openGL = this->SweepBackend->GetSweepFactory();
     }
   }
 

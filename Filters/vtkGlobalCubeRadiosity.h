@@ -34,7 +34,7 @@
 #ifndef vtkGlobalCubeRadiosity_h
 #define vtkGlobalCubeRadiosity_h
 
-#include "vtkGlobalCubeModule.h" // For export macro
+#include "vtkGlobalCubeFiltersModule.h" // For export macro
 #include "vtkGlobalCubeVolumeAlgorithm.h"
 
 #include "vtkSmartPointer.h" // For the OpenGL backend
@@ -43,9 +43,9 @@
 
 class vtkMultiBlockDataSet;
 class vtkTable;
-class vtkGlobalCubeProjector;
+class vtkGlobalCubeSweepBackend;
 
-class VTKGLOBALCUBE_EXPORT vtkGlobalCubeRadiosity : public vtkGlobalCubeVolumeAlgorithm
+class VTKGLOBALCUBEFILTERS_EXPORT vtkGlobalCubeRadiosity : public vtkGlobalCubeVolumeAlgorithm
 {
 public:
   static vtkGlobalCubeRadiosity* New();
@@ -283,8 +283,9 @@ private:
   struct PreviousOutputs;
   std::unique_ptr<PreviousOutputs> Previous;
   std::vector<int> LevelFrameBufferSizes;
-  /// The OpenGL backend, kept between runs with its context.
-  vtkSmartPointer<vtkGlobalCubeProjector> Projector;
+  /// The accelerated backend (vtkGlobalCubeSweepBackend's override), kept between runs with its
+  /// device; null where no module provides one.
+  vtkSmartPointer<vtkGlobalCubeSweepBackend> SweepBackend;
 };
 
 #endif

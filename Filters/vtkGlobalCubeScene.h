@@ -11,13 +11,13 @@
 #ifndef vtkGlobalCubeScene_h
 #define vtkGlobalCubeScene_h
 
-#include "vtkGlobalCubeModule.h" // For export macro
+#include "vtkGlobalCubeFiltersModule.h" // For export macro
 #include "vtkImageAlgorithm.h"
 
 #include <map>    // For std::map
 #include <string> // For std::string
 
-class VTKGLOBALCUBE_EXPORT vtkGlobalCubeScene : public vtkImageAlgorithm
+class VTKGLOBALCUBEFILTERS_EXPORT vtkGlobalCubeScene : public vtkImageAlgorithm
 {
 public:
   static vtkGlobalCubeScene* New();

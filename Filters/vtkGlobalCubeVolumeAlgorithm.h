@@ -12,7 +12,7 @@
 #ifndef vtkGlobalCubeVolumeAlgorithm_h
 #define vtkGlobalCubeVolumeAlgorithm_h
 
-#include "vtkGlobalCubeModule.h" // For export macro
+#include "vtkGlobalCubeFiltersModule.h" // For export macro
 #include "vtkImageAlgorithm.h"
 
 #include <string>
@@ -23,7 +23,7 @@ class Medium;
 }
 struct vtkGlobalCubeInputLayout;
 
-class VTKGLOBALCUBE_EXPORT vtkGlobalCubeVolumeAlgorithm : public vtkImageAlgorithm
+class VTKGLOBALCUBEFILTERS_EXPORT vtkGlobalCubeVolumeAlgorithm : public vtkImageAlgorithm
 {
 public:
   vtkTypeMacro(vtkGlobalCubeVolumeAlgorithm, vtkImageAlgorithm);

@@ -1,7 +1,8 @@
-# The ParaView plugin: the GlobalCube::GlobalCube module (built once by the top level) with its
-# server-manager proxies.
+# The ParaView plugin: the filters and the OpenGL backend (modules built once by the top level) with
+# the server-manager proxies. The backend registers itself with VTK's object factory as the plugin
+# loads; a server without it runs the filters on the CPU.
 paraview_add_plugin(GlobalCubePlugin
   VERSION             "${PROJECT_VERSION}"
-  MODULES             GlobalCube::GlobalCube
+  MODULES             GlobalCube::Filters GlobalCube::BackendOpenGL
   SERVER_MANAGER_XML  GlobalCube.xml
   XML_DOCUMENTATION   OFF)

@@ -18,11 +18,11 @@
 #define vtkGlobalCubeOffscreenWindow_h
 
 #include "vtkGenericOpenGLRenderWindow.h"
-#include "vtkGlobalCubeModule.h" // for export macro
+#include "vtkGlobalCubeRenderingModule.h" // for export macro
 
 #include <string> // for the renderer description
 
-class VTKGLOBALCUBE_EXPORT vtkGlobalCubeOffscreenWindow : public vtkGenericOpenGLRenderWindow
+class VTKGLOBALCUBERENDERING_EXPORT vtkGlobalCubeOffscreenWindow : public vtkGenericOpenGLRenderWindow
 {
 public:
   static vtkGlobalCubeOffscreenWindow* New();

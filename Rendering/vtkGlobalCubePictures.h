@@ -9,7 +9,7 @@
 #ifndef vtkGlobalCubePictures_h
 #define vtkGlobalCubePictures_h
 
-#include "vtkGlobalCubeModule.h" // for export macro
+#include "vtkGlobalCubeRenderingModule.h" // for export macro
 
 #include <string> // for the array names and errors
 
@@ -24,7 +24,7 @@ class vtkRenderWindow;
  * coloured by level. Returns false and sets @p error when the array, the slice or a value to show
  * is missing.
  */
-VTKGLOBALCUBE_EXPORT bool vtkGlobalCubeAddSliceView(vtkRenderWindow* window, vtkImageData* image,
+VTKGLOBALCUBERENDERING_EXPORT bool vtkGlobalCubeAddSliceView(vtkRenderWindow* window, vtkImageData* image,
   const std::string& array, int slice, double decades, vtkMultiBlockDataSet* hierarchy,
   std::string& error);
 
@@ -34,7 +34,7 @@ VTKGLOBALCUBE_EXPORT bool vtkGlobalCubeAddSliceView(vtkRenderWindow* window, vtk
  * 99th percentile of its values) and absorbs with the opacity per voxel of @p opacityArray, seen
  * from the front (-y) and above. Returns false and sets @p error when an array is missing.
  */
-VTKGLOBALCUBE_EXPORT bool vtkGlobalCubeAddVolumeView(vtkRenderWindow* window, vtkImageData* image,
+VTKGLOBALCUBERENDERING_EXPORT bool vtkGlobalCubeAddVolumeView(vtkRenderWindow* window, vtkImageData* image,
   const std::string& colourArray, const std::string& opacityArray, double exposure,
   std::string& error);
 

@@ -55,7 +55,7 @@ TEST(HardCases, DegenerateAndOddGridsSolve)
     { 9, 7, 1 }, { 17, 23, 31 }, { 2, 3, 5 } } };
   for (const auto& extent : extents)
   {
-    const SolverResult result = test::Solve(Haze(extent, { 1, 1, 1 }, 1.0), 4, 1e-6);
+    const SolverResult result = test::SolveOnTestBackend(Haze(extent, { 1, 1, 1 }, 1.0), 4, 1e-6);
     ExpectSane(result, "grid");
   }
 }
@@ -63,10 +63,10 @@ TEST(HardCases, DegenerateAndOddGridsSolve)
 TEST(HardCases, ScaleInvarianceFromMicrometresToMegametres)
 {
   // With opacity per voxel the optical geometry does not depend on the spacing: G must not either.
-  const SolverResult unit = test::Solve(Haze({ 8, 8, 8 }, { 1, 1, 1 }, 1.0), 4, 1e-6);
+  const SolverResult unit = test::SolveOnTestBackend(Haze({ 8, 8, 8 }, { 1, 1, 1 }, 1.0), 4, 1e-6);
   for (double h : { 2.0, 0.5, 1e-6, 1e6 })
   {
-    const SolverResult scaled = test::Solve(Haze({ 8, 8, 8 }, { h, h, h }, 1.0), 4, 1e-6);
+    const SolverResult scaled = test::SolveOnTestBackend(Haze({ 8, 8, 8 }, { h, h, h }, 1.0), 4, 1e-6);
     ExpectSane(scaled, "scaled");
     for (std::size_t v = 0; v < unit.IncidentRadiation.size(); ++v)
     {
@@ -76,7 +76,7 @@ TEST(HardCases, ScaleInvarianceFromMicrometresToMegametres)
     }
   }
   // Anisotropic spacing (1, 1, 4) solves too.
-  ExpectSane(test::Solve(Haze({ 8, 8, 8 }, { 1, 1, 4 }, 1.0), 4, 1e-6), "anisotropic spacing");
+  ExpectSane(test::SolveOnTestBackend(Haze({ 8, 8, 8 }, { 1, 1, 4 }, 1.0), 4, 1e-6), "anisotropic spacing");
 }
 
 TEST(HardCases, SourcesFromOneEMinusTwelveToOneETwelveKeepTheirRelativeAccuracy)
@@ -90,9 +90,9 @@ TEST(HardCases, SourcesFromOneEMinusTwelveToOneETwelveKeepTheirRelativeAccuracy)
   bright.Emission[faint.GetNumberOfVoxels() - 1] = 1e12f;
   both.Emission[0] = 1e-12f;
   both.Emission[faint.GetNumberOfVoxels() - 1] = 1e12f;
-  const SolverResult a = test::Solve(faint, 4, 1e-6);
-  const SolverResult b = test::Solve(bright, 4, 1e-6);
-  const SolverResult ab = test::Solve(both, 4, 1e-6);
+  const SolverResult a = test::SolveOnTestBackend(faint, 4, 1e-6);
+  const SolverResult b = test::SolveOnTestBackend(bright, 4, 1e-6);
+  const SolverResult ab = test::SolveOnTestBackend(both, 4, 1e-6);
   ExpectSane(ab, "1e-12 .. 1e12");
   for (std::size_t v = 0; v < ab.Faces.size(); ++v)
   {
@@ -114,7 +114,7 @@ TEST(HardCases, AnisotropyCloseToOneStaysFinite)
   {
     Medium medium = Haze({ 6, 6, 6 }, { 1, 1, 1 }, 1.0);
     std::fill(medium.Anisotropy.begin(), medium.Anisotropy.end(), g);
-    const SolverResult result = test::Solve(medium, 4, 1e-6);
+    const SolverResult result = test::SolveOnTestBackend(medium, 4, 1e-6);
     ExpectSane(result, "g close to 1");
   }
 }
@@ -141,7 +141,7 @@ TEST(HardCases, ClosedOpaqueRoomLetsNothingEscape)
     }
   }
   room.Emission[room.Index(5, 5, 5)] = 1.0f;
-  const SolverResult result = test::Solve(room, 4, 1e-6);
+  const SolverResult result = test::SolveOnTestBackend(room, 4, 1e-6);
   ExpectSane(result, "closed room");
   EXPECT_EQ(result.EscapedPower[0], 0.0);
   // Everything emitted is absorbed in the room.

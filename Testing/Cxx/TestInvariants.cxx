@@ -32,7 +32,7 @@ TEST(Invariants, EnergyBalanceOnEverySceneWithoutOpaqueSurfaces)
     {
       continue;
     }
-    const SolverResult result = test::Solve(medium, 8, 1e-6);
+    const SolverResult result = test::SolveOnTestBackend(medium, 8, 1e-6);
     ASSERT_TRUE(result.Converged) << entry.first;
     EXPECT_LT(test::EnergyImbalance(result), 1e-3)
       << entry.first << ": emitted " << result.EmittedPower[0] << ", absorbed "
@@ -51,7 +51,7 @@ TEST(Invariants, EnergyBalanceWithAnisotropicScattering)
   {
     const Medium medium =
       ToMedium(SceneLibrary::Make("scattering-cube", 12, { { "albedo", 0.8 }, { "g", g } }));
-    const SolverResult result = test::Solve(medium, 8, 1e-6);
+    const SolverResult result = test::SolveOnTestBackend(medium, 8, 1e-6);
     ASSERT_TRUE(result.Converged);
     EXPECT_LT(test::EnergyImbalance(result), 1e-3) << "g " << g;
   }
@@ -66,7 +66,7 @@ TEST(Invariants, EnergyBalanceNextToOpaqueSurfaces)
   for (const char* name : { "haze-block", "wall" })
   {
     const Medium medium = ToMedium(SceneLibrary::Make(name, 12));
-    const SolverResult result = test::Solve(medium, 8, 1e-6);
+    const SolverResult result = test::SolveOnTestBackend(medium, 8, 1e-6);
     ASSERT_TRUE(result.Converged) << name;
     std::printf("%s 12^3, R = 8: transport correction %.4f .. %.4f, balance %.2e\n", name,
       result.SmallestTransportCorrection, result.LargestTransportCorrection,
@@ -94,7 +94,7 @@ TEST(Invariants, DeepInsideALargeHomogeneousBoxSourceIsEmissionOverOneMinusAlbed
   {
     const Medium medium = ToMedium(
       SceneLibrary::Make("scattering-cube", 24, { { "beta", 24.0 }, { "albedo", albedo } }));
-    const SolverResult result = test::Solve(medium, 8, 1e-6);
+    const SolverResult result = test::SolveOnTestBackend(medium, 8, 1e-6);
     ASSERT_TRUE(result.Converged);
     const double e = (1.0 - albedo) / M_PI;
     const double S =
@@ -106,7 +106,7 @@ TEST(Invariants, DeepInsideALargeHomogeneousBoxSourceIsEmissionOverOneMinusAlbed
 TEST(Invariants, NoLightLeaksThroughAOneVoxelOpaqueWall)
 {
   const Medium medium = ToMedium(SceneLibrary::Make("wall", 16));
-  const SolverResult result = test::Solve(medium, 8, 1e-6);
+  const SolverResult result = test::SolveOnTestBackend(medium, 8, 1e-6);
   const int wall = medium.GetExtent()[0] / 2;
   double lit = 0.0, dark = 0.0;
   for (int k = 0; k < 16; ++k)
@@ -127,7 +127,7 @@ TEST(Invariants, NoLightLeaksThroughAOneVoxelOpaqueWall)
 TEST(Invariants, GlobalCubeAgreesWithMonteCarloOnHazeBlock)
 {
   const Medium medium = ToMedium(SceneLibrary::Make("haze-block", 24));
-  const SolverResult cube = test::Solve(medium, 32, 1e-5);
+  const SolverResult cube = test::SolveOnTestBackend(medium, 32, 1e-5);
   MonteCarloSettings settings;
   settings.Histories = 4000000;
   settings.Seed = 2;

@@ -16,7 +16,7 @@ TEST(ReferenceSolutions, IsothermalCubeCentreWithinOnePercent)
   {
     const Medium medium =
       ToMedium(SceneLibrary::Make("isothermal-cube", 32, { { "kappa", row.at("kappa") } }));
-    const SolverResult result = test::Solve(medium, 32);
+    const SolverResult result = test::SolveOnTestBackend(medium, 32);
     // The centre of the cube is the corner shared by the 8 central voxels.
     const double centre =
       test::BoxMean(medium, result.IncidentRadiation, { 0.46, 0.54, 0.46, 0.54, 0.46, 0.54 });
@@ -32,7 +32,7 @@ TEST(ReferenceSolutions, IsothermalCubeCentreWithinOnePercent)
 TEST(ReferenceSolutions, BurnsChristonDivergenceOfFluxWithinThreePercent)
 {
   const Medium medium = ToMedium(SceneLibrary::Make("burns-christon", 41));
-  const SolverResult result = test::Solve(medium, 32);
+  const SolverResult result = test::SolveOnTestBackend(medium, 32);
   const double h = medium.GetSpacing()[0];
   int compared = 0;
   for (const auto& row : test::ReadReference("burns_christon.csv"))
@@ -65,7 +65,7 @@ TEST(ReferenceSolutions, ScatteringCubeCentreBoxWithinTwoPercentPlusThreeSigma)
   {
     const Medium medium = ToMedium(SceneLibrary::Make(
       "scattering-cube", 20, { { "beta", row.at("beta") }, { "albedo", row.at("albedo") } }));
-    const SolverResult result = test::Solve(medium, 16);
+    const SolverResult result = test::SolveOnTestBackend(medium, 16);
     ASSERT_TRUE(result.Converged);
     const double box =
       test::BoxMean(medium, result.IncidentRadiation, { 0.4, 0.6, 0.4, 0.6, 0.4, 0.6 });
@@ -140,7 +140,7 @@ TEST_P(PointSource, FourPiRSquaredPhiWithinFivePercent)
   const auto reference = test::ReadReference("point_source.csv");
   const Medium medium = ToMedium(
     SceneLibrary::Make("point-source", param.Size, { { "c", param.C }, { "width", param.Width } }));
-  const SolverResult result = test::Solve(medium, 8, 1e-4);
+  const SolverResult result = test::SolveOnTestBackend(medium, 8, 1e-4);
   ASSERT_TRUE(result.Converged);
   const std::string column = param.C == 0.5 ? "c0.5" : "c0.9";
   int compared = 0;

@@ -28,13 +28,13 @@ endif ()
 set(GLOBALCUBE_FUZZ_SANITIZERS "${_gc_fuzz_sanitizers}" CACHE STRING
   "-fsanitize= list of the fuzz target (fuzzer, or fuzzer,address)")
 
-# What the clang project needs from this build, read off the module's target at generate time so
-# that a source file added to the module is fuzzed too: the module is compiled again with
-# clang's coverage instrumentation (libFuzzer's feedback), not linked as the g++-built library.
+# What the clang project needs from this build, read off the modules' targets at generate time so
+# that a source file added to a module is fuzzed too: the modules on the input path (core, filters,
+# and the rendering module the command line's device names come from) are compiled again with
+# clang's coverage instrumentation (libFuzzer's feedback), not linked as the g++-built libraries.
 # FORCE: every run of the test reconfigures the clang project with what this build has now.
 set(_gc_fuzz_dir "${CMAKE_CURRENT_BINARY_DIR}")
-set(_gc_fuzz_module "GlobalCube::GlobalCube")
-file(GENERATE OUTPUT "${_gc_fuzz_dir}/InitialCache.cmake" CONTENT "\
+set(_gc_fuzz_cache "\
 set(CMAKE_BUILD_TYPE Release CACHE STRING \"\")
 set(CMAKE_CXX_COMPILER \"${GLOBALCUBE_FUZZ_CXX_COMPILER}\" CACHE FILEPATH \"\")
 set(CMAKE_C_COMPILER \"${GLOBALCUBE_FUZZ_C_COMPILER}\" CACHE FILEPATH \"\")
@@ -42,11 +42,19 @@ set(CMAKE_MAKE_PROGRAM \"${CMAKE_MAKE_PROGRAM}\" CACHE FILEPATH \"\")
 set(CMAKE_CXX_COMPILER_LAUNCHER \"${CMAKE_CXX_COMPILER_LAUNCHER}\" CACHE STRING \"\")
 set(VTK_DIR \"${VTK_DIR}\" CACHE PATH \"\")
 set(GLOBALCUBE_FUZZ_SANITIZERS \"${GLOBALCUBE_FUZZ_SANITIZERS}\" CACHE STRING \"\" FORCE)
-set(GLOBALCUBE_FUZZ_MODULE_SOURCES \"$<TARGET_PROPERTY:${_gc_fuzz_module},SOURCES>\" CACHE STRING \"\" FORCE)
-set(GLOBALCUBE_FUZZ_MODULE_INCLUDE_DIRS \"$<TARGET_PROPERTY:${_gc_fuzz_module},INCLUDE_DIRECTORIES>\" CACHE STRING \"\" FORCE)
-set(GLOBALCUBE_FUZZ_MODULE_LIBRARIES \"$<TARGET_PROPERTY:${_gc_fuzz_module},LINK_LIBRARIES>\" CACHE STRING \"\" FORCE)
 set(GLOBALCUBE_FUZZ_APPS_DIR \"${CMAKE_SOURCE_DIR}/Apps\" CACHE PATH \"\" FORCE)
+set(GLOBALCUBE_FUZZ_MODULES \"Core;Filters;Rendering\" CACHE STRING \"\" FORCE)
 ")
+foreach (_gc_module IN ITEMS Core Filters Rendering)
+  set(_gc_target "GlobalCube::${_gc_module}")
+  string(APPEND _gc_fuzz_cache "\
+set(GLOBALCUBE_FUZZ_${_gc_module}_SOURCE_DIR \"$<TARGET_PROPERTY:${_gc_target},SOURCE_DIR>\" CACHE STRING \"\" FORCE)
+set(GLOBALCUBE_FUZZ_${_gc_module}_SOURCES \"$<TARGET_PROPERTY:${_gc_target},SOURCES>\" CACHE STRING \"\" FORCE)
+set(GLOBALCUBE_FUZZ_${_gc_module}_INCLUDE_DIRS \"$<TARGET_PROPERTY:${_gc_target},INCLUDE_DIRECTORIES>\" CACHE STRING \"\" FORCE)
+set(GLOBALCUBE_FUZZ_${_gc_module}_LIBRARIES \"$<TARGET_PROPERTY:${_gc_target},LINK_LIBRARIES>\" CACHE STRING \"\" FORCE)
+")
+endforeach ()
+file(GENERATE OUTPUT "${_gc_fuzz_dir}/InitialCache.cmake" CONTENT "${_gc_fuzz_cache}")
 
 set(_gc_fuzz_run
   -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}

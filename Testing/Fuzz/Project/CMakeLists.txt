@@ -7,20 +7,33 @@ project(GlobalCubeFuzz LANGUAGES C CXX)
 
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
-foreach (_gc_variable IN ITEMS GLOBALCUBE_FUZZ_MODULE_SOURCES GLOBALCUBE_FUZZ_MODULE_INCLUDE_DIRS
-    GLOBALCUBE_FUZZ_MODULE_LIBRARIES GLOBALCUBE_FUZZ_APPS_DIR)
-  if (NOT ${_gc_variable})
-    message(FATAL_ERROR "${_gc_variable} is not set: configure with -C <main build>/Testing/Fuzz/"
-      "InitialCache.cmake")
-  endif ()
+if (NOT GLOBALCUBE_FUZZ_MODULES OR NOT GLOBALCUBE_FUZZ_APPS_DIR)
+  message(FATAL_ERROR "GLOBALCUBE_FUZZ_MODULES is not set: configure with -C <main build>/Testing/"
+    "Fuzz/InitialCache.cmake")
+endif ()
+# The modules' sources (absolute), include directories and link libraries, in one list each; the
+# modules themselves are compiled here, so their GlobalCube:: targets are not linked.
+set(_gc_module_sources)
+set(_gc_include_dirs)
+set(_gc_module_libraries)
+foreach (_gc_module IN LISTS GLOBALCUBE_FUZZ_MODULES)
+  foreach (_gc_source IN LISTS GLOBALCUBE_FUZZ_${_gc_module}_SOURCES)
+    if (NOT IS_ABSOLUTE "${_gc_source}")
+      set(_gc_source "${GLOBALCUBE_FUZZ_${_gc_module}_SOURCE_DIR}/${_gc_source}")
+    endif ()
+    list(APPEND _gc_module_sources "${_gc_source}")
+  endforeach ()
+  list(APPEND _gc_include_dirs ${GLOBALCUBE_FUZZ_${_gc_module}_INCLUDE_DIRS})
+  list(APPEND _gc_module_libraries ${GLOBALCUBE_FUZZ_${_gc_module}_LIBRARIES})
 endforeach ()
+list(FILTER _gc_module_libraries EXCLUDE REGEX "^GlobalCube::")
 set(GLOBALCUBE_FUZZ_SANITIZERS "fuzzer" CACHE STRING "-fsanitize= list (fuzzer[,address])")
 
 # The VTK modules the module links, and those the command line's reading code needs (as in the
 # main project, VTK::mpi needs MPI::MPI_C to exist).
 set(_gc_components CommonCore CommonDataModel CommonExecutionModel IOXML IOImage RenderingCore)
 set(_gc_other_libraries)
-foreach (_gc_library IN LISTS GLOBALCUBE_FUZZ_MODULE_LIBRARIES)
+foreach (_gc_library IN LISTS _gc_module_libraries)
   if (_gc_library MATCHES "^VTK::(.+)$")
     list(APPEND _gc_components "${CMAKE_MATCH_1}")
   else ()
@@ -36,9 +49,7 @@ endif ()
 
 # The module is compiled again here, with the target, rather than linked as the g++-built
 # library: libFuzzer's coverage feedback needs clang's instrumentation in the code under test.
-set(_gc_module_sources ${GLOBALCUBE_FUZZ_MODULE_SOURCES})
 list(FILTER _gc_module_sources INCLUDE REGEX "\\.cxx$")
-set(_gc_include_dirs ${GLOBALCUBE_FUZZ_MODULE_INCLUDE_DIRS})
 list(REMOVE_DUPLICATES _gc_include_dirs)
 
 add_executable(FuzzImageInput

@@ -2,8 +2,11 @@
 
     from globalcube import vtkGlobalCubeRadiosity, vtkGlobalCubeScene
 
-The classes are those of the C++ module GlobalCube::GlobalCube (vtkGlobalCubeRadiosity,
-vtkGlobalCubeMonteCarlo, vtkGlobalCubeScene, vtkGlobalCubeOffscreenWindow,
-vtkGlobalCubeProjector); they take and give vtkmodules objects.
+The classes of the C++ modules GlobalCube::Filters (vtkGlobalCubeRadiosity, vtkGlobalCubeMonteCarlo,
+vtkGlobalCubeScene, vtkGlobalCubeSweepBackend), GlobalCube::Rendering (vtkGlobalCubeOffscreenWindow)
+and GlobalCube::BackendOpenGL (vtkGlobalCubeOpenGLSweepBackend, which the import registers as the
+filters' OpenGL backend); they take and give vtkmodules objects.
 """
-from .vtkGlobalCube import *  # noqa: F401,F403
+from .vtkGlobalCubeFilters import *  # noqa: F401,F403
+from .vtkGlobalCubeRendering import *  # noqa: F401,F403
+from .vtkGlobalCubeBackendOpenGL import *  # noqa: F401,F403

@@ -3,7 +3,7 @@
 // scene that allows it, and the analysis keeps the full model on a scene made to defeat it.
 #include "Effects.h"
 #include "HierarchicalSolver.h"
-#include "TestHelpers.h"
+#include "CoreTestHelpers.h"
 
 #include <gtest/gtest.h>
 

@@ -3,7 +3,7 @@
 // determinism.
 #include "MonteCarlo.h"
 #include "SceneLibrary.h"
-#include "TestHelpers.h"
+#include "CoreTestHelpers.h"
 
 #include <gtest/gtest.h>
 

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: BSD-3-Clause
-#include "vtkGlobalCubeProjector.h"
+#include "vtkGlobalCubeOpenGLSweepBackend.h"
 
 #include "CellModel.h"
 #include "CubeTables.h"
@@ -35,7 +35,7 @@
 #include <stdexcept>
 #include <vector>
 
-vtkStandardNewMacro(vtkGlobalCubeProjector);
+vtkStandardNewMacro(vtkGlobalCubeOpenGLSweepBackend);
 
 namespace
 {
@@ -763,29 +763,27 @@ private:
 };
 } // namespace
 
-vtkGlobalCubeProjector::vtkGlobalCubeProjector() = default;
+vtkGlobalCubeOpenGLSweepBackend::vtkGlobalCubeOpenGLSweepBackend() = default;
 
-vtkGlobalCubeProjector::~vtkGlobalCubeProjector() = default;
+vtkGlobalCubeOpenGLSweepBackend::~vtkGlobalCubeOpenGLSweepBackend() = default;
 
-void vtkGlobalCubeProjector::PrintSelf(ostream& os, vtkIndent indent)
+void vtkGlobalCubeOpenGLSweepBackend::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
-  os << indent << "Device: " << this->Device << "\n";
   os << indent << "AtlasMemory: " << this->AtlasMemory << " MiB\n";
-  os << indent << "Context: " << this->GetDeviceDescription() << "\n";
 }
 
-std::string vtkGlobalCubeProjector::GetDeviceDescription() const
+std::string vtkGlobalCubeOpenGLSweepBackend::GetDeviceDescription() const
 {
   return this->Window ? this->Window->GetRendererDescription() : "";
 }
 
-bool vtkGlobalCubeProjector::IsHardware() const
+bool vtkGlobalCubeOpenGLSweepBackend::IsHardware() const
 {
   return this->Window && this->Window->GetIsHardware();
 }
 
-std::string vtkGlobalCubeProjector::CheckSupport(
+std::string vtkGlobalCubeOpenGLSweepBackend::CheckSupport(
   const std::array<int, 3>& extent, int channels, int resolution)
 {
   if (this->Window && this->Window->GetDevice() != this->Device)
@@ -840,7 +838,7 @@ std::string vtkGlobalCubeProjector::CheckSupport(
   return "";
 }
 
-std::unique_ptr<globalcube::SweepOperator> vtkGlobalCubeProjector::CreateSweep(
+std::unique_ptr<globalcube::SweepOperator> vtkGlobalCubeOpenGLSweepBackend::CreateSweep(
   const globalcube::SweepContext& context)
 {
   const std::string unsupported = this->CheckSupport(context.TheMedium.GetExtent(),
@@ -853,7 +851,7 @@ std::unique_ptr<globalcube::SweepOperator> vtkGlobalCubeProjector::CreateSweep(
     new GpuSweep(this->Window, context, static_cast<std::size_t>(this->AtlasMemory) << 20));
 }
 
-double vtkGlobalCubeProjector::MeasureRayMarchLimit(int size, int steps)
+double vtkGlobalCubeOpenGLSweepBackend::MeasureRayMarchLimit(int size, int steps)
 {
   if (!this->CheckSupport({ size, size, size }, 1, 1).empty())
   {

@@ -2,11 +2,12 @@
 // The OpenGL backend against the CPU backend: the same discretisation, so the same answer to
 // float round-off (issue: max relative difference of G within 1e-4 over voxels with G above 1e-3
 // of its maximum), headless on the software renderer.
-#include "TestHelpers.h"
+#include "CoreTestHelpers.h"
 
-#include "vtkGlobalCubeProjector.h"
+#include "vtkGlobalCubeOpenGLSweepBackend.h"
 
 #include <vtkNew.h>
+#include <vtkSmartPointer.h>
 
 #include <algorithm>
 #include <cstdlib>
@@ -28,7 +29,7 @@ double CompareBackends(const Medium& medium, int frameBufferSize, SolverResult& 
   settings.Acceleration = SolverSettings::AccelerationType::Jacobi;
   SolverResult cpu;
   EXPECT_TRUE(FlatSolver(medium, settings).Solve(cpu));
-  vtkNew<vtkGlobalCubeProjector> projector;
+  vtkNew<vtkGlobalCubeOpenGLSweepBackend> projector;
   projector->SetDevice(1); // software: the same everywhere
   const std::string unsupported =
     projector->CheckSupport(medium.GetExtent(), medium.GetNumberOfChannels(), frameBufferSize);
@@ -108,4 +109,13 @@ TEST(OpenGLBackend, ColouredAnisotropicMatchesCpu)
   const Medium medium = ColouredAnisotropic();
   ASSERT_NE(*std::max_element(medium.Anisotropy.begin(), medium.Anisotropy.end()), 0.0f);
   ExpectAgreement(medium, "coloured anisotropic 8^3");
+}
+
+TEST(OpenGLBackend, IsTheSweepBackendOfVTKsObjectFactory)
+{
+  // The module's autoinit registers the override: the filters find it without naming it.
+  vtkSmartPointer<vtkGlobalCubeSweepBackend> backend =
+    vtkSmartPointer<vtkGlobalCubeSweepBackend>::Take(vtkGlobalCubeSweepBackend::New());
+  ASSERT_NE(backend, nullptr);
+  EXPECT_TRUE(backend->IsA("vtkGlobalCubeOpenGLSweepBackend")) << backend->GetClassName();
 }

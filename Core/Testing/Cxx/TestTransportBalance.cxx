@@ -9,7 +9,7 @@
 #include "Medium.h"
 #include "PhaseTables.h"
 #include "SceneLibrary.h"
-#include "TestHelpers.h"
+#include "CoreTestHelpers.h"
 #include "TransportBalance.h"
 
 #include <gtest/gtest.h>

@@ -7,7 +7,7 @@
 #include "PhaseTables.h"
 #include "SceneLibrary.h"
 #include "TransportBalance.h"
-#include "vtkGlobalCubeProjector.h"
+#include "vtkGlobalCubeOpenGLSweepBackend.h"
 
 #include <vtkNew.h>
 
@@ -57,7 +57,7 @@ void CompareOneSweep(const Medium& medium, int resolution, int atlasMiB = 256)
   {
     faces[n] = 0.5f + 0.5f * std::sin(0.37f * static_cast<float>(n));
   }
-  vtkNew<vtkGlobalCubeProjector> projector;
+  vtkNew<vtkGlobalCubeOpenGLSweepBackend> projector;
   projector->SetDevice(1);
   projector->SetAtlasMemory(atlasMiB);
   ASSERT_EQ(

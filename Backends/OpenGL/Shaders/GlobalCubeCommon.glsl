@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // Declarations shared by the global cube's passes (prepended to each pass by
-// vtkGlobalCubeProjector). CHANNELS (1 or 3) is defined before this text.
+// vtkGlobalCubeOpenGLSweepBackend). CHANNELS (1 or 3) is defined before this text.
 //
 // Pixel tables: a 3D texture of (3R, 2R, 7) texels; a pixel's tile position (u, v) is its index
 // k = v * 3R + u in every table, and receiver tiles in the atlas use the same layout.

@@ -1,0 +1,29 @@
+# GlobalCube::Core: the method in plain C++, no pipeline and no OpenGL. vtkSMPTools threads its loops.
+set(classes
+  AccuracyPresets
+  CellModel
+  CpuSweep
+  CubeTables
+  DiffusionPreconditioner
+  Effects
+  FlatSolver
+  HaarPyramid
+  HierarchicalSolver
+  Medium
+  MediumHierarchy
+  MonteCarlo
+  PhaseTables
+  Relaxation
+  SceneLibrary
+  TransportBalance)
+set(headers
+  SweepOperator.h)
+set(private_headers
+  Discretisation.h
+  FaceSlots.h
+  VoxelTraversal.h)
+
+vtk_module_add_module(GlobalCube::Core
+  CLASSES         ${classes}
+  HEADERS         ${headers}
+  PRIVATE_HEADERS ${private_headers})
