@@ -141,22 +141,6 @@ std::string Format(const char* format, double value)
   return text;
 }
 
-const char* AccelerationName(SolverSettings::AccelerationType acceleration)
-{
-  switch (acceleration)
-  {
-    case SolverSettings::AccelerationType::Jacobi:
-      return "jacobi";
-    case SolverSettings::AccelerationType::Krylov:
-      return "gmres";
-    case SolverSettings::AccelerationType::Diffusion:
-      return "diffusion";
-    case SolverSettings::AccelerationType::Auto:
-      break;
-  }
-  return "auto";
-}
-
 /// The rows of --groups for @p medium (the reference row first), not yet run.
 std::vector<Row> StudyRows(const Options& options, const Medium& medium, int referenceSize)
 {
@@ -264,8 +248,8 @@ std::vector<Row> StudyRows(const Options& options, const Medium& medium, int ref
       for (Accuracy accuracy :
         { Accuracy::Draft, Accuracy::Balanced, Accuracy::Precise, Accuracy::Reference })
       {
-        add(std::string("preset ") + GetAccuracyName(accuracy), group,
-          ApplyAccuracy(accuracy, medium, base), false);
+        add("preset " + GetChoiceToken(accuracy), group, ApplyAccuracy(accuracy, medium, base),
+          false);
       }
     }
     else
@@ -368,7 +352,7 @@ int BenchAccuracy(const Options& options)
   // before the long runs.
   std::vector<Scene> scenes;
   vtkNew<vtkGlobalCubeOpenGLSweepBackend> projector;
-  projector->SetDevice(ParseDevice(options.String("--device", "auto")));
+  projector->SetDevice(static_cast<int>(options.Choose("--device", Device::Auto)));
   for (const auto& item :
     ParseNamedNumbers(options, "--scenes", "haze-block:8,wall:8,lounge:16:64", 2))
   {
@@ -491,7 +475,7 @@ int BenchAccuracy(const Options& options)
       csv << scene.Name << "," << medium.GetExtent()[0] << "," << medium.GetNumberOfChannels()
           << "," << row.Setting << "," << row.Group << "," << (row.OpenGL ? "opengl" : "cpu") << ","
           << settings.FrameBufferSize << "," << settings.ConvergenceTolerance << ","
-          << AccelerationName(settings.Acceleration) << "," << settings.HierarchyLevels << ","
+          << GetChoiceToken(settings.Acceleration) << "," << settings.HierarchyLevels << ","
           << (hierarchical ? Format("%g", settings.RadiosityThreshold) : "") << ","
           << (hierarchical ? std::to_string(settings.FinalGathers) : "") << "," << row.Steps << ","
           << (row.Converged ? 1 : 0) << "," << row.Seconds << "," << row.CpuSeconds << ","

@@ -37,7 +37,7 @@ int BenchAlbedo(const Options& options)
                      "--tolerance in (0, 1)");
   }
   const std::vector<double> albedos = ParseNumbers(options, "--albedos", "0.5,0.9,0.99,0.999");
-  const auto methods = ParseAccelerations(options, "jacobi,gmres,diffusion,auto");
+  const auto methods = ParseAccelerations(options, "jacobi,krylov,diffusion,auto");
   std::printf("bench albedo: homogeneous box %lld^3, optical thickness 1 per voxel (%lld across), "
               "R = %lld, tolerance %g, at most %lld sweeps, CPU backend\n",
     size, size, frameBufferSize, tolerance, iterations);

@@ -116,7 +116,7 @@ int BenchBackends(const Options& options)
   const std::vector<int> sizes = ParseSizes(options.String("--sizes", "32,64"));
   const SolverSettings settings = BenchSettings(options);
   vtkNew<vtkGlobalCubeOpenGLSweepBackend> projector;
-  projector->SetDevice(ParseDevice(options.String("--device", "auto")));
+  projector->SetDevice(static_cast<int>(options.Choose("--device", Device::Auto)));
   const std::string unsupported =
     projector->CheckSupport({ 64, 64, 64 }, 1, settings.FrameBufferSize);
   if (!unsupported.empty())

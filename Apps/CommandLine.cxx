@@ -4,8 +4,6 @@
 #include "ChildProcess.h"
 #include "ReaderHazards.h"
 
-#include "vtkGlobalCubeOffscreenWindow.h"
-
 #include <vtkAbstractArray.h>
 #include <vtkAlgorithm.h>
 #include <vtkCallbackCommand.h>
@@ -479,23 +477,6 @@ void WriteText(const std::string& path, const std::string& text)
     std::remove(temporary.c_str());
     throw UsageError("cannot write '" + path + "'");
   }
-}
-
-int ParseDevice(const std::string& name)
-{
-  if (name == "auto")
-  {
-    return vtkGlobalCubeOffscreenWindow::AUTO;
-  }
-  if (name == "software")
-  {
-    return vtkGlobalCubeOffscreenWindow::SOFTWARE;
-  }
-  if (name == "gpu")
-  {
-    return vtkGlobalCubeOffscreenWindow::GPU;
-  }
-  throw UsageError("--device must be auto, software or gpu, not '" + name + "'");
 }
 
 double PeakMemoryMiB()

@@ -7,6 +7,8 @@
 #ifndef globalcube_CommandLine_h
 #define globalcube_CommandLine_h
 
+#include "Settings.h"
+
 #include <vtkSmartPointer.h>
 
 #include <map>
@@ -44,6 +46,24 @@ public:
   std::string String(const std::string& name, const std::string& fallback = std::string()) const;
   double Number(const std::string& name, double fallback) const;
   long long Integer(const std::string& name, long long fallback) const;
+  /// The choice (Settings.h) named by option @p name, @p fallback where it is absent; a name that
+  /// is no choice throws UsageError listing the choices.
+  template <typename Choice>
+  Choice Choose(const std::string& name, Choice fallback) const
+  {
+    if (!this->Has(name))
+    {
+      return fallback;
+    }
+    const std::string text = this->String(name);
+    Choice choice = fallback;
+    if (!ParseChoice(text, choice))
+    {
+      throw UsageError(
+        name + " must be " + ListChoiceTokens<Choice>() + ", not '" + text + "'");
+    }
+    return choice;
+  }
 
 private:
   std::map<std::string, std::string> Values;
@@ -84,9 +104,6 @@ void AttachProgressBar(vtkAlgorithm* algorithm, const std::string& label);
 /// The field data summary (and the convergence table, if given) as a JSON object.
 std::string SummaryJson(vtkDataObject* data, vtkTable* convergence);
 void WriteText(const std::string& path, const std::string& text);
-
-/// vtkGlobalCubeOffscreenWindow::DeviceType of "auto", "software" or "gpu" (else UsageError).
-int ParseDevice(const std::string& name);
 
 /// Peak resident memory of this process, in MiB.
 double PeakMemoryMiB();

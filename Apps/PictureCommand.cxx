@@ -93,7 +93,8 @@ int Picture(const std::vector<std::string>& args)
   vtkSmartPointer<vtkGlobalCubeOffscreenWindow> window;
   const int width = static_cast<int>(view == "slice" ? size * 5 / 4 : size);
   window.TakeReference(vtkGlobalCubeOffscreenWindow::NewHeadless(
-    ParseDevice(options.String("--device", "software")), width, static_cast<int>(size), &error));
+    static_cast<int>(options.Choose("--device", globalcube::Device::Software)), width,
+    static_cast<int>(size), &error));
   if (!window)
   {
     throw std::runtime_error("no headless OpenGL window: " + error);

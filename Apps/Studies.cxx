@@ -90,19 +90,17 @@ double MaximumRelativeError(
 std::vector<std::pair<std::string, SolverSettings::AccelerationType>> ParseAccelerations(
   const Options& options, const char* fallback)
 {
-  using Acceleration = SolverSettings::AccelerationType;
-  static const std::map<std::string, Acceleration> known = { { "jacobi", Acceleration::Jacobi },
-    { "gmres", Acceleration::Krylov }, { "diffusion", Acceleration::Diffusion },
-    { "auto", Acceleration::Auto } };
   std::vector<std::pair<std::string, Acceleration>> methods;
   std::istringstream list(options.String("--methods", fallback));
   for (std::string method; std::getline(list, method, ',');)
   {
-    if (known.count(method) == 0)
+    Acceleration acceleration = Acceleration::Auto;
+    if (!ParseChoice(method, acceleration))
     {
-      throw UsageError("--methods takes jacobi, gmres, diffusion and auto, not '" + method + "'");
+      throw UsageError(
+        "--methods takes " + ListChoiceTokens<Acceleration>() + ", not '" + method + "'");
     }
-    methods.emplace_back(method, known.at(method));
+    methods.emplace_back(GetChoiceToken(acceleration), acceleration);
   }
   if (methods.empty())
   {

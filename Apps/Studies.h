@@ -49,7 +49,7 @@ double RelativeError(const std::vector<float>& values, const std::vector<float>&
  */
 double MaximumRelativeError(
   const std::vector<float>& values, const std::vector<float>& reference, double floor);
-/// The relaxation methods of --methods ("jacobi", "gmres", "diffusion", "auto"), in its order.
+/// The relaxation methods of --methods (tokens of globalcube::Acceleration), in its order.
 std::vector<std::pair<std::string, SolverSettings::AccelerationType>> ParseAccelerations(
   const Options& options, const char* fallback);
 /// Start a new peak of this process's resident memory: the freed heap back to the system (glibc)

@@ -62,7 +62,7 @@ const char* const Usage = R"(usage:
                    [--thresholds 0.3,...,0.03] [--csv threshold.csv] [--plot threshold.png]
                    (the studies also take --tolerance T, --threads N, --final-gathers N)
   globalcube bench albedo [--size 48] [--albedos 0.5,0.9,0.99,0.999] [--framebuffer 2]
-                   [--methods jacobi,gmres,diffusion,auto] [--tolerance 1e-6] [--max-iterations 2000]
+                   [--methods jacobi,krylov,diffusion,auto] [--tolerance 1e-6] [--max-iterations 2000]
                    [--csv albedo.csv] [--plot albedo.png]
   globalcube bench accuracy [--scenes haze-block:8,wall:8,lounge:16:64] (NAME:SIZE[:R])
                    [--reference 128] [--groups framebuffer,tolerance,acceleration,hierarchy,
@@ -220,11 +220,13 @@ void SetHierarchyOptions(const Options& options, vtkGlobalCubeRadiosity* filter)
   {
     char* end = nullptr;
     const long value = std::strtol(size.c_str(), &end, 10);
-    if (size.empty() || *end != '\0' || value < 1 || value > 1024)
+    if (size.empty() || *end != '\0' || value < globalcube::limits::MinimumFrameBufferSize ||
+      value > globalcube::limits::MaximumFrameBufferSize)
     {
-      throw UsageError("--level-framebuffer needs sizes between 1 and 1024 per level, "
-                       "finest first (e.g. 64,32,16), not '" +
-        size + "'");
+      throw UsageError("--level-framebuffer needs sizes between " +
+        std::to_string(globalcube::limits::MinimumFrameBufferSize) + " and " +
+        std::to_string(globalcube::limits::MaximumFrameBufferSize) +
+        " per level, finest first (e.g. 64,32,16), not '" + size + "'");
     }
     filter->SetLevelFrameBufferSize(level, static_cast<int>(value));
   }
@@ -233,13 +235,8 @@ void SetHierarchyOptions(const Options& options, vtkGlobalCubeRadiosity* filter)
 /// --accuracy (a preset fixes what the hand-set options would) and --incident-radiation.
 void SetAccuracyOptions(const Options& options, vtkGlobalCubeRadiosity* filter)
 {
-  const std::string name = options.String("--accuracy", "custom");
-  globalcube::Accuracy accuracy = globalcube::Accuracy::Custom;
-  if (!globalcube::ParseAccuracy(name, accuracy))
-  {
-    throw UsageError(
-      "--accuracy must be draft, balanced, precise, reference or custom, not '" + name + "'");
-  }
+  const globalcube::Accuracy accuracy = options.Choose("--accuracy", globalcube::Accuracy::Custom);
+  const std::string name = globalcube::GetChoiceToken(accuracy);
   if (accuracy != globalcube::Accuracy::Custom)
   {
     for (const char* fixed :
@@ -276,39 +273,17 @@ int Solve(const std::vector<std::string>& args)
   const std::string input = RequireOneInput(options, "input .vti file");
   const std::string output = RequireOutput(options);
   vtkNew<vtkGlobalCubeRadiosity> filter;
-  const std::string acceleration = options.String("--acceleration", "auto");
-  const std::map<std::string, int> accelerations = { { "auto",
-                                                       vtkGlobalCubeRadiosity::AUTO_ACCELERATION },
-    { "jacobi", vtkGlobalCubeRadiosity::JACOBI }, { "krylov", vtkGlobalCubeRadiosity::KRYLOV },
-    { "diffusion", vtkGlobalCubeRadiosity::DIFFUSION } };
-  if (accelerations.count(acceleration) == 0)
-  {
-    throw UsageError(
-      "--acceleration must be auto, jacobi, krylov or diffusion, not '" + acceleration + "'");
-  }
-  filter->SetAcceleration(accelerations.at(acceleration));
-  const std::string backend = options.String("--backend", "auto");
-  if (backend == "auto")
-  {
-    filter->SetBackendToAuto();
-  }
-  else if (backend == "opengl")
-  {
-    filter->SetBackendToOpenGL();
-  }
-  else if (backend == "cpu")
-  {
-    filter->SetBackendToCPU();
-  }
-  else
-  {
-    throw UsageError("--backend must be auto, opengl or cpu, not '" + backend + "'");
-  }
-  filter->SetDevice(ParseDevice(options.String("--device", "auto")));
+  filter->SetAcceleration(
+    static_cast<int>(options.Choose("--acceleration", globalcube::Acceleration::Auto)));
+  filter->SetBackend(static_cast<int>(options.Choose("--backend", globalcube::Backend::Auto)));
+  filter->SetDevice(static_cast<int>(options.Choose("--device", globalcube::Device::Auto)));
   const long long framebuffer = options.Integer("--framebuffer", filter->GetFrameBufferSize());
-  if (framebuffer < 1 || framebuffer > 1024)
+  if (framebuffer < globalcube::limits::MinimumFrameBufferSize ||
+    framebuffer > globalcube::limits::MaximumFrameBufferSize)
   {
-    throw UsageError("--framebuffer must be between 1 and 1024");
+    throw UsageError("--framebuffer must be between " +
+      std::to_string(globalcube::limits::MinimumFrameBufferSize) + " and " +
+      std::to_string(globalcube::limits::MaximumFrameBufferSize));
   }
   filter->SetFrameBufferSize(static_cast<int>(framebuffer));
   const double tolerance = options.Number("--tolerance", filter->GetConvergenceTolerance());

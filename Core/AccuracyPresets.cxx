@@ -10,9 +10,6 @@ namespace globalcube
 {
 namespace
 {
-constexpr std::array<const char*, 5> Names = { "custom", "draft", "balanced", "precise",
-  "reference" };
-
 /// Grids from this many voxels along their longest axis run hierarchically in the faster presets:
 /// there the hierarchy at R 8 is 3x faster than the flat solve for 0.2% more error (lounge 32^3,
 /// docs/benchmarks.md, bench threshold); on small grids it is not faster (docs/accuracy.md).
@@ -53,26 +50,10 @@ SolverSettings ApplyAccuracy(Accuracy accuracy, const Medium& medium, SolverSett
       break;
   }
   settings.Acceleration = SolverSettings::AccelerationType::Auto;
-  settings.EmissionThreshold = 0.05;
-  settings.OpacityThreshold = 0.05;
+  settings.EmissionThreshold = defaults::EmissionThreshold;
+  settings.OpacityThreshold = defaults::OpacityThreshold;
   settings.LevelFrameBufferSizes.clear();
   return settings;
-}
-
-const char* GetAccuracyName(Accuracy accuracy)
-{
-  return Names[static_cast<int>(accuracy)];
-}
-
-bool ParseAccuracy(const std::string& name, Accuracy& accuracy)
-{
-  const auto found = std::find(Names.begin(), Names.end(), name);
-  if (found == Names.end())
-  {
-    return false;
-  }
-  accuracy = static_cast<Accuracy>(found - Names.begin());
-  return true;
 }
 
 } // namespace globalcube

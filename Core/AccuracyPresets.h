@@ -14,28 +14,13 @@
 #define globalcube_AccuracyPresets_h
 
 #include "FlatSolver.h"
-
-#include <string>
+#include "Settings.h"
 
 namespace globalcube
 {
 
-enum class Accuracy
-{
-  Custom,
-  Draft,
-  Balanced,
-  Precise,
-  Reference
-};
-
 /// @p settings with the choices of @p accuracy for @p medium (Custom: unchanged).
 SolverSettings ApplyAccuracy(Accuracy accuracy, const Medium& medium, SolverSettings settings);
-
-/// "custom", "draft", "balanced", "precise", "reference".
-const char* GetAccuracyName(Accuracy accuracy);
-/// The preset of @p name (one of the above); false if there is none.
-bool ParseAccuracy(const std::string& name, Accuracy& accuracy);
 
 } // namespace globalcube
 

@@ -17,6 +17,7 @@ set(classes
   SceneLibrary
   TransportBalance)
 set(headers
+  Settings.h
   SweepOperator.h)
 set(private_headers
   Discretisation.h

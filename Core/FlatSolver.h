@@ -9,6 +9,7 @@
 #define globalcube_FlatSolver_h
 
 #include "Medium.h"
+#include "Settings.h"
 #include "SweepOperator.h"
 
 #include <array>
@@ -23,41 +24,34 @@ namespace globalcube
 
 struct SolverSettings
 {
-  int FrameBufferSize = 16;           ///< R: pixels per cube face edge
-  double ConvergenceTolerance = 1e-4; ///< stop when the largest relative face update is below
-  int MaximumIterations = 1000;       ///< relaxation sweeps at most
-  int NumberOfThreads = 0;            ///< 0: all cores
-  /// How the relaxation converges. Jacobi: plain sweeps, the error shrinks by about the albedo
-  /// per sweep. Krylov: GMRES(KrylovDimension) with the sweep as its operator, for high albedo.
-  /// Diffusion: the same GMRES preconditioned by diffusion synthetic acceleration
-  /// (DiffusionPreconditioner.h), for high albedo in optically thick media. Auto: Jacobi while
-  /// it converges fast, then Diffusion (Relaxation::Method::JacobiThenGmres).
-  enum class AccelerationType
-  {
-    Auto,
-    Jacobi,
-    Krylov,
-    Diffusion
-  };
+  int FrameBufferSize = defaults::FrameBufferSize; ///< R: pixels per cube face edge
+  /// Stop when the largest relative face update is below.
+  double ConvergenceTolerance = defaults::ConvergenceTolerance;
+  int MaximumIterations = defaults::MaximumIterations; ///< relaxation sweeps at most
+  int NumberOfThreads = 0;                             ///< 0: all cores
+  /// How the relaxation converges (Settings.h). Krylov runs GMRES(KrylovDimension); Diffusion
+  /// preconditions it with DiffusionPreconditioner.h, for high albedo in optically thick media;
+  /// Auto is Relaxation::Method::JacobiThenGmres.
+  using AccelerationType = globalcube::Acceleration;
   AccelerationType Acceleration = AccelerationType::Auto;
-  int KrylovDimension = 20;
+  int KrylovDimension = defaults::KrylovDimension;
 
   /// The hierarchy (HierarchicalSolver.h): levels M above the voxels; 0 is the flat solve.
-  int HierarchyLevels = 0;
+  int HierarchyLevels = defaults::HierarchyLevels;
   /// Static oracle: refine a cluster where an emission detail inside it exceeds this fraction of
   /// the largest Source, or an opacity detail exceeds this opacity.
-  double EmissionThreshold = 0.05;
-  double OpacityThreshold = 0.05;
+  double EmissionThreshold = defaults::EmissionThreshold;
+  double OpacityThreshold = defaults::OpacityThreshold;
   /// Dynamic oracle: refine a cluster whose face values differ by more than this fraction of the
   /// scene's radiosity range (the largest minus the smallest face value, per channel).
-  double RadiosityThreshold = 0.05;
+  double RadiosityThreshold = defaults::RadiosityThreshold;
   /// R at level m (index m); missing or 0: FrameBufferSize / 2^m, at least 2 (the paper's
   /// 64 / 32 / 16).
   std::vector<int> LevelFrameBufferSizes;
   /// Sweeps of every voxel from the hierarchy's converged light at the end (the final gather; at
   /// least 1): each brings the answer closer to the flat fixed point, at the cost of one flat
   /// sweep.
-  int FinalGathers = 2;
+  int FinalGathers = defaults::FinalGathers;
   /**
    * The shortcuts of the effects analysis (Effects.h): each skips work that the data do not
    * need and gives the full model's answer there. All on by default; off runs the full model

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "SceneLibrary.h"
 
+#include "Settings.h"
+
 #include <cmath>
 #include <functional>
 #include <stdexcept>
@@ -262,8 +264,8 @@ const std::map<std::string, SceneDefinition>& Definitions()
         [](int size, const std::map<std::string, double>& p)
         {
           const double lamp = p.at("lamp");
-          const ColourVoxel table{ -std::log1p(-p.at("table-opacity")) * size,
-            { 0.5, 0.8, 0.5 }, { 0.0, 0.0, 0.0 } };
+          const ColourVoxel table{ -std::log1p(-p.at("table-opacity")) * size, { 0.5, 0.8, 0.5 },
+            { 0.0, 0.0, 0.0 } };
           return SampleRoom(size,
             { { { 0.42, 0.58, 0.42, 0.58, 0.84, 0.9 }, Lamp({ lamp, 0.95 * lamp, 0.8 * lamp }) },
               { { 0.45, 0.55, 0.46, 0.54, 0.29, 0.35 }, Surface({ 0.8, 0.7, 0.1 }) },
@@ -373,9 +375,10 @@ SceneArrays SceneLibrary::Make(
   {
     size = definition.DefaultSize;
   }
-  if (size < 1 || size > 1024)
+  if (size < 1 || size > limits::MaximumSceneSize)
   {
-    throw std::invalid_argument("scene size must be between 1 and 1024");
+    throw std::invalid_argument(
+      "scene size must be between 1 and " + std::to_string(limits::MaximumSceneSize));
   }
   return definition.Build(size, values);
 }

@@ -36,6 +36,32 @@
 
 vtkStandardNewMacro(vtkGlobalCubeRadiosity);
 
+// The enumerations of the properties are the choices of Settings.h, number for number.
+static_assert(vtkGlobalCubeRadiosity::AUTO == static_cast<int>(globalcube::Backend::Auto) &&
+    vtkGlobalCubeRadiosity::OPENGL == static_cast<int>(globalcube::Backend::OpenGL) &&
+    vtkGlobalCubeRadiosity::CPU == static_cast<int>(globalcube::Backend::CPU) &&
+    globalcube::CountChoices<globalcube::Backend>() == 3,
+  "BackendType is not globalcube::Backend");
+static_assert(vtkGlobalCubeRadiosity::AUTO_DEVICE == static_cast<int>(globalcube::Device::Auto) &&
+    vtkGlobalCubeRadiosity::SOFTWARE == static_cast<int>(globalcube::Device::Software) &&
+    vtkGlobalCubeRadiosity::GPU == static_cast<int>(globalcube::Device::GPU) &&
+    globalcube::CountChoices<globalcube::Device>() == 3,
+  "DeviceType is not globalcube::Device");
+static_assert(
+  vtkGlobalCubeRadiosity::AUTO_ACCELERATION == static_cast<int>(globalcube::Acceleration::Auto) &&
+    vtkGlobalCubeRadiosity::JACOBI == static_cast<int>(globalcube::Acceleration::Jacobi) &&
+    vtkGlobalCubeRadiosity::KRYLOV == static_cast<int>(globalcube::Acceleration::Krylov) &&
+    vtkGlobalCubeRadiosity::DIFFUSION == static_cast<int>(globalcube::Acceleration::Diffusion) &&
+    globalcube::CountChoices<globalcube::Acceleration>() == 4,
+  "AccelerationType is not globalcube::Acceleration");
+static_assert(vtkGlobalCubeRadiosity::CUSTOM == static_cast<int>(globalcube::Accuracy::Custom) &&
+    vtkGlobalCubeRadiosity::DRAFT == static_cast<int>(globalcube::Accuracy::Draft) &&
+    vtkGlobalCubeRadiosity::BALANCED == static_cast<int>(globalcube::Accuracy::Balanced) &&
+    vtkGlobalCubeRadiosity::PRECISE == static_cast<int>(globalcube::Accuracy::Precise) &&
+    vtkGlobalCubeRadiosity::REFERENCE == static_cast<int>(globalcube::Accuracy::Reference) &&
+    globalcube::CountChoices<globalcube::Accuracy>() == 5,
+  "AccuracyType is not globalcube::Accuracy");
+
 /// Shallow copies of the last complete outputs, restored when a run is aborted.
 struct vtkGlobalCubeRadiosity::PreviousOutputs
 {
@@ -48,6 +74,26 @@ namespace
 {
 const char* const FaceNames[globalcube::FaceCount] = { "-X", "+X", "-Y", "+Y", "-Z", "+Z" };
 const char* const ChannelNames[3] = { "R", "G", "B" };
+
+/// "@p name @p value must be Auto (0), OpenGL (1) or CPU (2)" unless @p value is a choice of
+/// @p Choice; else empty.
+template <typename Choice>
+std::string ChoiceProblem(const char* name, int value)
+{
+  if (globalcube::IsChoice<Choice>(value))
+  {
+    return std::string();
+  }
+  const int count = globalcube::CountChoices<Choice>();
+  std::string choices;
+  for (int choice = 0; choice < count; ++choice)
+  {
+    choices += choice == 0 ? "" : (choice + 1 == count ? " or " : ", ");
+    choices +=
+      std::string(globalcube::GetChoiceName<Choice>(choice)) + " (" + std::to_string(choice) + ")";
+  }
+  return std::string(name) + " " + std::to_string(value) + " must be " + choices;
+}
 
 /// The element hierarchy: one image per level, cells of 2^m voxels over the input's voxels.
 void FillHierarchy(vtkMultiBlockDataSet* hierarchy, vtkImageData* input,
@@ -167,35 +213,35 @@ int vtkGlobalCubeRadiosity::FillOutputPortInformation(int port, vtkInformation* 
 std::string vtkGlobalCubeRadiosity::CheckProperties() const
 {
   const auto finiteNonNegative = [](double value) { return std::isfinite(value) && value >= 0.0; };
-  for (const std::string& problem :
-    { RangeProblem("FrameBufferSize", this->FrameBufferSize,
-        this->FrameBufferSize >= 1 && this->FrameBufferSize <= 1024, "between 1 and 1024"),
-      RangeProblem("ConvergenceTolerance", this->ConvergenceTolerance,
-        this->ConvergenceTolerance > 0.0 && this->ConvergenceTolerance < 1.0, "in (0, 1)"),
-      RangeProblem(
-        "MaximumIterations", this->MaximumIterations, this->MaximumIterations >= 1, ">= 1"),
-      RangeProblem("Backend", this->Backend, this->Backend >= AUTO && this->Backend <= CPU,
-        "AUTO (0), OPENGL (1) or CPU (2)"),
-      RangeProblem("Device", this->Device, this->Device >= AUTO_DEVICE && this->Device <= GPU,
-        "AUTO_DEVICE (0), SOFTWARE (1) or GPU (2)"),
-      RangeProblem("Acceleration", this->Acceleration,
-        this->Acceleration >= AUTO_ACCELERATION && this->Acceleration <= DIFFUSION,
-        "AUTO_ACCELERATION (0), JACOBI (1), KRYLOV (2) or DIFFUSION (3)"),
-      RangeProblem("HierarchyLevels", this->HierarchyLevels, this->HierarchyLevels >= 0, ">= 0"),
-      RangeProblem("EmissionThreshold", this->EmissionThreshold,
-        finiteNonNegative(this->EmissionThreshold), "finite and >= 0"),
-      RangeProblem("OpacityThreshold", this->OpacityThreshold,
-        finiteNonNegative(this->OpacityThreshold), "finite and >= 0"),
-      RangeProblem("RadiosityThreshold", this->RadiosityThreshold,
-        finiteNonNegative(this->RadiosityThreshold), "finite and >= 0"),
-      RangeProblem("FinalGathers", this->FinalGathers,
-        this->FinalGathers >= 1 && this->FinalGathers <= 100, "between 1 and 100"),
-      RangeProblem("MemoryLimit", this->MemoryLimit, finiteNonNegative(this->MemoryLimit),
-        "finite and >= 0 (0: the available memory)"),
-      RangeProblem("Accuracy", this->Accuracy,
-        this->Accuracy >= CUSTOM && this->Accuracy <= REFERENCE,
-        "CUSTOM (0), DRAFT (1), BALANCED (2), PRECISE (3) or REFERENCE (4)"),
-      this->Superclass::CheckProperties() })
+  using namespace globalcube::limits;
+  const std::string frameBufferRange = "between " + std::to_string(MinimumFrameBufferSize) +
+    " and " + std::to_string(MaximumFrameBufferSize);
+  for (const std::string& problem : { RangeProblem("FrameBufferSize", this->FrameBufferSize,
+                                        this->FrameBufferSize >= MinimumFrameBufferSize &&
+                                          this->FrameBufferSize <= MaximumFrameBufferSize,
+                                        frameBufferRange),
+         RangeProblem("ConvergenceTolerance", this->ConvergenceTolerance,
+           this->ConvergenceTolerance > 0.0 && this->ConvergenceTolerance < 1.0, "in (0, 1)"),
+         RangeProblem(
+           "MaximumIterations", this->MaximumIterations, this->MaximumIterations >= 1, ">= 1"),
+         ChoiceProblem<globalcube::Backend>("Backend", this->Backend),
+         ChoiceProblem<globalcube::Device>("Device", this->Device),
+         ChoiceProblem<globalcube::Acceleration>("Acceleration", this->Acceleration),
+         RangeProblem("HierarchyLevels", this->HierarchyLevels, this->HierarchyLevels >= 0, ">= 0"),
+         RangeProblem("EmissionThreshold", this->EmissionThreshold,
+           finiteNonNegative(this->EmissionThreshold), "finite and >= 0"),
+         RangeProblem("OpacityThreshold", this->OpacityThreshold,
+           finiteNonNegative(this->OpacityThreshold), "finite and >= 0"),
+         RangeProblem("RadiosityThreshold", this->RadiosityThreshold,
+           finiteNonNegative(this->RadiosityThreshold), "finite and >= 0"),
+         RangeProblem("FinalGathers", this->FinalGathers,
+           this->FinalGathers >= MinimumFinalGathers && this->FinalGathers <= MaximumFinalGathers,
+           "between " + std::to_string(MinimumFinalGathers) + " and " +
+             std::to_string(MaximumFinalGathers)),
+         RangeProblem("MemoryLimit", this->MemoryLimit, finiteNonNegative(this->MemoryLimit),
+           "finite and >= 0 (0: the available memory)"),
+         ChoiceProblem<globalcube::Accuracy>("Accuracy", this->Accuracy),
+         this->Superclass::CheckProperties() })
   {
     if (!problem.empty())
     {
@@ -204,10 +250,11 @@ std::string vtkGlobalCubeRadiosity::CheckProperties() const
   }
   for (std::size_t level = 0; level < this->LevelFrameBufferSizes.size(); ++level)
   {
-    if (this->LevelFrameBufferSizes[level] > 1024)
+    if (this->LevelFrameBufferSizes[level] > MaximumFrameBufferSize)
     {
       return "the FrameBufferSize of level " + std::to_string(level) + ", " +
-        std::to_string(this->LevelFrameBufferSizes[level]) + ", must be at most 1024";
+        std::to_string(this->LevelFrameBufferSizes[level]) + ", must be at most " +
+        std::to_string(MaximumFrameBufferSize);
     }
   }
   return std::string();
@@ -233,10 +280,7 @@ int vtkGlobalCubeRadiosity::RequestData(
   settings.ConvergenceTolerance = this->ConvergenceTolerance;
   settings.MaximumIterations = this->MaximumIterations;
   settings.NumberOfThreads = this->NumberOfThreads;
-  using Acceleration = globalcube::SolverSettings::AccelerationType;
-  constexpr std::array<Acceleration, 4> accelerations = { Acceleration::Auto, Acceleration::Jacobi,
-    Acceleration::Krylov, Acceleration::Diffusion };
-  settings.Acceleration = accelerations[this->Acceleration];
+  settings.Acceleration = static_cast<globalcube::Acceleration>(this->Acceleration);
   settings.HierarchyLevels = this->HierarchyLevels;
   settings.EmissionThreshold = this->EmissionThreshold;
   settings.OpacityThreshold = this->OpacityThreshold;
@@ -377,7 +421,7 @@ int vtkGlobalCubeRadiosity::RequestData(
   summary.Device =
     ranOpenGL ? result.Device : vtkGlobalCubeSummary::DescribeCPU(this->NumberOfThreads);
   summary.Effects = result.Effects;
-  summary.Accuracy = globalcube::GetAccuracyName(static_cast<globalcube::Accuracy>(this->Accuracy));
+  summary.Accuracy = globalcube::GetChoiceToken(static_cast<globalcube::Accuracy>(this->Accuracy));
   summary.FrameBufferSize = settings.FrameBufferSize;
   summary.ConvergenceTolerance = settings.ConvergenceTolerance;
   summary.SetFromResult(result);
@@ -392,16 +436,41 @@ int vtkGlobalCubeRadiosity::RequestData(
   return 1;
 }
 
+const char* vtkGlobalCubeRadiosity::GetBackendName(int backend)
+{
+  return globalcube::GetChoiceName<globalcube::Backend>(backend);
+}
+
+const char* vtkGlobalCubeRadiosity::GetDeviceName(int device)
+{
+  return globalcube::GetChoiceName<globalcube::Device>(device);
+}
+
+const char* vtkGlobalCubeRadiosity::GetAccelerationName(int acceleration)
+{
+  return globalcube::GetChoiceName<globalcube::Acceleration>(acceleration);
+}
+
+const char* vtkGlobalCubeRadiosity::GetAccuracyName(int accuracy)
+{
+  return globalcube::GetChoiceName<globalcube::Accuracy>(accuracy);
+}
+
 void vtkGlobalCubeRadiosity::PrintSelf(ostream& os, vtkIndent indent)
 {
+  // A property set out of range prints as its number: CheckProperties refuses it at the next run.
+  const auto name = [](const char* known, int value)
+  { return known ? std::string(known) : "(invalid: " + std::to_string(value) + ")"; };
   this->Superclass::PrintSelf(os, indent);
   os << indent << "FrameBufferSize: " << this->FrameBufferSize << "\n";
   os << indent << "ConvergenceTolerance: " << this->ConvergenceTolerance << "\n";
   os << indent << "MaximumIterations: " << this->MaximumIterations << "\n";
-  os << indent << "Backend: "
-     << (this->Backend == AUTO ? "Auto" : (this->Backend == OPENGL ? "OpenGL" : "CPU")) << "\n";
-  os << indent << "Device: "
-     << (this->Device == SOFTWARE ? "Software" : (this->Device == GPU ? "GPU" : "Auto")) << "\n";
+  os << indent << "Backend: " << name(GetBackendName(this->Backend), this->Backend) << "\n";
+  os << indent << "Device: " << name(GetDeviceName(this->Device), this->Device) << "\n";
+  os << indent
+     << "Acceleration: " << name(GetAccelerationName(this->Acceleration), this->Acceleration)
+     << "\n";
+  os << indent << "Accuracy: " << name(GetAccuracyName(this->Accuracy), this->Accuracy) << "\n";
   os << indent << "MemoryLimit: " << this->MemoryLimit << "\n";
   os << indent << "HierarchyLevels: " << this->HierarchyLevels << "\n";
   os << indent << "EmissionThreshold: " << this->EmissionThreshold << "\n";
@@ -414,6 +483,5 @@ void vtkGlobalCubeRadiosity::PrintSelf(ostream& os, vtkIndent indent)
     os << " " << size;
   }
   os << "\n";
-  constexpr std::array<const char*, 4> accelerations = { "Auto", "Jacobi", "Krylov", "Diffusion" };
-  os << indent << "Acceleration: " << accelerations[this->Acceleration] << "\n";
+  os << indent << "IncidentRadiationEverywhere: " << this->IncidentRadiationEverywhere << "\n";
 }

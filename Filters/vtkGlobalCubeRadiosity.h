@@ -37,7 +37,8 @@
 #include "vtkGlobalCubeFiltersModule.h" // For export macro
 #include "vtkGlobalCubeVolumeAlgorithm.h"
 
-#include "vtkSmartPointer.h" // For the OpenGL backend
+#include "Settings.h"        // For the choices, limits and defaults
+#include "vtkSmartPointer.h" // For the accelerated backend
 #include <memory>            // For std::unique_ptr
 #include <vector>            // For the per-level frame-buffer sizes
 
@@ -52,12 +53,12 @@ public:
   vtkTypeMacro(vtkGlobalCubeRadiosity, vtkGlobalCubeVolumeAlgorithm);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
-  /// Where the global cube runs.
+  /// Where the global cube runs (globalcube::Backend).
   enum BackendType
   {
-    AUTO = 0,   ///< OpenGL on a GPU, else the CPU (see SetBackend)
-    OPENGL = 1, ///< VTK's OpenGL 3D-texture path on a headless context
-    CPU = 2     ///< exact voxel traversal with vtkSMPTools threads
+    AUTO = 0,   ///< OpenGL on a GPU, else the CPU
+    OPENGL = 1, ///< VTK's OpenGL 3D-texture path
+    CPU = 2     ///< exact voxel traversal, threaded
   };
 
   ///@{
@@ -91,9 +92,9 @@ public:
    * The backend (AUTO, OPENGL or CPU). Default AUTO. Both backends compute the same discretisation
    * and agree to float round-off. AUTO runs OpenGL when the headless context is a GPU that offers
    * what the shaders need; on Mesa's software renderer, which runs on the same cores as the CPU
-   * backend and measured about 4x slower there (`globalcube bench backends`), or without a
-   * usable context, it runs the CPU backend, saying why in the run summary (a warning when the
-   * OpenGL path failed). OPENGL runs on the context of Device whatever it is, and fails with an
+   * backend and is slower there (docs/benchmarks.md, bench backends), or without a usable
+   * context, it runs the CPU backend, saying why in the run summary (a warning when the OpenGL
+   * path failed). OPENGL runs on the context of Device whatever it is, and fails with an
    * error when it cannot.
    */
   vtkSetMacro(Backend, int);
@@ -103,12 +104,15 @@ public:
   void SetBackendToCPU() { this->SetBackend(CPU); }
   ///@}
 
-  /// The OpenGL device (vtkGlobalCubeOffscreenWindow::DeviceType).
+  /// The OpenGL device (globalcube::Device).
   enum DeviceType
   {
-    AUTO_DEVICE = 0, ///< a GPU through EGL's device platform where there is one, else software
-    SOFTWARE = 1,    ///< Mesa's llvmpipe through EGL's surfaceless platform
-    GPU = 2          ///< a GPU through EGL's device platform (an error where there is none)
+    /// a GPU through EGL's device platform where there is one, else software
+    AUTO_DEVICE = 0,
+    /// Mesa's llvmpipe through EGL's surfaceless platform
+    SOFTWARE = 1,
+    /// a GPU through EGL's device platform (an error where there is none)
+    GPU = 2
   };
 
   ///@{
@@ -123,13 +127,17 @@ public:
   void SetDeviceToGPU() { this->SetDevice(GPU); }
   ///@}
 
-  /// How the relaxation converges.
+  /// How the relaxation converges (globalcube::Acceleration).
   enum AccelerationType
   {
-    AUTO_ACCELERATION = 0, ///< JACOBI while it converges fast, then DIFFUSION
-    JACOBI = 1,            ///< plain Jacobi sweeps (paper eq. 21)
-    KRYLOV = 2,            ///< GMRES with the sweep as its operator
-    DIFFUSION = 3          ///< GMRES preconditioned by diffusion synthetic acceleration
+    /// JACOBI while it converges fast, then DIFFUSION
+    AUTO_ACCELERATION = 0,
+    /// plain Jacobi sweeps (paper eq. 21)
+    JACOBI = 1,
+    /// GMRES with the sweep as its operator
+    KRYLOV = 2,
+    /// GMRES preconditioned by diffusion synthetic acceleration
+    DIFFUSION = 3
   };
 
   ///@{
@@ -182,8 +190,8 @@ public:
   /**
    * Sweeps of every voxel at FrameBufferSize from the hierarchy's converged light, at the end of a
    * hierarchical run (the final gather): voxels inside coarse elements then see the scene at full
-   * resolution, and each sweep brings the answer about 5x closer to the flat solve's (lounge 32^3:
-   * 1.1% RMS with one, 0.2% with two; docs/benchmarks.md). 1 to 100; default 2.
+   * resolution, and each sweep brings the answer closer to the flat solve's (docs/benchmarks.md).
+   * 1 to 100; default 2.
    */
   vtkSetMacro(FinalGathers, int);
   vtkGetMacro(FinalGathers, int);
@@ -209,18 +217,15 @@ public:
   vtkGetMacro(MemoryLimit, double);
   ///@}
 
-  /**
-   * Settings that trade accuracy for time (AccuracyPresets.h). Measured by `globalcube bench
-   * accuracy` (docs/accuracy.md) on the haze-block and wall scenes at 8^3, against the flat solve
-   * at R = 128: the RMS error of G and the time relative to PRECISE.
-   */
+  /// Settings that trade accuracy for time (globalcube::Accuracy; docs/accuracy.md gives each
+  /// preset's measured error and cost).
   enum AccuracyType
   {
-    CUSTOM = 0,   ///< the properties as set (their defaults are the PRECISE settings)
-    DRAFT = 1,    ///< R 4, tolerance 1e-2: 9.5% / 4.3% at 4% / 5% of the time
-    BALANCED = 2, ///< R 8, tolerance 1e-3: 3.0% / 1.1% at 21% / 23% of the time
-    PRECISE = 3,  ///< R 16, tolerance 1e-4, flat: 0.8% / 0.3%
-    REFERENCE = 4 ///< R 64, tolerance 1e-6, flat: 0.09% / 0.07% at 21x / 23x the time
+    CUSTOM = 0, ///< the properties as set
+    DRAFT = 1,
+    BALANCED = 2,
+    PRECISE = 3,
+    REFERENCE = 4
   };
 
   ///@{
@@ -253,6 +258,20 @@ public:
   /// The convergence log (output port 2).
   vtkTable* GetConvergenceOutput();
 
+  ///@{
+  /**
+   * The names of the choices of Backend, Device, Acceleration and Accuracy ("OpenGL"; nullptr
+   * for a number that is no choice), and the limits of FrameBufferSize and FinalGathers: the
+   * vocabulary of Settings.h, which the ParaView panel's XML is tested against.
+   */
+  static const char* GetBackendName(int backend);
+  static const char* GetDeviceName(int device);
+  static const char* GetAccelerationName(int acceleration);
+  static const char* GetAccuracyName(int accuracy);
+  static int GetMaximumFrameBufferSize() { return globalcube::limits::MaximumFrameBufferSize; }
+  static int GetMaximumFinalGathers() { return globalcube::limits::MaximumFinalGathers; }
+  ///@}
+
 protected:
   vtkGlobalCubeRadiosity();
   ~vtkGlobalCubeRadiosity() override;
@@ -261,18 +280,18 @@ protected:
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
   std::string CheckProperties() const override;
 
-  int FrameBufferSize = 16;
-  double ConvergenceTolerance = 1e-4;
-  int MaximumIterations = 1000;
+  int FrameBufferSize = globalcube::defaults::FrameBufferSize;
+  double ConvergenceTolerance = globalcube::defaults::ConvergenceTolerance;
+  int MaximumIterations = globalcube::defaults::MaximumIterations;
   int Backend = AUTO;
   int Device = AUTO_DEVICE;
   int Acceleration = AUTO_ACCELERATION;
   double MemoryLimit = 0.0;
-  int HierarchyLevels = 0;
-  double EmissionThreshold = 0.05;
-  double OpacityThreshold = 0.05;
-  double RadiosityThreshold = 0.05;
-  int FinalGathers = 2;
+  int HierarchyLevels = globalcube::defaults::HierarchyLevels;
+  double EmissionThreshold = globalcube::defaults::EmissionThreshold;
+  double OpacityThreshold = globalcube::defaults::OpacityThreshold;
+  double RadiosityThreshold = globalcube::defaults::RadiosityThreshold;
+  int FinalGathers = globalcube::defaults::FinalGathers;
   int Accuracy = CUSTOM;
   vtkTypeBool IncidentRadiationEverywhere = 1;
 

@@ -5,6 +5,12 @@
 
 vtkAbstractObjectFactoryNewMacro(vtkGlobalCubeSweepBackend);
 
+static_assert(
+  vtkGlobalCubeSweepBackend::AUTO_DEVICE == static_cast<int>(globalcube::Device::Auto) &&
+    vtkGlobalCubeSweepBackend::SOFTWARE == static_cast<int>(globalcube::Device::Software) &&
+    vtkGlobalCubeSweepBackend::GPU == static_cast<int>(globalcube::Device::GPU),
+  "DeviceType is not globalcube::Device");
+
 vtkGlobalCubeSweepBackend::vtkGlobalCubeSweepBackend() = default;
 
 vtkGlobalCubeSweepBackend::~vtkGlobalCubeSweepBackend() = default;
@@ -17,7 +23,6 @@ globalcube::SweepOperatorFactory vtkGlobalCubeSweepBackend::GetSweepFactory()
 void vtkGlobalCubeSweepBackend::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
-  constexpr const char* devices[] = { "Auto", "Software", "GPU" };
-  os << indent << "Device: " << devices[this->Device] << "\n";
+  os << indent << "Device: " << globalcube::GetChoiceName<globalcube::Device>(this->Device) << "\n";
   os << indent << "DeviceDescription: " << this->GetDeviceDescription() << "\n";
 }

@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 /**
  * @class   vtkGlobalCubeSweepBackend
- * @brief   abstract accelerated backend of the global cube's sweep, found through VTK's object factory
+ * @brief   abstract accelerated backend of the global cube's sweep, found through VTK's object
+ * factory
  *
  * vtkGlobalCubeRadiosity runs its sweeps on the CPU backend of the core (CpuSweep.h) unless a
  * module that IMPLEMENTS GlobalCube::Filters registers an override of this class with VTK's
@@ -18,6 +19,7 @@
 #include "vtkGlobalCubeFiltersModule.h" // For export macro
 #include "vtkObject.h"
 
+#include "Settings.h"      // For the device choices
 #include "SweepOperator.h" // For SweepOperatorFactory
 
 #include <array>  // For extents
@@ -32,12 +34,15 @@ public:
   vtkTypeMacro(vtkGlobalCubeSweepBackend, vtkObject);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
-  /// Where the backend's device comes from.
+  /// Where the backend's device comes from (globalcube::Device).
   enum DeviceType
   {
-    AUTO_DEVICE = 0, ///< a GPU where there is one, else a software implementation
-    SOFTWARE = 1,    ///< a software implementation on the CPU's cores
-    GPU = 2          ///< a GPU (an error where there is none)
+    /// a GPU where there is one, else a software implementation
+    AUTO_DEVICE = 0,
+    /// a software implementation on the CPU's cores
+    SOFTWARE = 1,
+    /// a GPU (an error where there is none)
+    GPU = 2
   };
 
   ///@{
@@ -51,7 +56,8 @@ public:
    * channels and frame-buffer size @p resolution. Returns an empty string when it can, else the
    * reason in one sentence.
    */
-  virtual std::string CheckSupport(const std::array<int, 3>& extent, int channels, int resolution) = 0;
+  virtual std::string CheckSupport(
+    const std::array<int, 3>& extent, int channels, int resolution) = 0;
 
   /// What the sweeps run on, for the run summary (empty before CheckSupport).
   virtual std::string GetDeviceDescription() const = 0;

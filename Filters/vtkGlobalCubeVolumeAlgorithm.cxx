@@ -55,7 +55,7 @@ int vtkGlobalCubeVolumeAlgorithm::RequestUpdateExtent(
 }
 
 std::string vtkGlobalCubeVolumeAlgorithm::RangeProblem(
-  const char* name, double value, bool valid, const char* requirement)
+  const char* name, double value, bool valid, const std::string& requirement)
 {
   if (valid)
   {

@@ -70,7 +70,7 @@ protected:
   virtual std::string CheckProperties() const;
   /// "@p name @p value must be @p requirement" unless @p valid; else empty.
   static std::string RangeProblem(
-    const char* name, double value, bool valid, const char* requirement);
+    const char* name, double value, bool valid, const std::string& requirement);
 
   /// Check the properties, read and check the medium; on bad input report the error and return
   /// false.

@@ -207,7 +207,7 @@
         </StringListDomain>
         <Documentation>Which scene.</Documentation>
       </StringVectorProperty>
-      <IntVectorProperty name="Size" command="SetSize" number_of_elements="1" default_values="16">
+      <IntVectorProperty name="Size" command="SetSize" number_of_elements="1" default_values="0">
         <IntRangeDomain name="range" min="0" max="1024" />
         <Documentation>Voxels per axis (0: the scene's default).</Documentation>
       </IntVectorProperty>

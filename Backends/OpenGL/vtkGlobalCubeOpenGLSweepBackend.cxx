@@ -37,6 +37,12 @@
 
 vtkStandardNewMacro(vtkGlobalCubeOpenGLSweepBackend);
 
+// The backend's Device is the headless window's.
+static_assert(vtkGlobalCubeOffscreenWindow::AUTO == vtkGlobalCubeSweepBackend::AUTO_DEVICE &&
+    vtkGlobalCubeOffscreenWindow::SOFTWARE == vtkGlobalCubeSweepBackend::SOFTWARE &&
+    vtkGlobalCubeOffscreenWindow::GPU == vtkGlobalCubeSweepBackend::GPU,
+  "the device numbers of the window and of the backend differ");
+
 namespace
 {
 using globalcube::FaceCount;

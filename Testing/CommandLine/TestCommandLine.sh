@@ -81,7 +81,7 @@ awk -F, '$22 == 1 { front++ } $4 == "R 2" { r2 = $18 } $4 == "R 4" { r4 = $18 }
 "$globalcube" solve scene.vti -o draft.vti --accuracy draft --backend cpu --json draft.json 2>/dev/null || fail "solve --accuracy draft"
 grep -qF '"Accuracy": "draft"' draft.json && grep -qF '"FrameBufferSize": 4' draft.json || fail "the draft preset is not in the summary"
 expect_error "preset and a hand-set option" "--framebuffer is set by --accuracy draft" "$globalcube" solve scene.vti -o out.vti --accuracy draft --framebuffer 8 --json summary.json
-expect_error "unknown preset" "--accuracy must be draft, balanced, precise, reference or custom" "$globalcube" solve scene.vti -o out.vti --accuracy fast
+expect_error "unknown preset" "--accuracy must be custom, draft, balanced, precise or reference" "$globalcube" solve scene.vti -o out.vti --accuracy fast
 
 # The effects study, tiny: a row per shortcut, CSV and plot.
 "$globalcube" bench effects --size 4 --framebuffer 2 --csv effects.csv --plot effects.png >/dev/null 2>&1 || fail "bench effects"
@@ -89,7 +89,7 @@ expect_error "unknown preset" "--accuracy must be draft, balanced, precise, refe
 
 # Bad input.
 expect_error "albedo 1 in the study" "--albedos must be below 1" "$globalcube" bench albedo --size 4 --albedos 1
-expect_error "unknown method" "--methods takes jacobi, gmres, diffusion and auto, not 'sor'" "$globalcube" bench albedo --size 4 --methods jacobi,sor
+expect_error "unknown method" "--methods takes auto, jacobi, krylov or diffusion, not 'sor'" "$globalcube" bench albedo --size 4 --methods jacobi,sor
 expect_error "unknown group" "--groups takes framebuffer," "$globalcube" bench accuracy --scenes haze-block:6 --groups speed
 expect_error "bad scene list" "--scenes needs a comma-separated list of NAME:N[:M]" "$globalcube" bench accuracy --scenes haze-block:x
 expect_error "too many levels" "HierarchyLevels 9 is more than the 4 levels" "$globalcube" solve lounge.vti -o out.vti --levels 9 --json summary.json

@@ -29,3 +29,9 @@ add_test(NAME Python.BadInput
   COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/TestBadInput.py")
 set_tests_properties(Python.BadInput PROPERTIES
   TIMEOUT 60 LABELS python PASS_REGULAR_EXPRESSION "bad input OK" ${_gc_python_environment})
+# The ParaView panel's defaults, enumerations and ranges are the settings of Core/Settings.h.
+add_test(NAME Python.PanelVocabulary
+  COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/TestPanelVocabulary.py"
+    "${CMAKE_SOURCE_DIR}/Plugin/GlobalCube.xml")
+set_tests_properties(Python.PanelVocabulary PROPERTIES
+  TIMEOUT 60 LABELS python PASS_REGULAR_EXPRESSION "panel vocabulary OK" ${_gc_python_environment})
