@@ -13,9 +13,9 @@ namespace
 constexpr std::array<const char*, 5> Names = { "custom", "draft", "balanced", "precise",
   "reference" };
 
-/// Grids from this many voxels along their longest axis run hierarchically in the faster presets:
-/// there the hierarchy at R 8 is 3x faster than the flat solve for 0.2% more error (lounge 32^3,
-/// docs/benchmarks.md, bench threshold); on small grids it is not faster (docs/accuracy.md).
+/// Grids from this many voxels along their longest axis run hierarchically in the faster presets
+/// (the hierarchy against the flat solve: docs/benchmarks.md, `bench threshold`; on smaller
+/// grids: docs/accuracy.md).
 constexpr int HierarchyExtent = 32;
 } // namespace
 

@@ -3,10 +3,10 @@
  * @file AccuracyPresets.h
  * The accuracy presets: settings that trade accuracy for time, chosen from the Pareto front of
  * `globalcube bench accuracy` (docs/accuracy.md gives each preset's measured error and cost): the
- * the frame-buffer size sets the error (the tolerance matters little below 1e-2 at moderate
- * albedo). Draft and Balanced lie on the front; Precise and Reference keep a tight tolerance,
- * which costs 15-30% more sweeps at moderate albedo and is what high albedo needs (the
- * relaxation's error is about the tolerance over 1 - albedo).
+ * frame-buffer size sets the error, the tolerance matters little at moderate albedo. Draft and
+ * Balanced lie on the front; Precise and Reference keep a tight tolerance, which costs sweeps at
+ * moderate albedo and is what high albedo needs (the relaxation's error is about the tolerance
+ * over 1 - albedo).
  * A preset fixes the frame-buffer size, the convergence tolerance, the hierarchy and the final
  * gathers; Custom leaves the settings as they were set by hand.
  */

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 /**
  * @file CubeTables.h
- * The precomputed correction tables of the global cube (paper §3.2, DESIGN.md §3).
+ * The precomputed correction tables of the global cube (paper §3.2; docs/method.md §2).
  *
  * Around every receiving voxel the global cube places six 90-degree frusta of R x R pixels. Every
  * pixel is one ray from the voxel's centre. Everything that depends only on the pixel and the voxel

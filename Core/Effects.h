@@ -1,10 +1,10 @@
 // SPDX-License-Identifier: BSD-3-Clause
 /**
  * @file Effects.h
- * The effects analysis (DESIGN.md §6): what a medium calls for -- one channel or three, scattering
- * or a single transport pass, six per-face values where voxels are optically thick, the phase
- * function where an Anisotropy is set, receivers where something scatters -- and the record of
- * what a run simulated and what it skipped. The solvers apply the shortcuts
+ * The effects analysis (docs/method.md §7d): what a medium calls for -- one channel or three,
+ * scattering or a single transport pass, six per-face values where voxels are optically thick,
+ * the phase function where an Anisotropy is set, receivers where something scatters -- and the
+ * record of what a run simulated and what it skipped. The solvers apply the shortcuts
  * (SolverSettings::EffectShortcuts); each gives the full model's answer where the data allow it.
  */
 #ifndef globalcube_Effects_h

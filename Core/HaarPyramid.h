@@ -1,9 +1,9 @@
 // SPDX-License-Identifier: BSD-3-Clause
 /**
  * @file HaarPyramid.h
- * The non-standard 3D Haar decomposition of a per-voxel field (paper §2.3, DESIGN.md §4): level
- * m >= 1 holds, per cell of 2^m x 2^m x 2^m voxels, the block average (lowpass) and seven detail
- * coefficients (one per non-empty set of axes along which the cell's two halves differ).
+ * The non-standard 3D Haar decomposition of a per-voxel field (paper §2.3; docs/method.md §7c):
+ * level m >= 1 holds, per cell of 2^m x 2^m x 2^m voxels, the block average (lowpass) and seven
+ * detail coefficients (one per non-empty set of axes along which the cell's two halves differ).
  *
  * Any grid size: level m has ceil(n / 2^m) cells per axis and a cell at the far boundary covers
  * only the voxels that exist. Each 2 x 2 x 2 group is transformed axis by axis with pairs weighted

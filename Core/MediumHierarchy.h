@@ -1,9 +1,9 @@
 // SPDX-License-Identifier: BSD-3-Clause
 /**
  * @file MediumHierarchy.h
- * The medium at every level of the hierarchy (DESIGN.md §4) and what the static oracle needs:
- * the non-standard Haar decomposition (HaarPyramid) of the opacity, the emission and the
- * opacity-weighted emission, albedo and anisotropy, computed once per run.
+ * The medium at every level of the hierarchy (paper eq. 27; docs/method.md §7c) and what the
+ * static oracle needs: the non-standard Haar decomposition (HaarPyramid) of the opacity, the
+ * emission and the opacity-weighted emission, albedo and anisotropy, computed once per run.
  *
  * How a cell of level m is averaged from its voxels: its opacity alpha (per fine voxel edge) is
  * the mean of theirs, so that a ray through the cell's block sees their mean transmittance; the

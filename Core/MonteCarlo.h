@@ -3,9 +3,9 @@
  * @file MonteCarlo.h
  * An independent reference solver of the same radiative transfer equation: analog random walks
  * (emission sampled by power, exponential free paths, analog absorption, Henyey-Greenstein
- * scattering,
- * vacuum boundary) with a track-length estimator of the incident radiation G per voxel. It shares
- * no code with the global cube: it is the check the global cube is measured against.
+ * scattering, vacuum boundary) with a track-length estimator of the incident radiation G per
+ * voxel. It shares no code with the global cube: it is the check the global cube is measured
+ * against.
  */
 #ifndef globalcube_MonteCarlo_h
 #define globalcube_MonteCarlo_h

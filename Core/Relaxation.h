@@ -41,17 +41,17 @@ public:
   {
     Jacobi,
     Gmres,
-    /// Jacobi sweeps while each shrinks the update by AutoContraction or more, then GMRES from
-    /// where they got (Auto acceleration: Jacobi is the fastest where it converges quickly).
+    /// Jacobi sweeps while every two shrink the update by AutoContraction^2 or more, then GMRES
+    /// from where they got (Auto acceleration: Jacobi is the fastest where it converges quickly).
     JacobiThenGmres
   };
   /// The method of @p settings' acceleration.
   static Method Choose(const SolverSettings& settings);
   /// Whether @p settings' acceleration preconditions GMRES by diffusion where it can.
   static bool UsesDiffusion(const SolverSettings& settings);
-  /// The largest update ratio of consecutive Jacobi sweeps that Auto keeps sweeping at: Jacobi
-  /// then gains a decade in 3.3 sweeps, about what diffusion-preconditioned GMRES needs in thick
-  /// media (bench albedo).
+  /// The largest update ratio per Jacobi sweep (judged over two) that Auto keeps sweeping at:
+  /// Jacobi then gains a decade in 3.3 sweeps, about what diffusion-preconditioned GMRES needs in
+  /// thick media (docs/benchmarks.md, `bench albedo`).
   static constexpr double AutoContraction = 0.5;
 
   /// Relax from @p faces until the update is below the tolerance (or MaximumIterations sweeps);

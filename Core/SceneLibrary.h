@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 /**
  * @file SceneLibrary.h
- * Procedural test scenes: the reference problems of ../shared/reference and the scenes that
+ * Procedural test scenes: the reference problems of Testing/Data/Reference and the scenes that
  * exercise the hard parts of the method (a one-voxel opaque wall, an opaque block in haze). A scene
  * is given as the filter's input arrays -- Source, Opacity (per OpacityUnitDistance = the voxel
  * spacing), Albedo -- on a grid of voxel centres.

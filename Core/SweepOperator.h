@@ -3,7 +3,7 @@
  * @file SweepOperator.h
  * One relaxation sweep of the global cube, S' = Q e + K S: every receiver gathers the current face
  * values into its six R x R frusta and its cell model updates its faces. The relaxation (Jacobi
- * or GMRES, FlatSolver.cxx) drives an operator through this interface; the CPU backend
+ * or GMRES, Relaxation.h) drives an operator through this interface; the CPU backend
  * (CpuSweep.h) and the OpenGL backend (vtkGlobalCubeOpenGLSweepBackend) implement it with the same
  * discretisation. An operator keeps its faces where it computes them: the Jacobi relaxation
  * loads them once and reads the outputs once.

@@ -46,7 +46,7 @@ public:
   {
     // The unit: 2^-58 of pi times a voxel's surface, the largest cross-section a voxel has
     // (Cauchy), about the resolution of a double there. A face's collection is about its own
-    // cross-section (the corrections measured lie between 0.88 and 1.43), far below the 2^63
+    // cross-section (the corrections c_f are near 1, TransportCorrection), far below the 2^63
     // units = 32 pi S an int64 holds.
     const std::array<double, 3>& h = medium.GetSpacing();
     this->Quantum = M_PI * 2.0 * (h[0] * h[1] + h[1] * h[2] + h[2] * h[0]) / std::ldexp(1.0, 58);

@@ -5,8 +5,8 @@
  *
  * Every receiver gathers along rays from its own centre, so the light the gathers collect from a
  * voxel is not exactly what the cell model lets leave it: the discretised transport is not
- * reciprocal. Next to opaque surfaces the difference reaches per cent, and more may be collected
- * than leaves -- energy created. Walking every gather backwards gives, per voxel face f and
+ * reciprocal. The difference is largest next to opaque surfaces, and more may be collected than
+ * leaves -- energy created. Walking every gather backwards gives, per voxel face f and
  * channel, the cross-section W_f with which all receivers together collect that face, and the
  * cross-section E_f with which its light escapes the grid (through the same rays and face
  * slots). The cell model lets the face send P_f per unit radiance (CellModel::GetPowerWeights).

@@ -23,7 +23,7 @@ namespace globalcube
 /**
  * exp(-x) for x >= 0 (x may be +infinity) in single precision, relative error below 2e-7:
  * 2^t = 2^round(t) 2^f with f in [-0.5, 0.5] and a degree-6 polynomial for 2^f (Cephes' exp2f).
- * The compositing loop spends most of its time here; the library expf is several times slower.
+ * The compositing loop's exponential, one per voxel step, in place of the library expf.
  */
 inline float ExpNegative(float x)
 {
