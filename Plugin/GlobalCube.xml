@@ -74,7 +74,7 @@
           <Entry value="3" text="Precise" />
           <Entry value="4" text="Reference" />
         </EnumerationDomain>
-        <Documentation>Settings that trade accuracy for time, chosen from the measured Pareto front (docs/accuracy.md gives each preset's error and cost). RMS error of the incident radiation against R = 128 on the haze-block and wall scenes at 8^3, and time relative to Precise: Draft (R 4, tolerance 1e-2) 9.5% / 4.3% at 4% / 5%; Balanced (R 8, 1e-3) 3.0% / 1.1% at 21% / 23%; Precise (R 16, 1e-4) 0.8% / 0.3%; Reference (R 64, 1e-6) 0.09% / 0.07% at 21x / 23x. Draft, Balanced, Precise and Reference fix the frame-buffer size, tolerance, acceleration, hierarchy and final gathers (the faster presets use the hierarchy on grids of 32 voxels or more along an axis); Custom uses the properties below as set.</Documentation>
+        <Documentation>Settings that trade accuracy for time, chosen from the measured Pareto front (docs/accuracy.md gives each preset's error and cost): Draft (R 4, tolerance 1e-2), Balanced (R 8, 1e-3), Precise (R 16, 1e-4), Reference (R 64, 1e-6). Draft, Balanced, Precise and Reference fix the frame-buffer size, tolerance, acceleration, hierarchy and final gathers (the faster presets use the hierarchy on grids of 32 voxels or more along an axis); Custom uses the properties below as set.</Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="FrameBufferSize" command="SetFrameBufferSize" number_of_elements="1" default_values="16">
         <IntRangeDomain name="range" min="1" max="1024" />
@@ -120,7 +120,7 @@
       </DoubleVectorProperty>
       <IntVectorProperty name="FinalGathers" command="SetFinalGathers" number_of_elements="1" default_values="2" panel_visibility="advanced">
         <IntRangeDomain name="range" min="1" max="100" />
-        <Documentation>Sweeps of every voxel at FrameBufferSize from the hierarchy's converged light at the end of a hierarchical run: each brings the answer about 5x closer to the flat solve's, at the cost of one flat sweep.</Documentation>
+        <Documentation>Sweeps of every voxel at FrameBufferSize from the hierarchy's converged light at the end of a hierarchical run: each brings the answer closer to the flat solve's (by how much: docs/benchmarks.md), at the cost of one flat sweep.</Documentation>
         <Hints>
           <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Accuracy" value="0" />
         </Hints>

@@ -4,7 +4,7 @@
  * @brief   A headless OpenGL render window on EGL: no X server, no DISPLAY.
  *
  * ParaView 5.11's VTK on Debian is built for X only: it loads OpenGL through GLEW built for GLX,
- * and an OSMesa context is invisible to glvnd's dispatch (DESIGN.md §3). Mesa's software
+ * and an OSMesa context is invisible to glvnd's dispatch (docs/method.md §7b). Mesa's software
  * rasteriser (llvmpipe) and NVIDIA's driver both run headless through EGL, so this window creates
  * an EGL context itself -- Mesa's surfaceless platform, or the EGL device platform for a GPU --
  * and renders into VTK's own offscreen framebuffers. GLEW reports GLEW_ERROR_NO_GLX_DISPLAY on

@@ -18,17 +18,13 @@ endfunction()
 # _gc_discover_tests(<target> TIMEOUT <s> [SUFFIX <suffix>] [LABEL <label>] [HEADLESS|THREADED]
 #                    [ENVIRONMENT <VAR=value>...])
 # gtest_discover_tests with an environment. gtest_discover_tests (CMake 3.25) flattens a
-# list-valued property (ENVIRONMENT "A=1;B=2" became ENVIRONMENT A=1 and a stray property "B=2",
-# so the randomized OpenGL test ran its default 300 cases instead of 100, with DISPLAY set where
-# there was one): the environment is set after discovery instead, by a script that ctest reads
-# after the discovered tests.
+# list-valued property (ENVIRONMENT "A=1;B=2" gives ENVIRONMENT A=1 and a stray property "B=2"),
+# so the environment is set after discovery, by a script that ctest reads after the discovered
+# tests.
 # HEADLESS: no DISPLAY, no X server, for everything that draws or computes with OpenGL; and Mesa's
-# llvmpipe rasterizes on the calling thread (LP_NUM_THREADS=0). Its rasterizer threads cost time
-# on these small grids (label opengl less the randomized cases: 218 s with them, 169 s without,
-# one run each on this 2-core machine with its other core busy), and with them Mesa 22.3
-# corrupted its heap in about one of 40 runs of the randomized OpenGL cases (inside
-# swrast_dri.so; ASAN and valgrind find nothing in this code). THREADED: headless with
-# llvmpipe's default threads (the .OpenGLThreads cases under label long).
+# llvmpipe rasterizes on the calling thread (LP_NUM_THREADS=0): faster on these small grids, and
+# clear of the heap corruption Mesa 22.3 shows with its rasterizer threads (docs/method.md §7b).
+# THREADED: headless with llvmpipe's default threads (the .OpenGLThreads cases under label long).
 set(_gc_headless "DISPLAY=unset:;LP_NUM_THREADS=set:0")
 function(_gc_discover_tests target)
   cmake_parse_arguments(PARSE_ARGV 1 _gc "HEADLESS;THREADED" "SUFFIX;TIMEOUT;LABEL" "ENVIRONMENT")

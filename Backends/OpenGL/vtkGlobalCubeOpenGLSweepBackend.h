@@ -7,12 +7,14 @@
  * traversal templates and per-face cell model -- run through VTK's OpenGL classes on a headless
  * context (vtkGlobalCubeOffscreenWindow): the scene's extinction, materials and face values in
  * float vtkTextureObject 3D textures; the global cubes of a batch of receivers as R x R tiles of
- * an atlas in a float vtkOpenGLFramebufferObject; three fragment-shader passes through
+ * an atlas in a float vtkOpenGLFramebufferObject; fragment-shader passes through
  * vtkOpenGLQuadHelper (Shaders/*.glsl, embedded at build time):
+ *  - extinction (once per run): the cell model's sums that depend on a voxel's extinction alone;
+ *  - expansion: the faces each direction octant sees, as the transport balance shows them;
  *  - projection: every pixel's ray marched along its traversal template and composited;
  *  - reduction + update: each receiver applies the correction tables to its tile and writes its
  *    new faces into the 3D face textures (per z slice and channel);
- *  - convergence: the largest relative update per slice, the only read-back of a Jacobi sweep.
+ *  - convergence: the largest relative update per row, the only read-back of a Jacobi sweep.
  * Faces stay on the GPU between Jacobi sweeps; the outputs are read back once at the end.
  * The batch size adapts to the context's texture limits and to AtlasMemory. The module registers
  * this class as the override of vtkGlobalCubeSweepBackend with VTK's object factory.

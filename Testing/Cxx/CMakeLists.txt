@@ -21,7 +21,7 @@ _gc_discover_tests(TestRandomizedCases SUFFIX .OpenGL TIMEOUT 900 LABEL opengl H
   ENVIRONMENT GLOBALCUBE_TEST_BACKEND=opengl GLOBALCUBE_RANDOM_CASES=100)
 _gc_discover_tests(TestRandomizedCases SUFFIX .OpenGLThreads TIMEOUT 900 LABEL long THREADED
   ENVIRONMENT GLOBALCUBE_TEST_BACKEND=opengl GLOBALCUBE_RANDOM_CASES=100)
-# The hierarchy on both backends (issue: its convergence to the flat solve on each).
+# The hierarchy on both backends (its convergence to the flat solve on each).
 _gc_discover_tests(TestHierarchicalSolver TIMEOUT 900 LABEL physics)
 _gc_discover_tests(TestHierarchicalSolver SUFFIX .OpenGL TIMEOUT 900 LABEL opengl HEADLESS
   ENVIRONMENT GLOBALCUBE_TEST_BACKEND=opengl)
@@ -29,8 +29,8 @@ _gc_discover_tests(TestHierarchicalSolver SUFFIX .OpenGL TIMEOUT 900 LABEL openg
 _gc_discover_tests(TestHardCases SUFFIX .OpenGL TIMEOUT 900 LABEL opengl HEADLESS
   ENVIRONMENT GLOBALCUBE_TEST_BACKEND=opengl)
 # The physics tests run on the CPU backend, and again on the OpenGL backend (software renderer,
-# about 4x slower here: label "long" alone -- gtest_discover_tests passes one label -- outside the
-# default suite; `ctest -L long` runs them).
+# slower: label "long" alone -- gtest_discover_tests passes one label -- outside the default
+# suite; `ctest -L long` runs them).
 foreach (_gc_test IN LISTS _gc_physics_tests)
   _gc_discover_tests(${_gc_test} TIMEOUT 900 LABEL physics)
   _gc_discover_tests(${_gc_test} SUFFIX .OpenGL TIMEOUT 3600 LABEL long HEADLESS

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// Degenerate grids and extreme scales (DESIGN.md §5): no NaN, no energy created, the answers the
+// Degenerate grids and extreme scales: no NaN, no energy created, the answers the
 // physics says they must be, and the pipeline re-executes exactly when a property changes.
 #include "TestHelpers.h"
 
@@ -109,7 +109,7 @@ TEST(HardCases, SourcesFromOneEMinusTwelveToOneETwelveKeepTheirRelativeAccuracy)
 TEST(HardCases, AnisotropyCloseToOneStaysFinite)
 {
   // Henyey-Greenstein g up to 0.999 (the tables at +-0.95 and +-0.99 bracket it; a table at 1
-  // would be a delta: NaN, found by Fuzz.ImageInput).
+  // would be a delta: NaN).
   for (float g : { 0.97f, -0.99f, 0.999f })
   {
     Medium medium = Haze({ 6, 6, 6 }, { 1, 1, 1 }, 1.0);

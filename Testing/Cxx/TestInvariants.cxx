@@ -59,10 +59,9 @@ TEST(Invariants, EnergyBalanceWithAnisotropicScattering)
 
 TEST(Invariants, EnergyBalanceNextToOpaqueSurfaces)
 {
-  // The near field of an opaque surface is where the gather is least reciprocal: before the
-  // conservative gather the balance missed by 1.2e-2 at the wall and the wall scene absorbed 1.4%
-  // more than the Monte Carlo walk (docs/method.md §6). The correction departs from one there,
-  // the balance holds, and the absorbed power is the walk's.
+  // The near field of an opaque surface is where the gather is least reciprocal (docs/method.md
+  // §6): the correction departs from one there, the balance holds, and the absorbed power is the
+  // Monte Carlo walk's.
   for (const char* name : { "haze-block", "wall" })
   {
     const Medium medium = ToMedium(SceneLibrary::Make(name, 12));

@@ -1,12 +1,12 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// Randomized hard cases (DESIGN.md §5): a fixed-seed generator of small random volumes and
-// settings -- any extents from 1 to 6, anisotropic spacing from 1e-3 to 1e3, gray or RGB, empty,
-// hazy, thick and opaque voxels side by side, albedo up to 0.95, sparse sources over 24 decades,
-// Henyey-Greenstein g -- and on every case the invariants a user relies on: finite non-negative
-// outputs, no energy created, a residual that does not grow, the same answer twice and for one or
-// two threads. GLOBALCUBE_RANDOM_CASES sets the number of cases (default 300), and
-// GLOBALCUBE_RANDOM_FIRST_CASE the first one solved (default 0: a failing case i reruns alone with
-// first case i and i + 1 cases); GLOBALCUBE_TEST_BACKEND=opengl runs them on the OpenGL backend.
+// Randomized hard cases: a fixed-seed generator of small random volumes and settings -- any extents
+// from 1 to 6, anisotropic spacing from 1e-3 to 1e3, gray or RGB, empty, hazy, thick and opaque
+// voxels side by side, albedo up to 0.95, sparse sources over 24 decades, Henyey-Greenstein g --
+// and on every case the invariants a user relies on: finite non-negative outputs, no energy
+// created, a residual that does not grow, the same answer twice and for one or two threads.
+// GLOBALCUBE_RANDOM_CASES sets the number of cases (default 300), and GLOBALCUBE_RANDOM_FIRST_CASE
+// the first one solved (default 0: a failing case i reruns alone with first case i and i + 1
+// cases); GLOBALCUBE_TEST_BACKEND=opengl runs them on the OpenGL backend.
 #include "TestHelpers.h"
 
 #include <gtest/gtest.h>

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// The flat global cube against the external reference solutions in ../shared/reference.
+// The flat global cube against the external reference solutions in Testing/Data/Reference
+// (README.md there says where each comes from).
 #include "TestHelpers.h"
 
 #include <gtest/gtest.h>

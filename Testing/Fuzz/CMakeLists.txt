@@ -62,7 +62,7 @@ set(_gc_fuzz_run
   -DGENERATOR=${CMAKE_GENERATOR})
 # Bounded runs: 20000 inputs from seed 1 (the same inputs for the same build; any change to the
 # instrumented code changes the search), a minute of random search, and a quarter of an hour
-# (with the clang build of the module, 1.5 to 2.5 minutes more on two cores).
+# (each after the clang build of the modules).
 add_test(NAME Fuzz.ImageInput.Deterministic
   COMMAND "${CMAKE_COMMAND}" ${_gc_fuzz_run} -DNAME=deterministic -DRUNS=20000
     -P "${CMAKE_CURRENT_SOURCE_DIR}/RunFuzz.cmake")
@@ -74,9 +74,8 @@ add_test(NAME Fuzz.ImageInput.Long
     -P "${CMAKE_CURRENT_SOURCE_DIR}/RunFuzz.cmake")
 # All build the same clang project: never at the same time. Outside the default suite (label
 # long): the seeded search depends on the instrumented binary, so a finding at one commit says
-# nothing of the next. Since ReadImage reads in a child process (Apps/ChildProcess.h), a VTK reader
-# crash is a UsageError here too; the fork per input brought the seeded run from over 33 to about
-# 25 inputs a second on this machine, hence its 20 minutes.
+# nothing of the next. ReadImage reads in a child process (Apps/ChildProcess.h), so a VTK reader
+# crash is a UsageError here too; the fork per input is why the seeded run has 20 minutes.
 set_tests_properties(Fuzz.ImageInput.Deterministic PROPERTIES TIMEOUT 1200 LABELS "fuzz;long"
   RESOURCE_LOCK globalcube_fuzz_build ENVIRONMENT_MODIFICATION "DISPLAY=unset:")
 set_tests_properties(Fuzz.ImageInput PROPERTIES TIMEOUT 600 LABELS "fuzz;long"

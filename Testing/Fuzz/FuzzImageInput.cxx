@@ -7,10 +7,10 @@
  * vtkGlobalCubeRadiosity on the CPU backend, flat and with one hierarchy level. Whatever the bytes,
  * the run must end in a UsageError, in filter errors with no output, or in finite results: a
  * crash, a hang, an uncaught exception or a NaN/Inf in the outputs (abort() here) is a bug, and
- * libFuzzer keeps the input that did it. Its first findings are refused by ReadImage now (VTK
- * reader crashes, Apps/ReaderHazards.h; any other reader crash ends in ReadImage's child process,
- * Apps/ChildProcess.h) or fixed in the solver (Anisotropy near +-1, Sources near
- * the float range); the corpus keeps them.
+ * libFuzzer keeps the input that did it. The corpus holds such inputs: ReadImage refuses the VTK
+ * reader crashes (Apps/ReaderHazards.h; any other reader crash ends in ReadImage's child process,
+ * Apps/ChildProcess.h), and the solver handles Anisotropy near +-1 and Sources near the float
+ * range.
  *
  * The file goes through a real temporary file (not vtkXMLReader's input string) because
  * ReadImage's own checks (cannot open, not a .vti file) work on the path.

@@ -13,8 +13,8 @@ uniform float thickOpticalSize; // ThickOpticalSize (SweepOperator.h)
 
 //VTK::Output::Dec
 
-// One value per channel: a float, or a vec3 for RGB. (Loops over channels cost llvmpipe a loop
-// per voxel step: measured 25% of the pass.)
+// One value per channel: a float, or a vec3 for RGB. (A loop over the channels would cost
+// llvmpipe a loop per voxel step: docs/benchmarks.md, `bench backends`.)
 #if CHANNELS == 3
 #define Value vec3
 #else

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// The per-face voxel model: its three required limits and its energy bookkeeping (DESIGN.md §2).
+// The per-face voxel model: its three required limits and its energy bookkeeping
+// (docs/method.md §4).
 #include "CellModel.h"
 
 #include <gtest/gtest.h>

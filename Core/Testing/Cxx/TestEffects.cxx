@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// The effects analysis (DESIGN.md §6, Effects.h): each shortcut gives the full model's answer on a
-// scene that allows it, and the analysis keeps the full model on a scene made to defeat it.
+// The effects analysis (docs/method.md §7d, Effects.h): each shortcut gives the full model's
+// answer on a scene that allows it, and the analysis keeps the full model on a scene made to
+// defeat it.
 #include "Effects.h"
 #include "HierarchicalSolver.h"
 #include "CoreTestHelpers.h"

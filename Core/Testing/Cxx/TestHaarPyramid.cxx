@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// The non-standard 3D Haar decomposition (DESIGN.md §4, §7): analysis then synthesis reproduces
+// The non-standard 3D Haar decomposition (paper §2.3): analysis then synthesis reproduces
 // the input to round-off on any grid size, and the lowpass at level m is the block average.
 #include "HaarPyramid.h"
 

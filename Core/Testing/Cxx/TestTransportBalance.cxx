@@ -178,7 +178,7 @@ TEST(TransportBalance, AUniformFieldStaysUniformInAHomogeneousMedium)
 TEST(TransportBalance, OpticallyThinMediaNeedAlmostNoCorrection)
 {
   // Where every voxel is thin the gather is reciprocal up to its sampling: the correction stays
-  // within 1e-3 of one (it is what the energy balance missed before the correction).
+  // within 1e-3 of one (c - 1 is the transport's local reciprocity error).
   const Medium medium =
     ToMedium(SceneLibrary::Make("scattering-cube", 12, { { "beta", 0.5 }, { "albedo", 0.5 } }));
   const SolverResult result = test::Solve(medium, 8, 1e-6);

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // The OpenGL backend against the CPU backend: the same discretisation, so the same answer to
-// float round-off (issue: max relative difference of G within 1e-4 over voxels with G above 1e-3
-// of its maximum), headless on the software renderer.
+// float round-off (the largest relative difference of G within 1e-4 over the voxels with G above
+// 1e-3 of its maximum), headless on the software renderer.
 #include "CoreTestHelpers.h"
 
 #include "vtkGlobalCubeOpenGLSweepBackend.h"
@@ -17,9 +17,8 @@ using namespace globalcube;
 namespace
 {
 /// Run the same 12 Jacobi sweeps of @p medium on both backends (a fixed count: where a
-/// tolerance decides, round-off can stop one backend a sweep earlier -- at 1e-6 the last update
-/// was 7.0e-7 on one and 1.05e-6 on the other) and return the largest relative difference of G
-/// over the bright voxels.
+/// tolerance decides, round-off can stop one backend a sweep before the other) and return the
+/// largest relative difference of G over the bright voxels.
 double CompareBackends(const Medium& medium, int frameBufferSize, SolverResult& gpu)
 {
   SolverSettings settings;
