@@ -38,8 +38,9 @@ find_package(VTK REQUIRED COMPONENTS
 # The Python wrapping builds against the system Python that ParaView's VTK was built for.
 find_package(Python3 REQUIRED COMPONENTS Interpreter Development)
 
-# The modules, one folder each: the core of the method, the VTK filters, the headless rendering
-# and the OpenGL backend (which implements the filters' sweep backend through VTK's object factory).
+# The modules, one folder each: the core of the method, the VTK filters, the headless rendering,
+# the OpenGL backend (which implements the filters' sweep backend through VTK's object factory)
+# and the plugin's server-manager classes.
 # VTK_MODULE_AUTOINIT comes from vtkAutoInit.h: the module headers of GlobalCube::Filters (which is
 # IMPLEMENTABLE) and of its implementations include it.
 set_property(GLOBAL PROPERTY _vtk_module_autoinit_include "\"vtkAutoInit.h\"")
@@ -49,8 +50,9 @@ vtk_module_scan(
     "${CMAKE_SOURCE_DIR}/Filters/vtk.module"
     "${CMAKE_SOURCE_DIR}/Rendering/vtk.module"
     "${CMAKE_SOURCE_DIR}/Backends/OpenGL/vtk.module"
+    "${CMAKE_SOURCE_DIR}/Plugin/ServerManager/vtk.module"
   REQUEST_MODULES   GlobalCube::Core GlobalCube::Filters GlobalCube::Rendering
-                    GlobalCube::BackendOpenGL
+                    GlobalCube::BackendOpenGL GlobalCube::ServerManager
   PROVIDES_MODULES  globalcube_modules
   ENABLE_TESTS      OFF)
 vtk_module_build(

@@ -3,6 +3,8 @@
 
 #include "vtkGlobalCubeInputConversion.h"
 
+#include <vtkDataArray.h>
+#include <vtkFieldData.h>
 #include <vtkImageData.h>
 #include <vtkInformation.h>
 #include <vtkInformationVector.h>
@@ -84,6 +86,35 @@ std::string vtkGlobalCubeVolumeAlgorithm::CheckProperties() const
   return std::string();
 }
 
+vtkDataArray* vtkGlobalCubeVolumeAlgorithm::GetVoxelArray(
+  int idx, vtkInformationVector** inputVector, int& association)
+{
+  vtkDataArray* array = this->GetInputArrayToProcess(idx, inputVector, association);
+  vtkInformation* selection = this->GetInputArrayInformation(idx);
+  vtkImageData* input = vtkImageData::GetData(inputVector[0]);
+  if (array || !input || !selection->Has(vtkDataObject::FIELD_NAME()))
+  {
+    return array;
+  }
+  // A voxel array is point or cell data: the name alone selects it.
+  const char* name = selection->Get(vtkDataObject::FIELD_NAME());
+  for (int where :
+    { vtkDataObject::FIELD_ASSOCIATION_POINTS, vtkDataObject::FIELD_ASSOCIATION_CELLS })
+  {
+    array = input
+              ->GetAttributesAsFieldData(where == vtkDataObject::FIELD_ASSOCIATION_POINTS
+                  ? vtkDataObject::POINT
+                  : vtkDataObject::CELL)
+              ->GetArray(name);
+    if (array)
+    {
+      association = where;
+      return array;
+    }
+  }
+  return nullptr;
+}
+
 bool vtkGlobalCubeVolumeAlgorithm::ReadMedium(
   vtkInformationVector** inputVector, globalcube::Medium& medium, vtkGlobalCubeInputLayout& layout)
 {
@@ -94,10 +125,10 @@ bool vtkGlobalCubeVolumeAlgorithm::ReadMedium(
     return false;
   }
   vtkGlobalCubeInputArrays arrays;
-  arrays.Source = this->GetInputArrayToProcess(0, inputVector, arrays.SourceAssociation);
-  arrays.Opacity = this->GetInputArrayToProcess(1, inputVector, arrays.OpacityAssociation);
-  arrays.Albedo = this->GetInputArrayToProcess(2, inputVector, arrays.AlbedoAssociation);
-  arrays.Anisotropy = this->GetInputArrayToProcess(3, inputVector, arrays.AnisotropyAssociation);
+  arrays.Source = this->GetVoxelArray(0, inputVector, arrays.SourceAssociation);
+  arrays.Opacity = this->GetVoxelArray(1, inputVector, arrays.OpacityAssociation);
+  arrays.Albedo = this->GetVoxelArray(2, inputVector, arrays.AlbedoAssociation);
+  arrays.Anisotropy = this->GetVoxelArray(3, inputVector, arrays.AnisotropyAssociation);
   const std::string problem = vtkGlobalCubeConvertInput(vtkImageData::GetData(inputVector[0]),
     arrays, this->Albedo, this->OpacityUnitDistance, medium, layout);
   if (!problem.empty())

@@ -72,6 +72,13 @@ protected:
   static std::string RangeProblem(
     const char* name, double value, bool valid, const std::string& requirement);
 
+  /**
+   * Input array @p idx (SetInputArrayToProcess) and its association. A selection by name finds
+   * the array among the point data, else the cell data, whatever association it asks for: a
+   * voxel array is either (ParaView's panel names the association before it knows the input).
+   */
+  vtkDataArray* GetVoxelArray(int idx, vtkInformationVector** inputVector, int& association);
+
   /// Check the properties, read and check the medium; on bad input report the error and return
   /// false.
   bool ReadMedium(vtkInformationVector** inputVector, globalcube::Medium& medium,

@@ -3,6 +3,6 @@
 # loads; a server without it runs the filters on the CPU.
 paraview_add_plugin(GlobalCubePlugin
   VERSION             "${PROJECT_VERSION}"
-  MODULES             GlobalCube::Filters GlobalCube::BackendOpenGL
+  MODULES             GlobalCube::Filters GlobalCube::BackendOpenGL GlobalCube::ServerManager
   SERVER_MANAGER_XML  GlobalCube.xml
   XML_DOCUMENTATION   OFF)

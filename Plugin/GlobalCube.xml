@@ -30,39 +30,43 @@
       </InputProperty>
 
       <StringVectorProperty name="SourceArray" label="Source Array" command="SetInputArrayToProcess"
-        number_of_elements="5" element_types="0 0 0 0 2" default_values="0" animateable="0">
-        <ArrayListDomain name="array_list" input_domain_name="input_array">
+        number_of_elements="5" element_types="0 0 0 0 2" default_values_delimiter=";"
+        default_values="0;0;0;0;Source" animateable="0">
+        <GlobalCubeArrayListDomain name="array_list" input_domain_name="input_array">
           <RequiredProperties>
             <Property name="Input" function="Input" />
           </RequiredProperties>
-        </ArrayListDomain>
+        </GlobalCubeArrayListDomain>
         <Documentation>Emitted radiance per voxel (>= 0; 1 or 3 components).</Documentation>
       </StringVectorProperty>
       <StringVectorProperty name="OpacityArray" label="Opacity Array" command="SetInputArrayToProcess"
-        number_of_elements="5" element_types="0 0 0 0 2" default_values="1" animateable="0">
-        <ArrayListDomain name="array_list" input_domain_name="input_array">
+        number_of_elements="5" element_types="0 0 0 0 2" default_values_delimiter=";"
+        default_values="1;0;0;0;Opacity" animateable="0">
+        <GlobalCubeArrayListDomain name="array_list" input_domain_name="input_array">
           <RequiredProperties>
             <Property name="Input" function="Input" />
           </RequiredProperties>
-        </ArrayListDomain>
+        </GlobalCubeArrayListDomain>
         <Documentation>Fraction of light removed over OpacityUnitDistance, in [0, 1].</Documentation>
       </StringVectorProperty>
       <StringVectorProperty name="AlbedoArray" label="Albedo Array" command="SetInputArrayToProcess"
-        number_of_elements="5" element_types="0 0 0 0 2" default_values="2" animateable="0">
-        <ArrayListDomain name="array_list" input_domain_name="input_array" none_string="(none)">
+        number_of_elements="5" element_types="0 0 0 0 2" default_values_delimiter=";"
+        default_values="2;0;0;0;Albedo" animateable="0">
+        <GlobalCubeArrayListDomain name="array_list" input_domain_name="input_array" none_string="(none)">
           <RequiredProperties>
             <Property name="Input" function="Input" />
           </RequiredProperties>
-        </ArrayListDomain>
+        </GlobalCubeArrayListDomain>
         <Documentation>Single-scattering albedo per voxel in [0, 1]; (none): the Albedo value below.</Documentation>
       </StringVectorProperty>
       <StringVectorProperty name="AnisotropyArray" label="Anisotropy Array" command="SetInputArrayToProcess"
-        number_of_elements="5" element_types="0 0 0 0 2" default_values="3" animateable="0">
-        <ArrayListDomain name="array_list" input_domain_name="input_array" none_string="(none)">
+        number_of_elements="5" element_types="0 0 0 0 2" default_values_delimiter=";"
+        default_values="3;0;0;0;Anisotropy" animateable="0">
+        <GlobalCubeArrayListDomain name="array_list" input_domain_name="input_array" none_string="(none)">
           <RequiredProperties>
             <Property name="Input" function="Input" />
           </RequiredProperties>
-        </ArrayListDomain>
+        </GlobalCubeArrayListDomain>
         <Documentation>Henyey-Greenstein asymmetry g per voxel in (-1, 1); (none): isotropic.</Documentation>
       </StringVectorProperty>
 

@@ -37,3 +37,12 @@ set_tests_properties(ParaView.BadInput PROPERTIES
   TIMEOUT 60 LABELS paraview PASS_REGULAR_EXPRESSION "bad input OK"
   ENVIRONMENT "PYTHONPATH=${CMAKE_SOURCE_DIR}/Testing/Python"
   ENVIRONMENT_MODIFICATION "DISPLAY=unset:")
+# The array selections default to the named arrays, before and after the input has run.
+add_test(NAME ParaView.ArrayDefaults
+  COMMAND "${GLOBALCUBE_PVPYTHON}" --force-offscreen-rendering
+    "${CMAKE_CURRENT_SOURCE_DIR}/TestArrayDefaults.py" "${_gc_plugin_dir}/GlobalCubePlugin.so"
+    "${CMAKE_CURRENT_BINARY_DIR}/ArrayDefaults")
+set_tests_properties(ParaView.ArrayDefaults PROPERTIES
+  TIMEOUT 120 LABELS paraview PASS_REGULAR_EXPRESSION "array defaults OK"
+  ENVIRONMENT "PYTHONPATH=${GLOBALCUBE_PYTHON_PACKAGE_DIR}"
+  ENVIRONMENT_MODIFICATION "DISPLAY=unset:")

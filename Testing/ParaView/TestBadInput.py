@@ -106,9 +106,6 @@ def main():
     reports = Reports()
     reader = pv.XMLImageDataReader(FileName=[good])
     radiosity = pv.GlobalCubeRadiosity(Input=reader)
-    radiosity.SourceArray = ["POINTS", "Source"]
-    radiosity.OpacityArray = ["POINTS", "Opacity"]
-    radiosity.AlbedoArray = ["POINTS", "Albedo"]
     radiosity.FrameBufferSize = 2
     radiosity.Backend = "CPU"
 

@@ -1,6 +1,6 @@
 """The pipeline the ParaView tests share: the plugin loaded, its scene source building the lounge,
-and its radiosity filter on it with every array chosen (ParaView defaults each selection to the
-first array) on the CPU backend."""
+and its radiosity filter on it with its default arrays (Source, Opacity, Albedo by name) on the CPU
+backend."""
 import paraview.simple as pv
 
 
@@ -10,10 +10,6 @@ def lounge_radiosity(plugin, size, levels):
     pv.LoadPlugin(plugin)
     scene = pv.GlobalCubeScene(SceneName="lounge", Size=size)
     radiosity = pv.GlobalCubeRadiosity(Input=scene)
-    radiosity.SourceArray = ["POINTS", "Source"]
-    radiosity.OpacityArray = ["POINTS", "Opacity"]
-    radiosity.AlbedoArray = ["POINTS", "Albedo"]
-    radiosity.AnisotropyArray = ["POINTS", "(none)"]
     radiosity.FrameBufferSize = 4
     radiosity.HierarchyLevels = levels
     radiosity.Backend = "CPU"

@@ -1,0 +1,4 @@
+# GlobalCube::ServerManager: server-manager classes of the plugin (client-server wrapped by
+# paraview_add_plugin, so that the XML can name them).
+vtk_module_add_module(GlobalCube::ServerManager
+  CLASSES vtkSMGlobalCubeArrayListDomain)
