@@ -1,8 +1,10 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkGlobalCubeInputConversion.h"
 
+#include <vtkArrayDispatch.h>
 #include <vtkCellData.h>
 #include <vtkDataArray.h>
+#include <vtkDataArrayRange.h>
 #include <vtkDataObject.h>
 #include <vtkFloatArray.h>
 #include <vtkImageData.h>
@@ -53,32 +55,59 @@ std::string CheckArray(
   return error.str();
 }
 
-/// Copy one array into the medium's channel layout, applying @p convert to every value.
-/// @p valid returns "" or the reason a value is out of range.
+/// Copies one array into the medium's channel layout, applying Convert to every value; Valid
+/// returns "" or the reason a value is out of range. The array's own value type is read directly
+/// (vtkArrayDispatch), without a virtual call per value.
+template <typename Valid, typename Convert>
+struct ReadChannelsWorker
+{
+  const char* Role;
+  int Channels;
+  const std::array<int, 3>& Voxels;
+  std::vector<float>& Values;
+  Valid IsValid;
+  Convert Converted;
+  std::string Problem;
+
+  template <typename ArrayType>
+  void operator()(ArrayType* array)
+  {
+    const auto tuples = vtk::DataArrayTupleRange(array);
+    const int components = static_cast<int>(tuples.GetTupleSize());
+    vtkIdType t = 0;
+    for (const auto tuple : tuples)
+    {
+      for (int c = 0; c < this->Channels; ++c)
+      {
+        const int component = components == 1 ? 0 : c;
+        const double value = static_cast<double>(tuple[component]);
+        const std::string problem = this->IsValid(value);
+        if (!problem.empty())
+        {
+          std::ostringstream error;
+          error << this->Role << " array '" << (array->GetName() ? array->GetName() : "(unnamed)")
+                << "' component " << component << " has value " << value << " at "
+                << DescribeVoxel(t, this->Voxels) << ": " << problem;
+          this->Problem = error.str();
+          return;
+        }
+        this->Values[t * this->Channels + c] = this->Converted(value);
+      }
+      ++t;
+    }
+  }
+};
+
 template <typename Valid, typename Convert>
 std::string ReadChannels(const char* role, vtkDataArray* array, int channels,
   const std::array<int, 3>& voxels, std::vector<float>& values, Valid valid, Convert convert)
 {
-  const int components = array->GetNumberOfComponents();
-  const vtkIdType tuples = array->GetNumberOfTuples();
-  for (vtkIdType t = 0; t < tuples; ++t)
+  ReadChannelsWorker<Valid, Convert> worker{ role, channels, voxels, values, valid, convert, {} };
+  if (!vtkArrayDispatch::Dispatch::Execute(array, worker))
   {
-    for (int c = 0; c < channels; ++c)
-    {
-      const double value = array->GetComponent(t, components == 1 ? 0 : c);
-      const std::string problem = valid(value);
-      if (!problem.empty())
-      {
-        std::ostringstream error;
-        error << role << " array '" << (array->GetName() ? array->GetName() : "(unnamed)")
-              << "' component " << (components == 1 ? 0 : c) << " has value " << value << " at "
-              << DescribeVoxel(t, voxels) << ": " << problem;
-        return error.str();
-      }
-      values[t * channels + c] = convert(value);
-    }
+    worker(array); // a value type the dispatcher does not list: through vtkDataArray
   }
-  return std::string();
+  return worker.Problem;
 }
 } // namespace
 
