@@ -62,6 +62,14 @@ static_assert(vtkGlobalCubeRadiosity::CUSTOM == static_cast<int>(globalcube::Acc
     globalcube::CountChoices<globalcube::Accuracy>() == 5,
   "AccuracyType is not globalcube::Accuracy");
 
+/// Where the sweeps run: the accelerated backend's operators, or none for the CPU backend; and why
+/// (Backend Auto).
+struct vtkGlobalCubeRadiosity::BackendChoice
+{
+  globalcube::SweepOperatorFactory Accelerated;
+  std::string Note;
+};
+
 /// Shallow copies of the last complete outputs, restored when a run is aborted.
 struct vtkGlobalCubeRadiosity::PreviousOutputs
 {
@@ -93,6 +101,35 @@ std::string ChoiceProblem(const char* name, int value)
       std::string(globalcube::GetChoiceName<Choice>(choice)) + " (" + std::to_string(choice) + ")";
   }
   return std::string(name) + " " + std::to_string(value) + " must be " + choices;
+}
+
+/// @p output: the input with the per-voxel results where the input has its voxels.
+void FillImage(vtkImageData* output, vtkImageData* input, const vtkGlobalCubeInputLayout& layout,
+  const globalcube::SolverResult& result)
+{
+  output->ShallowCopy(input);
+  vtkDataSetAttributes* attributes = vtkGlobalCubeVoxelAttributes(output, layout);
+  const int channels = result.Channels;
+  vtkGlobalCubeAddVoxelArray(attributes, "Radiosity", result.Radiosity, channels);
+  vtkGlobalCubeAddVoxelArray(
+    attributes, "RadiosityFaces", result.Faces, globalcube::FaceCount * channels);
+  vtkDataArray* faces = attributes->GetArray("RadiosityFaces");
+  for (int f = 0; f < globalcube::FaceCount; ++f)
+  {
+    for (int c = 0; c < channels; ++c)
+    {
+      const std::string name =
+        channels == 1 ? FaceNames[f] : std::string(FaceNames[f]) + " " + ChannelNames[c];
+      faces->SetComponentName(f * channels + c, name.c_str());
+    }
+  }
+  vtkGlobalCubeAddVoxelArray(attributes, "IncidentRadiation", result.IncidentRadiation, channels);
+  vtkGlobalCubeAddVoxelArray(attributes, "AbsorbedPower", result.AbsorbedPowerDensity, channels);
+  if (!result.IncidentRadiationComputed.empty())
+  {
+    vtkGlobalCubeAddVoxelArray(
+      attributes, "IncidentRadiationComputed", result.IncidentRadiationComputed, 1);
+  }
 }
 
 /// The element hierarchy: one image per level, cells of 2^m voxels over the input's voxels.
@@ -274,7 +311,39 @@ int vtkGlobalCubeRadiosity::RequestData(
   {
     return 0;
   }
+  const globalcube::SolverSettings settings = this->MakeSettings(medium);
+  BackendChoice backend;
+  if (!this->CheckRunFits(medium, settings) || !this->ChooseBackend(medium, settings, backend))
+  {
+    return 0;
+  }
+  globalcube::SolverResult result;
+  switch (this->Solve(medium, settings, backend, result))
+  {
+    case RunOutcome::Failed:
+      return 0;
+    case RunOutcome::Aborted:
+      output->ShallowCopy(this->Previous->Image);
+      hierarchy->ShallowCopy(this->Previous->Hierarchy);
+      convergence->ShallowCopy(this->Previous->Convergence);
+      return 1;
+    case RunOutcome::Finished:
+      break;
+  }
+  FillImage(output, input, layout, result);
+  this->MakeSummary(settings, backend, result).AddToFieldData(output->GetFieldData());
+  FillHierarchy(hierarchy, input, layout, result);
+  vtkGlobalCubeSummary::FillConvergenceTable(convergence, result.Steps);
 
+  this->Previous->Image->ShallowCopy(output);
+  this->Previous->Hierarchy->ShallowCopy(hierarchy);
+  this->Previous->Convergence->ShallowCopy(convergence);
+  return 1;
+}
+
+globalcube::SolverSettings vtkGlobalCubeRadiosity::MakeSettings(
+  const globalcube::Medium& medium) const
+{
   globalcube::SolverSettings settings;
   settings.FrameBufferSize = this->FrameBufferSize;
   settings.ConvergenceTolerance = this->ConvergenceTolerance;
@@ -288,15 +357,20 @@ int vtkGlobalCubeRadiosity::RequestData(
   settings.LevelFrameBufferSizes = this->LevelFrameBufferSizes;
   settings.FinalGathers = this->FinalGathers;
   settings.IncidentRadiationEverywhere = this->IncidentRadiationEverywhere != 0;
-  settings =
-    globalcube::ApplyAccuracy(static_cast<globalcube::Accuracy>(this->Accuracy), medium, settings);
+  return globalcube::ApplyAccuracy(
+    static_cast<globalcube::Accuracy>(this->Accuracy), medium, settings);
+}
+
+bool vtkGlobalCubeRadiosity::CheckRunFits(
+  const globalcube::Medium& medium, const globalcube::SolverSettings& settings)
+{
   const int maximumLevels = globalcube::HaarPyramid::GetMaximumLevels(medium.GetExtent());
   if (settings.HierarchyLevels > maximumLevels)
   {
     vtkErrorMacro(<< "HierarchyLevels " << settings.HierarchyLevels << " is more than the "
                   << maximumLevels << " levels a grid of " << medium.GetExtent()[0] << " x "
                   << medium.GetExtent()[1] << " x " << medium.GetExtent()[2] << " voxels has");
-    return 0;
+    return false;
   }
   const double estimateMiB =
     static_cast<double>(globalcube::HierarchicalSolver::EstimateMemory(medium, settings)) /
@@ -314,47 +388,55 @@ int vtkGlobalCubeRadiosity::RequestData(
                   << medium.GetNumberOfVoxels() << " voxels at FrameBufferSize "
                   << settings.FrameBufferSize << ", more than the " << limitMiB
                   << " MiB allowed (MemoryLimit, or the available memory)");
-    return 0;
+    return false;
   }
+  return true;
+}
 
-  // The backend: OpenGL where asked for or where Auto finds a GPU.
-  std::string backendNote;
-  globalcube::SweepOperatorFactory openGL;
-  if (this->Backend != CPU)
+bool vtkGlobalCubeRadiosity::ChooseBackend(const globalcube::Medium& medium,
+  const globalcube::SolverSettings& settings, BackendChoice& choice)
+{
+  if (this->Backend == CPU)
   {
-    if (!this->SweepBackend)
-    {
-      this->SweepBackend.TakeReference(vtkGlobalCubeSweepBackend::New());
-    }
-    std::string unsupported = "no accelerated backend is linked (GlobalCube::BackendOpenGL)";
-    if (this->SweepBackend)
-    {
-      this->SweepBackend->SetDevice(this->Device);
-      unsupported = this->SweepBackend->CheckSupport(
-        medium.GetExtent(), medium.GetNumberOfChannels(), settings.FrameBufferSize);
-    }
-    if (!unsupported.empty() && this->Backend == OPENGL)
-    {
-      vtkErrorMacro(<< "Backend OpenGL: " << unsupported);
-      return 0;
-    }
-    if (!unsupported.empty())
-    {
-      vtkWarningMacro(<< "Backend Auto runs the CPU backend: " << unsupported);
-      backendNote = "Auto: " + unsupported;
-    }
-    else if (this->Backend == AUTO && !this->SweepBackend->IsHardware())
-    {
-      backendNote = "Auto: the only OpenGL context is Mesa's software renderer, slower than the "
-                    "CPU backend on the same cores";
-    }
-    else
-    {
-      openGL = this->SweepBackend->GetSweepFactory();
-    }
+    return true;
   }
+  if (!this->SweepBackend)
+  {
+    this->SweepBackend.TakeReference(vtkGlobalCubeSweepBackend::New());
+  }
+  std::string unsupported = "no accelerated backend is linked (GlobalCube::BackendOpenGL)";
+  if (this->SweepBackend)
+  {
+    this->SweepBackend->SetDevice(this->Device);
+    unsupported = this->SweepBackend->CheckSupport(
+      medium.GetExtent(), medium.GetNumberOfChannels(), settings.FrameBufferSize);
+  }
+  if (!unsupported.empty() && this->Backend == OPENGL)
+  {
+    vtkErrorMacro(<< "Backend OpenGL: " << unsupported);
+    return false;
+  }
+  if (!unsupported.empty())
+  {
+    vtkWarningMacro(<< "Backend Auto runs the CPU backend: " << unsupported);
+    choice.Note = "Auto: " + unsupported;
+  }
+  else if (this->Backend == AUTO && !this->SweepBackend->IsHardware())
+  {
+    choice.Note = "Auto: the only OpenGL context is Mesa's software renderer, slower than the "
+                  "CPU backend on the same cores";
+  }
+  else
+  {
+    choice.Accelerated = this->SweepBackend->GetSweepFactory();
+  }
+  return true;
+}
 
-  globalcube::SolverResult result;
+vtkGlobalCubeRadiosity::RunOutcome vtkGlobalCubeRadiosity::Solve(const globalcube::Medium& medium,
+  const globalcube::SolverSettings& settings, BackendChoice& backend,
+  globalcube::SolverResult& result)
+{
   const globalcube::HierarchicalSolver solver(medium, settings);
   // The solvers estimate how many sweeps are left; the bar only moves forward.
   double shown = 0.0;
@@ -369,55 +451,29 @@ int vtkGlobalCubeRadiosity::RequestData(
   bool finished = false;
   try
   {
-    finished = solver.Solve(result, progress, openGL);
+    finished = solver.Solve(result, progress, backend.Accelerated);
   }
   catch (const std::runtime_error& failure)
   {
     if (this->Backend == OPENGL)
     {
       vtkErrorMacro(<< "Backend OpenGL: " << failure.what());
-      return 0;
+      return RunOutcome::Failed;
     }
     vtkWarningMacro(<< "Backend Auto runs the CPU backend: " << failure.what());
-    backendNote = std::string("Auto: ") + failure.what();
+    backend.Note = std::string("Auto: ") + failure.what();
     finished = solver.Solve(result, progress);
   }
-  if (!finished)
-  {
-    output->ShallowCopy(this->Previous->Image);
-    hierarchy->ShallowCopy(this->Previous->Hierarchy);
-    convergence->ShallowCopy(this->Previous->Convergence);
-    return 1;
-  }
+  return finished ? RunOutcome::Finished : RunOutcome::Aborted;
+}
 
-  output->ShallowCopy(input);
-  vtkDataSetAttributes* attributes = vtkGlobalCubeVoxelAttributes(output, layout);
-  const int channels = result.Channels;
-  vtkGlobalCubeAddVoxelArray(attributes, "Radiosity", result.Radiosity, channels);
-  vtkGlobalCubeAddVoxelArray(
-    attributes, "RadiosityFaces", result.Faces, globalcube::FaceCount * channels);
-  vtkDataArray* faces = attributes->GetArray("RadiosityFaces");
-  for (int f = 0; f < globalcube::FaceCount; ++f)
-  {
-    for (int c = 0; c < channels; ++c)
-    {
-      const std::string name =
-        channels == 1 ? FaceNames[f] : std::string(FaceNames[f]) + " " + ChannelNames[c];
-      faces->SetComponentName(f * channels + c, name.c_str());
-    }
-  }
-  vtkGlobalCubeAddVoxelArray(attributes, "IncidentRadiation", result.IncidentRadiation, channels);
-  vtkGlobalCubeAddVoxelArray(attributes, "AbsorbedPower", result.AbsorbedPowerDensity, channels);
-  if (!result.IncidentRadiationComputed.empty())
-  {
-    vtkGlobalCubeAddVoxelArray(
-      attributes, "IncidentRadiationComputed", result.IncidentRadiationComputed, 1);
-  }
-
+vtkGlobalCubeSummary vtkGlobalCubeRadiosity::MakeSummary(const globalcube::SolverSettings& settings,
+  const BackendChoice& backend, const globalcube::SolverResult& result) const
+{
   vtkGlobalCubeSummary summary;
   const bool ranOpenGL = result.Device.rfind("OpenGL", 0) == 0;
   summary.Backend = ranOpenGL ? "OpenGL" : "CPU";
-  summary.BackendChoice = backendNote;
+  summary.BackendChoice = backend.Note;
   summary.Device =
     ranOpenGL ? result.Device : vtkGlobalCubeSummary::DescribeCPU(this->NumberOfThreads);
   summary.Effects = result.Effects;
@@ -425,15 +481,7 @@ int vtkGlobalCubeRadiosity::RequestData(
   summary.FrameBufferSize = settings.FrameBufferSize;
   summary.ConvergenceTolerance = settings.ConvergenceTolerance;
   summary.SetFromResult(result);
-  summary.AddToFieldData(output->GetFieldData());
-
-  FillHierarchy(hierarchy, input, layout, result);
-  vtkGlobalCubeSummary::FillConvergenceTable(convergence, result.Steps);
-
-  this->Previous->Image->ShallowCopy(output);
-  this->Previous->Hierarchy->ShallowCopy(hierarchy);
-  this->Previous->Convergence->ShallowCopy(convergence);
-  return 1;
+  return summary;
 }
 
 const char* vtkGlobalCubeRadiosity::GetBackendName(int backend)

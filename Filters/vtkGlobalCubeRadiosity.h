@@ -45,6 +45,13 @@
 class vtkMultiBlockDataSet;
 class vtkTable;
 class vtkGlobalCubeSweepBackend;
+struct vtkGlobalCubeSummary;
+namespace globalcube
+{
+class Medium;
+struct SolverResult;
+struct SolverSettings;
+}
 
 class VTKGLOBALCUBEFILTERS_EXPORT vtkGlobalCubeRadiosity : public vtkGlobalCubeVolumeAlgorithm
 {
@@ -298,6 +305,25 @@ protected:
 private:
   vtkGlobalCubeRadiosity(const vtkGlobalCubeRadiosity&) = delete;
   void operator=(const vtkGlobalCubeRadiosity&) = delete;
+
+  ///@{
+  /// The steps of RequestData.
+  struct BackendChoice;
+  enum class RunOutcome
+  {
+    Finished,
+    Aborted,
+    Failed
+  };
+  globalcube::SolverSettings MakeSettings(const globalcube::Medium& medium) const;
+  bool CheckRunFits(const globalcube::Medium& medium, const globalcube::SolverSettings& settings);
+  bool ChooseBackend(const globalcube::Medium& medium, const globalcube::SolverSettings& settings,
+    BackendChoice& choice);
+  RunOutcome Solve(const globalcube::Medium& medium, const globalcube::SolverSettings& settings,
+    BackendChoice& backend, globalcube::SolverResult& result);
+  vtkGlobalCubeSummary MakeSummary(const globalcube::SolverSettings& settings,
+    const BackendChoice& backend, const globalcube::SolverResult& result) const;
+  ///@}
 
   struct PreviousOutputs;
   std::unique_ptr<PreviousOutputs> Previous;
