@@ -6,6 +6,7 @@ set(classes
   CubeTables
   DiffusionPreconditioner
   Effects
+  ElementTree
   FlatSolver
   HaarPyramid
   HierarchicalSolver
@@ -13,6 +14,7 @@ set(classes
   MediumHierarchy
   MonteCarlo
   PhaseTables
+  RefinementOracles
   Relaxation
   SceneLibrary
   TransportBalance)

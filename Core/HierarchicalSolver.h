@@ -1,11 +1,12 @@
 // SPDX-License-Identifier: BSD-3-Clause
 /**
  * @file HierarchicalSolver.h
- * The hierarchical global cube (paper §4, DESIGN.md §4): solve the coarsest level of the Haar
- * hierarchy, then refine level by level where the oracle says, relaxing after each refinement.
+ * The hierarchical global cube (paper §4, docs/method.md §7c): solve the coarsest level of the
+ * Haar hierarchy, then refine level by level where the oracles say, relaxing after each
+ * refinement.
  *
- * The elements are the leaves of an octree over the levels of MediumHierarchy. A leaf of level
- * m is a receiver on the grid of level m: its global cube (R_m = SolverSettings::
+ * The elements are the leaves of an octree over the levels of MediumHierarchy (ElementTree.h). A
+ * leaf of level m is a receiver on the grid of level m: its global cube (R_m = SolverSettings::
  * GetLevelFrameBufferSize(m)) gathers the scene as level m represents it -- the medium averaged
  * to that level, and the face values of the current leaves, averaged over finer leaves and
  * repeated inside coarser ones. As the thresholds go to 0 every leaf is a voxel and the answer is
@@ -13,30 +14,19 @@
  *
  * Stages run from level M to 0. Stage l starts by refining every leaf above level l that the
  * static oracle (detail coefficients, MediumHierarchy) or the dynamic oracle (the spread of its
- * face values) selects, then relaxes (Jacobi: every leaf of every level gathers from the faces of
- * the previous step), applying the oracles again after each step, until the largest relative
- * face update is below the tolerance with nothing left to refine. New children start from their
- * parent by an over operation (docs/method.md §8) that keeps the power leaving the parent.
+ * face values) selects (RefinementOracles.h), then relaxes (Jacobi: every leaf of every level
+ * gathers from the faces of the previous step), applying the oracles again after each
+ * relaxation, until the largest relative face update is below the tolerance with nothing left to
+ * refine. New children start from their parent by an over operation (paper eq. 33, ChildFaces)
+ * that keeps the power leaving the parent.
  */
 #ifndef globalcube_HierarchicalSolver_h
 #define globalcube_HierarchicalSolver_h
 
-#include "CubeTables.h"
 #include "FlatSolver.h"
 
 namespace globalcube
 {
-
-/**
- * The faces a child starts from when its parent splits, by an over operation (paper eq. 33): a
- * face on the parent's surface (bit f of @p onParentFaces) keeps the parent's value, so the power
- * leaving the parent is unchanged and no energy is added; a face between siblings shows the
- * child's own emission (@p emission, its Q e) over the parent's light along that face,
- * alpha Q e + (1 - alpha) S_parent,f with the child's opacity alpha across itself. An opaque
- * child inside an opaque parent thus starts dark, as it ends. Values [face * channels + c].
- */
-void ChildFaces(const float* parent, const float* emission, const float* opacity,
-  unsigned onParentFaces, int channels, float* child);
 
 class HierarchicalSolver
 {

@@ -1,9 +1,10 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// The hierarchical global cube (paper §4, DESIGN.md §4): the flat solve is the special case of no
-// levels, refinement adds no energy, the leaves cover every voxel once, the answer converges to
-// the flat one as the thresholds decrease, the flat one converges as R grows, and the oracles
+// The hierarchical global cube (paper §4, docs/method.md §7c): the flat solve is the special case
+// of no levels, refinement adds no energy, the leaves cover every voxel once, the answer converges
+// to the flat one as the thresholds decrease, the flat one converges as R grows, and the oracles
 // refine where the paper says (the sofa boundaries, the lit regions). GLOBALCUBE_TEST_BACKEND=
 // opengl runs the solves on the OpenGL backend.
+#include "ElementTree.h"
 #include "HierarchicalSolver.h"
 #include "MediumHierarchy.h"
 #include "TestHelpers.h"
