@@ -1,7 +1,8 @@
 # Unit tests of the core (GoogleTest alone, no pipeline, no OpenGL): tables, cell model, medium,
-# Haar pyramid, Monte Carlo, the conservative gather, the effects analysis.
+# Haar pyramid, the hierarchy's element tree and oracles, Monte Carlo, the conservative gather,
+# the effects analysis.
 foreach (test IN ITEMS TestCubeTables TestCellModel TestMedium TestMonteCarlo TestHaarPyramid
-    TestTransportBalance TestEffects)
+    TestElementTree TestRefinementOracles TestTransportBalance TestEffects)
   _gc_add_gtest(${test} LIBRARIES GlobalCube::Core)
   _gc_discover_tests(${test} TIMEOUT 900)
 endforeach ()
