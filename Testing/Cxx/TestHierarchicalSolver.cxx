@@ -4,6 +4,7 @@
 // converges to the flat one as the thresholds decrease (Fig. 10), the flat one converges as R
 // grows (Fig. 9), and the oracles refine where the paper says (the sofa boundaries, the lit
 // regions). GLOBALCUBE_TEST_BACKEND=opengl runs the solves on the OpenGL backend.
+#include "ElementTree.h"
 #include "HierarchicalSolver.h"
 #include "MediumHierarchy.h"
 #include "TestHelpers.h"
