@@ -124,6 +124,7 @@ void FillImage(vtkImageData* output, vtkImageData* input, const vtkGlobalCubeInp
     }
   }
   vtkGlobalCubeAddVoxelArray(attributes, "IncidentRadiation", result.IncidentRadiation, channels);
+  attributes->SetActiveScalars("IncidentRadiation"); // the light is what the output shows
   vtkGlobalCubeAddVoxelArray(attributes, "AbsorbedPower", result.AbsorbedPowerDensity, channels);
   if (!result.IncidentRadiationComputed.empty())
   {
@@ -418,7 +419,7 @@ bool vtkGlobalCubeRadiosity::ChooseBackend(const globalcube::Medium& medium,
   }
   if (!unsupported.empty())
   {
-    vtkWarningMacro(<< "Backend Auto runs the CPU backend: " << unsupported);
+    // Information, not a warning: Auto runs where it can, and the summary says why.
     choice.Note = "Auto: " + unsupported;
   }
   else if (this->Backend == AUTO && !this->SweepBackend->IsHardware())

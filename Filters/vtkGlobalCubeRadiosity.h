@@ -100,8 +100,8 @@ public:
    * and agree to float round-off. AUTO runs OpenGL when the headless context is a GPU that offers
    * what the shaders need; on Mesa's software renderer, which runs on the same cores as the CPU
    * backend and is slower there (docs/benchmarks.md, bench backends), or without a usable
-   * context, it runs the CPU backend, saying why in the run summary (a warning when the OpenGL
-   * path failed). OPENGL runs on the context of Device whatever it is, and fails with an
+   * context, it runs the CPU backend, saying why in the run summary's BackendChoice (a warning
+   * only when the OpenGL path failed during the run). OPENGL runs on the context of Device whatever it is, and fails with an
    * error when it cannot.
    */
   vtkSetMacro(Backend, int);

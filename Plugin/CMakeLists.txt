@@ -5,4 +5,6 @@ paraview_add_plugin(GlobalCubePlugin
   VERSION             "${PROJECT_VERSION}"
   MODULES             GlobalCube::Filters GlobalCube::BackendOpenGL GlobalCube::ServerManager
   SERVER_MANAGER_XML  GlobalCube.xml
+  INITIALIZERS        vtkGlobalCubeRegisterPluginDefaults
+  EXTRA_INCLUDES      vtkGlobalCubePluginDefaults.h
   XML_DOCUMENTATION   OFF)

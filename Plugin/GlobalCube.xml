@@ -183,6 +183,12 @@
       </DoubleVectorProperty>
       <Hints>
         <ShowInMenu category="Global Illumination" />
+        <!-- The light as a slice coloured by IncidentRadiation (the output's active scalars, on a
+             log colour map: vtkGlobalCubePluginDefaults.h); the hierarchy and the convergence
+             log are there to show, not shown by themselves. -->
+        <RepresentationType view="RenderView" type="Slice" port="0" />
+        <View type="None" port="1" />
+        <View type="None" port="2" />
       </Hints>
     </SourceProxy>
   </ProxyGroup>

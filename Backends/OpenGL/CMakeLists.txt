@@ -30,3 +30,6 @@ vtk_module_add_module(GlobalCube::BackendOpenGL
   CLASSES         ${classes}
   SOURCES         ${factory_source} ${shader_sources}
   PRIVATE_HEADERS ${factory_header} ${shader_headers})
+# Xlib: whether an X display can be opened before VTK's X window is asked for one.
+find_package(X11 REQUIRED)
+vtk_module_link(GlobalCube::BackendOpenGL PRIVATE X11::X11)

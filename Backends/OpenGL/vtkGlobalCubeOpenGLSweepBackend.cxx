@@ -21,16 +21,20 @@
 #include "vtkObjectFactory.h"
 #include "vtkOpenGLFramebufferObject.h"
 #include "vtkOpenGLQuadHelper.h"
+#include "vtkOpenGLRenderWindow.h"
 #include "vtkOpenGLShaderCache.h"
 #include "vtkOpenGLState.h"
 #include "vtkShaderProgram.h"
 #include "vtkTextureObject.h"
 #include "vtk_glew.h"
 
+#include <X11/Xlib.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdint>
+#include <cstdlib>
 #include <cstring>
 #include <stdexcept>
 #include <vector>
@@ -253,9 +257,10 @@ struct FaceTextures
 class GpuSweep : public globalcube::SweepOperator
 {
 public:
-  GpuSweep(vtkGlobalCubeOffscreenWindow* window, const globalcube::SweepContext& context,
-    std::size_t atlasBytes)
+  GpuSweep(vtkOpenGLRenderWindow* window, const std::string& description,
+    const globalcube::SweepContext& context, std::size_t atlasBytes)
     : Window(window)
+    , Description(description)
     , Context(context)
     , Extent(context.TheMedium.GetExtent())
     , Channels(context.TheMedium.GetNumberOfChannels())
@@ -405,10 +410,7 @@ public:
     this->Context.Balance.EscapedPower(outputs.Faces, outputs.Escaped);
   }
 
-  std::string GetDeviceDescription() const override
-  {
-    return std::string("OpenGL: ") + this->Window->GetRendererDescription();
-  }
+  std::string GetDeviceDescription() const override { return "OpenGL: " + this->Description; }
 
 private:
   int Layers() const { return this->Extent[2] * this->Channels; }
@@ -729,7 +731,8 @@ private:
     }
   }
 
-  vtkGlobalCubeOffscreenWindow* Window;
+  vtkOpenGLRenderWindow* Window;
+  const std::string Description;
   const globalcube::SweepContext Context;
   const std::array<int, 3> Extent;
   const int Channels;
@@ -781,30 +784,88 @@ void vtkGlobalCubeOpenGLSweepBackend::PrintSelf(ostream& os, vtkIndent indent)
 
 std::string vtkGlobalCubeOpenGLSweepBackend::GetDeviceDescription() const
 {
-  return this->Window ? this->Window->GetRendererDescription() : "";
+  return this->Window ? this->Description : "";
 }
 
 bool vtkGlobalCubeOpenGLSweepBackend::IsHardware() const
 {
-  return this->Window && this->Window->GetIsHardware();
+  return this->Window && this->Hardware;
+}
+
+bool vtkGlobalCubeOpenGLSweepBackend::MakeContext(std::string& error)
+{
+  vtkSmartPointer<vtkGlobalCubeOffscreenWindow> headless =
+    vtkSmartPointer<vtkGlobalCubeOffscreenWindow>::Take(
+      vtkGlobalCubeOffscreenWindow::NewHeadless(this->Device, 1, 1, &error));
+  if (headless)
+  {
+    this->Window = headless;
+    this->Hardware = headless->GetIsHardware();
+    this->Description = std::string(headless->GetRendererDescription()) + " (headless EGL)";
+    return true;
+  }
+  // EGL's context cannot be made current where the thread already holds another API's context
+  // (glvnd allows one), as in the ParaView GUI: there a window of VTK's own factory, offscreen,
+  // has a context of its own on the X display. Without a display VTK's X window would abort.
+  const char* display = std::getenv("DISPLAY");
+  Display* connection = display && *display ? XOpenDisplay(nullptr) : nullptr;
+  if (!connection)
+  {
+    return false;
+  }
+  XCloseDisplay(connection);
+  vtkSmartPointer<vtkRenderWindow> window = vtkSmartPointer<vtkRenderWindow>::New();
+  vtkOpenGLRenderWindow* openGL = vtkOpenGLRenderWindow::SafeDownCast(window);
+  if (!openGL)
+  {
+    return false;
+  }
+  openGL->SetOffScreenRendering(1);
+  openGL->SetSize(1, 1);
+  openGL->Initialize();
+  openGL->MakeCurrent();
+  const GLubyte* renderer = openGL->IsCurrent() ? glGetString(GL_RENDERER) : nullptr;
+  if (!renderer || !GLEW_VERSION_3_2)
+  {
+    error += "; VTK's offscreen window on the X display has no OpenGL 3.2 context either";
+    return false;
+  }
+  const std::string name = reinterpret_cast<const char*>(renderer);
+  const bool software = name.find("llvmpipe") != std::string::npos ||
+    name.find("softpipe") != std::string::npos || name.find("Software") != std::string::npos;
+  if ((this->Device == GPU && software) || (this->Device == SOFTWARE && !software))
+  {
+    error += "; the X display's OpenGL is " + name + ", not the " +
+      (this->Device == GPU ? "GPU" : "software renderer") + " asked for (Device)";
+    return false;
+  }
+  const auto text = [](GLenum which)
+  {
+    const GLubyte* value = glGetString(which);
+    return value ? std::string(reinterpret_cast<const char*>(value)) : std::string("?");
+  };
+  this->Window = openGL;
+  this->Hardware = !software;
+  this->Description = text(GL_VENDOR) + " | " + name + " | " + text(GL_VERSION) + " (" +
+    openGL->GetClassName() + " offscreen, X display " + display + ")";
+  return true;
 }
 
 std::string vtkGlobalCubeOpenGLSweepBackend::CheckSupport(
   const std::array<int, 3>& extent, int channels, int resolution)
 {
-  if (this->Window && this->Window->GetDevice() != this->Device)
+  if (this->Window && this->WindowDevice != this->Device)
   {
     this->Window = nullptr;
   }
   if (!this->Window)
   {
     std::string error;
-    this->Window.TakeReference(
-      vtkGlobalCubeOffscreenWindow::NewHeadless(this->Device, 1, 1, &error));
-    if (!this->Window)
+    if (!this->MakeContext(error))
     {
-      return "no headless OpenGL context: " + error;
+      return "no OpenGL context: " + error;
     }
+    this->WindowDevice = this->Device;
   }
   this->Window->MakeCurrent();
   const int maximum3D = GetInteger(GL_MAX_3D_TEXTURE_SIZE);
@@ -827,7 +888,7 @@ std::string vtkGlobalCubeOpenGLSweepBackend::CheckSupport(
   // loops twice over the 6 R^2 pixels, a ray over at most 3 x (nx + ny + nz) template steps.
   const int longest = extent[0] + extent[1] + extent[2];
   constexpr long long softwareLoopLimit = 65535;
-  if (!this->Window->GetIsHardware() &&
+  if (!this->Hardware &&
     (12LL * resolution * resolution >= softwareLoopLimit || 3LL * longest >= softwareLoopLimit))
   {
     return "FrameBufferSize " + std::to_string(resolution) + " or this grid is more than Mesa's " +
@@ -853,8 +914,8 @@ std::unique_ptr<globalcube::SweepOperator> vtkGlobalCubeOpenGLSweepBackend::Crea
   {
     throw std::runtime_error(unsupported);
   }
-  return std::unique_ptr<globalcube::SweepOperator>(
-    new GpuSweep(this->Window, context, static_cast<std::size_t>(this->AtlasMemory) << 20));
+  return std::unique_ptr<globalcube::SweepOperator>(new GpuSweep(
+    this->Window, this->Description, context, static_cast<std::size_t>(this->AtlasMemory) << 20));
 }
 
 double vtkGlobalCubeOpenGLSweepBackend::MeasureRayMarchLimit(int size, int steps)

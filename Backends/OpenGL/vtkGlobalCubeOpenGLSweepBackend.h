@@ -4,11 +4,13 @@
  * @brief   The OpenGL backend of the global cube: projection, reduction and update on the GPU.
  *
  * The same discretisation as the CPU backend (CpuSweep.h) -- the same pixel directions, tables,
- * traversal templates and per-face cell model -- run through VTK's OpenGL classes on a headless
- * context (vtkGlobalCubeOffscreenWindow): the scene's extinction, materials and face values in
- * float vtkTextureObject 3D textures; the global cubes of a batch of receivers as R x R tiles of
- * an atlas in a float vtkOpenGLFramebufferObject; fragment-shader passes through
- * vtkOpenGLQuadHelper (Shaders/*.glsl, embedded at build time):
+ * traversal templates and per-face cell model -- run through VTK's OpenGL classes on a context of
+ * its own: the headless EGL window (vtkGlobalCubeOffscreenWindow), or, in a process whose thread
+ * already holds an X/GLX context (the ParaView GUI, where EGL cannot be made current), an
+ * offscreen window from VTK's factory on the X display (the run summary's Device says which): the
+ * scene's extinction, materials and face values in float vtkTextureObject 3D textures; the global
+ * cubes of a batch of receivers as R x R tiles of an atlas in a float vtkOpenGLFramebufferObject;
+ * fragment-shader passes through vtkOpenGLQuadHelper (Shaders/*.glsl, embedded at build time):
  *  - extinction (once per run): the cell model's sums that depend on a voxel's extinction alone;
  *  - expansion: the faces each direction octant sees, as the transport balance shows them;
  *  - projection: every pixel's ray marched along its traversal template and composited;
@@ -26,7 +28,7 @@
 #include "vtkGlobalCubeSweepBackend.h"
 #include "vtkSmartPointer.h" // For the window
 
-class vtkGlobalCubeOffscreenWindow;
+class vtkOpenGLRenderWindow;
 
 class VTKGLOBALCUBEBACKENDOPENGL_EXPORT vtkGlobalCubeOpenGLSweepBackend
   : public vtkGlobalCubeSweepBackend
@@ -64,8 +66,15 @@ private:
   vtkGlobalCubeOpenGLSweepBackend(const vtkGlobalCubeOpenGLSweepBackend&) = delete;
   void operator=(const vtkGlobalCubeOpenGLSweepBackend&) = delete;
 
+  /// The context: the headless EGL window, else an offscreen window of VTK's factory. False, with
+  /// the reason in @p error, where neither can be made for Device.
+  bool MakeContext(std::string& error);
+
   int AtlasMemory = 256;
-  vtkSmartPointer<vtkGlobalCubeOffscreenWindow> Window;
+  vtkSmartPointer<vtkOpenGLRenderWindow> Window;
+  int WindowDevice = AUTO_DEVICE; ///< the Device the window was made for
+  bool Hardware = false;
+  std::string Description; ///< "vendor | renderer | version (the window)"
 };
 
 #endif

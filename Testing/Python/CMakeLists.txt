@@ -35,3 +35,12 @@ add_test(NAME Python.PanelVocabulary
     "${CMAKE_SOURCE_DIR}/Plugin/GlobalCube.xml")
 set_tests_properties(Python.PanelVocabulary PROPERTIES
   TIMEOUT 60 LABELS python PASS_REGULAR_EXPRESSION "panel vocabulary OK" ${_gc_python_environment})
+# The OpenGL backend in a process that holds an X/GLX context (under Xvfb, started and stopped by
+# the test) against the CPU backend.
+find_program(GLOBALCUBE_XVFB_RUN xvfb-run REQUIRED)
+add_test(NAME Python.OpenGLBesideGLX
+  COMMAND bash "${CMAKE_SOURCE_DIR}/Testing/ParaView/RunUnderXvfb.sh" "${Python3_EXECUTABLE}"
+    "${CMAKE_CURRENT_SOURCE_DIR}/TestOpenGLBesideGLX.py")
+set_tests_properties(Python.OpenGLBesideGLX PROPERTIES
+  TIMEOUT 300 LABELS "python;opengl" PASS_REGULAR_EXPRESSION "OpenGL beside GLX OK"
+  ENVIRONMENT "PYTHONPATH=${GLOBALCUBE_PYTHON_PACKAGE_DIR};LP_NUM_THREADS=0")
