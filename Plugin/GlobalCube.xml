@@ -147,7 +147,7 @@
           <Entry value="1" text="OpenGL" />
           <Entry value="2" text="CPU" />
         </EnumerationDomain>
-        <Documentation>Where the global cube runs: Auto (OpenGL on a GPU, else the CPU), OpenGL (3D textures on a headless EGL context), CPU (exact voxel traversal, all cores). Both compute the same discretisation.</Documentation>
+        <Documentation>Where the global cube runs: Auto (OpenGL on a GPU, else the CPU; the run summary's BackendChoice says why), OpenGL (3D textures on an OpenGL context of its own), CPU (exact voxel traversal, all cores). Both compute the same discretisation.</Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="Device" command="SetDevice" number_of_elements="1" default_values="0" panel_visibility="advanced">
         <EnumerationDomain name="enum">
@@ -155,7 +155,10 @@
           <Entry value="1" text="Software" />
           <Entry value="2" text="GPU" />
         </EnumerationDomain>
-        <Documentation>The OpenGL backend's headless context: a GPU through EGL's device platform where there is one (Auto), Mesa's software renderer, or a GPU only.</Documentation>
+        <Documentation>The OpenGL backend's device: a GPU through EGL's device platform where there is one (Auto), Mesa's software renderer, or a GPU only. Inside a process that already has an OpenGL window (the ParaView GUI), the backend uses an offscreen window of its own on the X display; the run summary's Device says which.</Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Backend" value="2" inverse="1" />
+        </Hints>
       </IntVectorProperty>
       <IntVectorProperty name="Acceleration" command="SetAcceleration" number_of_elements="1" default_values="0" panel_visibility="advanced">
         <EnumerationDomain name="enum">
@@ -181,6 +184,37 @@
         <DoubleRangeDomain name="range" min="0" />
         <Documentation>MiB a run may use (checked against its estimate before anything is allocated); 0: the available physical memory.</Documentation>
       </DoubleVectorProperty>
+      <PropertyGroup label="Arrays">
+        <Property name="SourceArray" />
+        <Property name="OpacityArray" />
+        <Property name="AlbedoArray" />
+        <Property name="AnisotropyArray" />
+        <Property name="Albedo" />
+        <Property name="OpacityUnitDistance" />
+      </PropertyGroup>
+      <PropertyGroup label="Accuracy">
+        <Property name="Accuracy" />
+        <Property name="FrameBufferSize" />
+        <Property name="ConvergenceTolerance" />
+        <Property name="MaximumIterations" />
+        <Property name="Acceleration" />
+      </PropertyGroup>
+      <PropertyGroup label="Hierarchy">
+        <Property name="HierarchyLevels" />
+        <Property name="EmissionThreshold" />
+        <Property name="OpacityThreshold" />
+        <Property name="RadiosityThreshold" />
+        <Property name="FinalGathers" />
+      </PropertyGroup>
+      <PropertyGroup label="Backend">
+        <Property name="Backend" />
+        <Property name="Device" />
+        <Property name="NumberOfThreads" />
+      </PropertyGroup>
+      <PropertyGroup label="Advanced">
+        <Property name="IncidentRadiationEverywhere" />
+        <Property name="MemoryLimit" />
+      </PropertyGroup>
       <Hints>
         <ShowInMenu category="Global Illumination" />
         <!-- The light as a slice coloured by IncidentRadiation (the output's active scalars, on a

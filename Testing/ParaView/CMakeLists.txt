@@ -46,3 +46,21 @@ set_tests_properties(ParaView.ArrayDefaults PROPERTIES
   TIMEOUT 120 LABELS paraview PASS_REGULAR_EXPRESSION "array defaults OK"
   ENVIRONMENT "PYTHONPATH=${GLOBALCUBE_PYTHON_PACKAGE_DIR}"
   ENVIRONMENT_MODIFICATION "DISPLAY=unset:")
+# The GUI itself under Xvfb (started and stopped by the test): a lounge written by the command line
+# opened, the filter applied with every default, the render view against its baseline.
+find_program(GLOBALCUBE_PARAVIEW paraview REQUIRED)
+set(_gc_gui_dir "${CMAKE_CURRENT_BINARY_DIR}/GUIApply")
+file(MAKE_DIRECTORY "${_gc_gui_dir}")
+add_test(NAME ParaView.GUIApplyScene
+  COMMAND "$<TARGET_FILE:globalcube>" scene lounge --size 12 -o "${_gc_gui_dir}/lounge.vti")
+set_tests_properties(ParaView.GUIApplyScene PROPERTIES FIXTURES_SETUP globalcube_gui_scene
+  LABELS paraview ENVIRONMENT_MODIFICATION "DISPLAY=unset:")
+add_test(NAME ParaView.GUIApplyWithDefaults
+  COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/RunUnderXvfb.sh" -s "-screen 0 1280x1024x24"
+    "${GLOBALCUBE_PARAVIEW}" --dr "--data=${_gc_gui_dir}/lounge.vti"
+    "--test-script=${CMAKE_CURRENT_SOURCE_DIR}/TestGUIApply.xml"
+    "--test-baseline=${CMAKE_SOURCE_DIR}/Testing/Data/Baseline/ParaViewGUIApply.png"
+    "--test-directory=${_gc_gui_dir}" --exit)
+set_tests_properties(ParaView.GUIApplyWithDefaults PROPERTIES FIXTURES_REQUIRED globalcube_gui_scene
+  TIMEOUT 600 LABELS "paraview;image"
+  ENVIRONMENT "PV_PLUGIN_PATH=${_gc_plugin_dir};LP_NUM_THREADS=0")
