@@ -2,7 +2,8 @@
 /**
  * @file vtkGlobalCubeInputConversion.h
  * Voxel arrays in and out of the numerical core: the input image and its selected arrays become a
- * Medium (checking everything DESIGN.md §5 lists as bad input), per-voxel results become arrays.
+ * Medium (refusing bad input -- a missing array, a value out of range, NaN or Inf, a bad spacing --
+ * with one sentence that names it), per-voxel results become arrays.
  * Shared by the solver filters so that all of them read and write data the same way.
  */
 #ifndef vtkGlobalCubeInputConversion_h

@@ -74,3 +74,12 @@ add_subdirectory(CommandLine)
 add_subdirectory(Python)
 add_subdirectory(ParaView)
 add_subdirectory(Fuzz)
+
+# The repository is self-contained: no tracked file refers to a folder beside the checkout or to a
+# design brief that is not in it (a user's clone has neither). git grep exits 1 when nothing
+# matches: that alone passes (0 lists the matches, 2 is an error).
+find_package(Git QUIET)
+if (GIT_FOUND AND EXISTS "${CMAKE_SOURCE_DIR}/.git")
+  add_test(NAME Repository.SelfContained
+    COMMAND bash -c "'${GIT_EXECUTABLE}' -C '${CMAKE_SOURCE_DIR}' grep -n -I -e '[.][.]/shared' -e 'DESIGN[.]md' -- . ':!Testing/CMakeLists.txt'; test $? -eq 1")
+endif ()
