@@ -14,6 +14,7 @@ set(classes
   MediumHierarchy
   MonteCarlo
   PhaseTables
+  ProgressPlan
   RefinementOracles
   Relaxation
   SceneLibrary

@@ -203,8 +203,6 @@ public:
   explicit CpuSweep(const SweepContext& context)
     : Context(context)
     , Voxels(static_cast<vtkIdType>(context.TheMedium.GetNumberOfVoxels()))
-    // Batches bound the time between progress reports and abort checks.
-    , Batch(std::max<vtkIdType>(1, 262144 / context.Tables.GetNumberOfPixels()))
   {
     for (const CubePixel& pixel : context.Tables.GetPixels())
     {
@@ -230,10 +228,12 @@ public:
       this->Receivers.empty() ? nullptr : this->Receivers.data(), this->Outputs);
     const vtkIdType count =
       this->Receivers.empty() ? this->Voxels : static_cast<vtkIdType>(this->Receivers.size());
+    const vtkIdType batch = static_cast<vtkIdType>(
+      ReceiverBatch(static_cast<std::size_t>(count), this->Context.Tables.GetNumberOfPixels()));
     tally = SweepTally();
-    for (vtkIdType begin = 0; begin < count; begin += this->Batch)
+    for (vtkIdType begin = 0; begin < count; begin += batch)
     {
-      const vtkIdType end = std::min(count, begin + this->Batch);
+      const vtkIdType end = std::min(count, begin + batch);
       vtkSMPTools::For(begin, end, functor);
       tally.VoxelSteps += functor.SweepSteps;
       tally.MaxUpdate = std::max(tally.MaxUpdate, functor.SweepMaxUpdate);
@@ -261,7 +261,6 @@ public:
 private:
   const SweepContext Context;
   const vtkIdType Voxels;
-  const vtkIdType Batch;
   std::vector<PixelWalk> Walks;
   std::vector<std::size_t> Receivers; ///< empty: every voxel
   std::vector<float> Input;
@@ -269,6 +268,16 @@ private:
   SweepOutputs Outputs;
 };
 } // namespace
+
+std::size_t ReceiverBatch(std::size_t receivers, int pixels)
+{
+  constexpr std::size_t ReportsPerPass = 16;
+  constexpr std::size_t FewestRays = std::size_t(1) << 14;
+  constexpr std::size_t MostRays = std::size_t(1) << 18;
+  const std::size_t rays = static_cast<std::size_t>(std::max(1, pixels));
+  const std::size_t even = (receivers + ReportsPerPass - 1) / ReportsPerPass;
+  return std::max<std::size_t>(1, std::min(std::max(even, FewestRays / rays), MostRays / rays));
+}
 
 std::unique_ptr<SweepOperator> MakeCpuSweep(const SweepContext& context)
 {

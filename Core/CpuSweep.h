@@ -15,6 +15,14 @@ namespace globalcube
 /// The CPU sweep of a run.
 std::unique_ptr<SweepOperator> MakeCpuSweep(const SweepContext& context);
 
+/**
+ * How many of @p receivers receivers, each walking @p pixels rays, a pass over them on the CPU
+ * (a sweep, the transport balance's backward pass) runs in one vtkSMPTools::For, between
+ * progress reports and abort checks: enough rays that starting the threads costs little, and few
+ * enough that a pass reports several times.
+ */
+std::size_t ReceiverBatch(std::size_t receivers, int pixels);
+
 } // namespace globalcube
 
 #endif

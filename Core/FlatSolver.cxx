@@ -4,6 +4,7 @@
 #include "DiffusionPreconditioner.h"
 #include "Discretisation.h"
 #include "Effects.h"
+#include "ProgressPlan.h"
 #include "Relaxation.h"
 #include "TransportBalance.h"
 #include "VoxelTraversal.h"
@@ -67,6 +68,7 @@ public:
   }
   /// The receivers are the subset.
   void SetReceivers(const std::vector<std::size_t>&) override {}
+  bool GathersEveryVoxel() const override { return this->Grid.GathersEveryVoxel(); }
   bool Sweep(const std::function<bool(double)>& progress, SweepTally& tally) override
   {
     return this->Grid.Sweep(progress, tally);
@@ -100,9 +102,10 @@ public:
   FlatRun(const Medium& medium, const SolverSettings& settings,
     const FlatSolver::ProgressCallback& progress, const SweepOperatorFactory& factory)
     : Settings(settings)
-    , Progress(progress)
+    , Factory(factory)
     , Grid(medium, settings.FrameBufferSize, CellOptions(settings))
-    , Operator(Grid.GetOperator(factory))
+    , Plan(progress)
+    , Contraction(Relaxation::ExpectContraction(settings, medium))
   {
   }
 
@@ -119,7 +122,19 @@ public:
       ? ScatteringVoxels(medium)
       : std::vector<std::size_t>();
     const bool subset = RelaxScatteringOnly(this->Settings, scattering.size(), voxels);
-    if (subset && !this->RelaxSubset(scattering, faces, result))
+    // After a subset's relaxation, a pass of every voxel, or of every non-empty one.
+    const std::vector<std::size_t> gathered = subset && !this->Settings.IncidentRadiationEverywhere
+      ? NonEmptyVoxels(medium)
+      : std::vector<std::size_t>();
+    const std::size_t relaxed = subset ? scattering.size() : voxels;
+    const std::size_t passed = !subset ? 0 : (gathered.empty() ? voxels : gathered.size());
+    this->PlanRun(relaxed, passed);
+    if (!this->Grid.MakeOperator(this->Factory, this->Plan.ReportStep(this->Setup, 0.0)))
+    {
+      return false;
+    }
+    this->SetSweepWork(relaxed, passed);
+    if (subset && !this->RelaxSubset(scattering, gathered, faces, result))
     {
       return false;
     }
@@ -127,12 +142,13 @@ public:
     {
       return false;
     }
+    SweepOperator& sweep = this->Grid.GetOperator();
     SweepOutputs outputs;
-    this->Operator.StoreOutputs(outputs);
+    sweep.StoreOutputs(outputs);
     result.TakeOutputs(std::move(outputs), medium.GetNumberOfChannels());
     result.SmallestTransportCorrection = this->Grid.GetBalance().SmallestCorrection;
     result.LargestTransportCorrection = this->Grid.GetBalance().LargestCorrection;
-    result.Device = this->Operator.GetDeviceDescription();
+    result.Device = sweep.GetDeviceDescription();
     result.Iterations = static_cast<int>(result.Steps.size());
     result.Converged = result.Residual < this->Settings.ConvergenceTolerance;
     HierarchyLevel cells;
@@ -155,6 +171,26 @@ private:
     return options;
   }
 
+  /// The phases of the run: the operator and its transport balance, the relaxation of @p relaxed
+  /// receivers, the pass after it of @p passed receivers (0: none).
+  void PlanRun(std::size_t relaxed, std::size_t passed)
+  {
+    const double sweeps =
+      relaxed > 0 ? Relaxation::ExpectRelaxationSweeps(this->Settings, this->Contraction) : 0.0;
+    this->Setup = this->Plan.AddPhase(1.0, this->Grid.EstimateBalanceWork());
+    this->Relaxing = this->Plan.AddPhase(sweeps, 0.0);
+    this->Pass = this->Plan.AddPhase(passed > 0 ? 1.0 : 0.0, 0.0);
+    this->SetSweepWork(relaxed, passed);
+  }
+
+  /// The work of a sweep of the relaxation and of the pass, as the operator gathers them once it
+  /// is made (it may gather more voxels than asked for).
+  void SetSweepWork(std::size_t relaxed, std::size_t passed)
+  {
+    this->Plan.SetStepCost(this->Relaxing, this->Grid.EstimateSweepWork(relaxed));
+    this->Plan.SetStepCost(this->Pass, this->Grid.EstimateSweepWork(passed));
+  }
+
   RelaxationStep Row(std::size_t receivers) const
   {
     RelaxationStep row;
@@ -170,8 +206,10 @@ private:
     std::size_t receivers, const std::vector<std::size_t>* packing, SolverResult& result)
   {
     const Relaxation::Method method = Relaxation::Choose(this->Settings);
+    const Relaxation::Progress progress = { this->Plan, this->Relaxing,
+      this->Settings.ConvergenceTolerance, this->Contraction };
     Relaxation relaxation(
-      sweep, std::move(emission), this->Settings, this->Progress, this->Row(receivers));
+      sweep, std::move(emission), this->Settings, progress, this->Row(receivers));
     std::unique_ptr<DiffusionPreconditioner> diffusion;
     if (method != Relaxation::Method::Jacobi && Relaxation::UsesDiffusion(this->Settings))
     {
@@ -186,6 +224,7 @@ private:
     {
       return false;
     }
+    this->Plan.Complete(this->Relaxing);
     result.Steps = std::move(relaxation.GetSteps());
     result.Residual = relaxation.GetResidual();
     result.Accelerated = relaxation.UsedGmres();
@@ -196,19 +235,20 @@ private:
   /// Every voxel a receiver.
   bool Relax(const std::vector<float>& faces, SolverResult& result)
   {
-    return this->RunRelaxation(
-      this->Operator, faces, faces, this->Grid.TheMedium.GetNumberOfVoxels(), nullptr, result);
+    return this->RunRelaxation(this->Grid.GetOperator(), faces, faces,
+      this->Grid.TheMedium.GetNumberOfVoxels(), nullptr, result);
   }
 
-  /// Only @p scattering relaxed, then one pass of every voxel (or of every non-empty one) from
-  /// their faces: G, absorbed power and escape everywhere, the operator's outputs.
-  bool RelaxSubset(
-    const std::vector<std::size_t>& scattering, std::vector<float> faces, SolverResult& result)
+  /// Only @p scattering relaxed, then one pass of @p gathered (empty: every voxel) from their
+  /// faces: G, absorbed power and escape everywhere, the operator's outputs.
+  bool RelaxSubset(const std::vector<std::size_t>& scattering,
+    const std::vector<std::size_t>& gathered, std::vector<float> faces, SolverResult& result)
   {
     const Medium& medium = this->Grid.TheMedium;
+    SweepOperator& sweep = this->Grid.GetOperator();
     if (!scattering.empty())
     {
-      ReceiverSubsetSweep subset(this->Operator, scattering, faces, medium.GetNumberOfChannels());
+      ReceiverSubsetSweep subset(sweep, scattering, faces, medium.GetNumberOfChannels());
       // The subset's sweep of zero faces is not its Q e: the fixed voxels' light is in it.
       if (!this->RunRelaxation(subset, std::vector<float>(), subset.Pack(faces), scattering.size(),
             &scattering, result))
@@ -219,23 +259,19 @@ private:
       subset.StoreFaces(relaxed);
       faces = subset.Unpack(relaxed);
     }
-    std::vector<std::size_t> gathered;
     if (!this->Settings.IncidentRadiationEverywhere)
     {
-      gathered = NonEmptyVoxels(medium);
       result.IncidentRadiationComputed.assign(medium.GetNumberOfVoxels(), 0);
       for (std::size_t v : gathered)
       {
         result.IncidentRadiationComputed[v] = 1;
       }
     }
-    this->Operator.SetReceivers(gathered);
-    this->Operator.LoadFaces(faces);
+    sweep.SetReceivers(gathered);
+    sweep.LoadFaces(faces);
     const Clock::time_point start = Clock::now();
     SweepTally tally;
-    const auto progress = [this](double fraction)
-    { return !this->Progress || this->Progress(std::min(0.99, 0.9 + 0.1 * fraction)); };
-    if (!this->Operator.Sweep(progress, tally))
+    if (!sweep.Sweep(this->Plan.ReportStep(this->Pass, 0.0), tally))
     {
       return false;
     }
@@ -246,7 +282,7 @@ private:
     pass.Seconds = std::chrono::duration<double>(Clock::now() - start).count();
     // The update of the relaxed faces only: the others are evaluated here for the first time.
     std::vector<float> passed;
-    this->Operator.StoreFaces(passed);
+    sweep.StoreFaces(passed);
     const std::size_t values = FaceCount * static_cast<std::size_t>(medium.GetNumberOfChannels());
     for (std::size_t v : scattering)
     {
@@ -268,9 +304,13 @@ private:
   }
 
   const SolverSettings& Settings;
-  const FlatSolver::ProgressCallback& Progress;
+  const SweepOperatorFactory& Factory;
   Discretisation Grid;
-  SweepOperator& Operator;
+  ProgressPlan Plan;
+  const double Contraction; ///< of the update per sweep, expected before the first
+  ProgressPlan::Phase Setup = 0;
+  ProgressPlan::Phase Relaxing = 0;
+  ProgressPlan::Phase Pass = 0;
 };
 } // namespace
 

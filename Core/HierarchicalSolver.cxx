@@ -6,6 +6,7 @@
 #include "ElementTree.h"
 #include "HaarPyramid.h"
 #include "MediumHierarchy.h"
+#include "ProgressPlan.h"
 #include "RefinementOracles.h"
 #include "Relaxation.h"
 
@@ -99,11 +100,22 @@ void CopyLeafValues(const std::vector<float>& swept, const std::vector<std::size
 class LeafSweep : public SweepOperator
 {
 public:
-  LeafSweep(ElementTree& tree, LevelDiscretisations& levels, const SweepOperatorFactory& factory)
+  /// Its sweeps need every level's operator (Discretisation::MakeOperator).
+  LeafSweep(ElementTree& tree, LevelDiscretisations& levels)
     : Tree(tree)
     , Levels(levels)
-    , Factory(factory)
   {
+  }
+
+  /// The estimated work of a sweep (ProgressPlan.h): the leaves of each level on its grid.
+  double EstimateWork() const
+  {
+    double work = 0.0;
+    for (int m = 0; m <= this->Tree.GetTopLevel(); ++m)
+    {
+      work += this->Levels[m]->EstimateSweepWork(this->Tree.GetLevel(m).Leaves.size());
+    }
+    return work;
   }
 
   void LoadFaces(const std::vector<float>& faces) override { this->Tree.UnpackLeafFaces(faces); }
@@ -112,8 +124,8 @@ public:
   bool Sweep(const std::function<bool(double)>& progress, SweepTally& tally) override
   {
     tally = SweepTally();
-    const double leaves = static_cast<double>(this->Tree.GetNumberOfLeaves());
-    std::size_t swept = 0;
+    const double work = this->EstimateWork();
+    double swept = 0.0;
     for (int m = 0; m <= this->Tree.GetTopLevel(); ++m)
     {
       ElementLevel& cells = this->Tree.GetLevel(m);
@@ -121,9 +133,10 @@ public:
       {
         continue;
       }
-      SweepOperator& sweep = this->Levels[m]->GetOperator(this->Factory);
-      const double before = static_cast<double>(swept) / leaves;
-      const double share = static_cast<double>(cells.Leaves.size()) / leaves;
+      SweepOperator& sweep = this->Levels[m]->GetOperator();
+      const double levelWork = this->Levels[m]->EstimateSweepWork(cells.Leaves.size());
+      const double before = swept / work;
+      const double share = levelWork / work;
       SweepTally levelTally;
       sweep.SetReceivers(cells.Leaves);
       sweep.LoadFaces(cells.Faces);
@@ -135,7 +148,7 @@ public:
       }
       sweep.StoreOutputs(this->Levels[m]->Outputs);
       tally.VoxelSteps += levelTally.VoxelSteps;
-      swept += cells.Leaves.size();
+      swept += levelWork;
     }
     tally.MaxUpdate = this->TakeFaces(false);
     return true;
@@ -160,7 +173,7 @@ public:
   /// The device of the top level's sweeps (every level runs on the same backend).
   std::string GetDeviceDescription() const override
   {
-    return this->Levels.back()->GetOperator(this->Factory).GetDeviceDescription();
+    return this->Levels.back()->GetOperator().GetDeviceDescription();
   }
 
   /// The leaves' radiosity, G and absorbed power from their last sweep, into the tree.
@@ -225,7 +238,6 @@ private:
 
   ElementTree& Tree;
   LevelDiscretisations& Levels;
-  const SweepOperatorFactory& Factory;
 };
 
 /**
@@ -239,13 +251,14 @@ public:
   StagedRelaxation(const Medium& medium, const SolverSettings& settings,
     const FlatSolver::ProgressCallback& progress, const SweepOperatorFactory& factory)
     : Settings(settings)
-    , Progress(progress)
     , Factory(factory)
     , Media(medium, settings.HierarchyLevels)
     , Levels(Discretise(this->Media, settings))
     , Tree(this->Media, LevelEmission(this->Levels))
     , TheStaticOracle(this->Media, settings.EmissionThreshold, settings.OpacityThreshold)
-    , Sweep(this->Tree, this->Levels, factory)
+    , Sweep(this->Tree, this->Levels)
+    , Plan(progress)
+    , Contraction(Relaxation::ExpectContraction(settings, medium))
   {
   }
 
@@ -253,11 +266,18 @@ public:
   {
     const Clock::time_point start = Clock::now();
     const int top = this->Settings.HierarchyLevels;
+    this->PlanRun();
+    for (int m = top; m >= 0; --m)
+    {
+      if (!this->Levels[m]->MakeOperator(this->Factory, this->Plan.ReportStep(this->Setup[m], 0.0)))
+      {
+        return false;
+      }
+    }
     bool converged = true;
     for (int stage = top; stage >= 0; --stage)
     {
       int steps = 0;
-      this->StageProgress = 0.0;
       // Refine, relax far enough for the dynamic oracle, and again until it asks for nothing
       // more; then relax to the tolerance. The top level is never refined.
       if (stage<top&& this->Refine(stage)> 0)
@@ -274,6 +294,7 @@ public:
       {
         return false;
       }
+      this->Plan.Complete(this->Stages[stage]);
       converged = converged && this->Residual < this->Settings.ConvergenceTolerance;
     }
     SweepOutputs gathered;
@@ -287,6 +308,28 @@ public:
   }
 
 private:
+  /**
+   * The phases of the run: every level's operator with its transport balance, the relaxations of
+   * each stage (their sweeps, until the stage has its leaves, as if every cell of its level were
+   * one), and the final gathers.
+   */
+  void PlanRun()
+  {
+    const double sweeps = Relaxation::ExpectRelaxationSweeps(this->Settings, this->Contraction);
+    for (const std::unique_ptr<LevelDiscretisation>& level : this->Levels)
+    {
+      this->Setup.push_back(this->Plan.AddPhase(1.0, level->EstimateBalanceWork()));
+    }
+    for (const std::unique_ptr<LevelDiscretisation>& level : this->Levels)
+    {
+      const double work = level->EstimateSweepWork(level->TheMedium.GetNumberOfVoxels());
+      this->Stages.push_back(this->Plan.AddPhase(sweeps, work));
+    }
+    const LevelDiscretisation& voxels = *this->Levels[0];
+    this->Gathers = this->Plan.AddPhase(std::max(1, this->Settings.FinalGathers),
+      voxels.EstimateSweepWork(voxels.TheMedium.GetNumberOfVoxels()));
+  }
+
   /// One refinement pass above level @p stage (RefineLeaves); the number of leaves split.
   std::size_t Refine(int stage)
   {
@@ -308,17 +351,12 @@ private:
       row.Rays += this->Tree.GetLevel(m).Leaves.size() *
         static_cast<std::size_t>(this->Levels[m]->Tables.GetNumberOfPixels());
     }
-    // Progress: each stage an equal share, a relaxation within it a share that shrinks as the
-    // stage goes on (how many refinements follow is not known).
-    const int top = this->Settings.HierarchyLevels;
-    const double stageDone = top - stage;
-    const double done = this->StageProgress;
-    const double share = 0.5 * (1.0 - done);
-    const FlatSolver::ProgressCallback progress = [&](double fraction)
-    {
-      return !this->Progress ||
-        this->Progress(std::min(0.99, (stageDone + done + share * fraction) / (top + 1)));
-    };
+    // The stage's sweeps are forecast to the tolerance, through the refinements to come; a
+    // refinement changes the leaves, and so what a sweep costs.
+    const ProgressPlan::Phase phase = this->Stages[stage];
+    this->Plan.SetStepCost(phase, this->Sweep.EstimateWork());
+    const Relaxation::Progress progress = { this->Plan, phase, this->Settings.ConvergenceTolerance,
+      this->Contraction };
     const auto leafEmission = [this](int m) -> const std::vector<float>&
     { return this->Tree.GetLevel(m).Emission; };
     const auto leafFaces = [this](int m) -> const std::vector<float>&
@@ -331,13 +369,13 @@ private:
       return false;
     }
     this->UsedGmres = this->UsedGmres || relaxation.UsedGmres();
+    this->Contraction = relaxation.GetContraction();
     this->Sweep.TakeOutputs();
     this->Sweep.ChainFaces();
     std::vector<RelaxationStep>& relaxed = relaxation.GetSteps();
     steps += static_cast<int>(relaxed.size());
     this->Steps.insert(this->Steps.end(), relaxed.begin(), relaxed.end());
     this->Residual = relaxation.GetResidual();
-    this->StageProgress = done + share;
     return true;
   }
 
@@ -351,8 +389,7 @@ private:
   {
     LevelDiscretisation& grid = *this->Levels[0];
     std::vector<float>& faces = this->Tree.GetLevel(0).Faces;
-    SweepOperator& sweep = grid.GetOperator(this->Factory);
-    const int top = this->Settings.HierarchyLevels;
+    SweepOperator& sweep = grid.GetOperator();
     const int gathers = std::max(1, this->Settings.FinalGathers);
     const std::size_t count = grid.TheMedium.GetNumberOfVoxels();
     sweep.SetReceivers({});
@@ -361,14 +398,7 @@ private:
       const Clock::time_point start = Clock::now();
       SweepTally tally;
       sweep.LoadFaces(faces);
-      const double share = 0.09 / gathers;
-      if (!sweep.Sweep(
-            [&](double fraction)
-            {
-              return !this->Progress ||
-                this->Progress((top + 0.9 + share * (gather + fraction)) / (top + 1));
-            },
-            tally))
+      if (!sweep.Sweep(this->Plan.ReportStep(this->Gathers, gather), tally))
       {
         return false;
       }
@@ -408,17 +438,21 @@ private:
   }
 
   const SolverSettings& Settings;
-  const FlatSolver::ProgressCallback& Progress;
   const SweepOperatorFactory& Factory;
   const MediumHierarchy Media;
   LevelDiscretisations Levels;
   ElementTree Tree;
   const StaticOracle TheStaticOracle;
   LeafSweep Sweep;
+  ProgressPlan Plan;
+  std::vector<ProgressPlan::Phase> Setup;  ///< per level: its operator
+  std::vector<ProgressPlan::Phase> Stages; ///< per stage: its relaxations
+  ProgressPlan::Phase Gathers = 0;
+  /// Of the update per sweep, as the last relaxation observed it (expected before the first).
+  double Contraction;
   std::vector<RelaxationStep> Steps;
   bool UsedGmres = false;     ///< some relaxation ran GMRES
   double Residual = INFINITY; ///< the last relaxation's
-  double StageProgress = 0.0; ///< of the current stage, for the progress bar
 };
 } // namespace
 

@@ -2,6 +2,7 @@
 #include "Relaxation.h"
 
 #include "DiffusionPreconditioner.h"
+#include "Effects.h"
 
 #include <algorithm>
 #include <chrono>
@@ -46,15 +47,46 @@ void Axpy(double alpha, const std::vector<double>& x, std::vector<double>& y)
 } // namespace
 
 Relaxation::Relaxation(SweepOperator& sweep, std::vector<float> emission,
-  const SolverSettings& settings, const FlatSolver::ProgressCallback& progress,
-  const RelaxationStep& row, int firstStep)
+  const SolverSettings& settings, const Progress& progress, const RelaxationStep& row,
+  int firstStep)
   : Operator(sweep)
   , Emission(std::move(emission))
   , Settings(settings)
-  , Progress(progress)
+  , Reporting(progress)
+  , FirstSweep(progress.Plan.GetStepsDone(progress.Phase))
   , Row(row)
   , FirstStep(firstStep)
+  , Contraction(progress.Contraction)
 {
+}
+
+double Relaxation::ExpectContraction(const SolverSettings& settings, const Medium& medium)
+{
+  const double albedo = std::min(1.0, AnalyseEffects(medium).LargestAlbedo);
+  return Choose(settings) == Method::Jacobi ? albedo : std::min(albedo, AutoContraction);
+}
+
+double Relaxation::ExpectSweeps(double update, double tolerance, double contraction)
+{
+  if (!(update >= tolerance))
+  {
+    return 0.0;
+  }
+  if (!(contraction > 0.0))
+  {
+    return 1.0;
+  }
+  if (contraction >= 1.0)
+  {
+    return INFINITY;
+  }
+  return std::floor(std::log(tolerance / update) / std::log(contraction)) + 1.0;
+}
+
+double Relaxation::ExpectRelaxationSweeps(const SolverSettings& settings, double contraction)
+{
+  return std::min<double>(settings.MaximumIterations,
+    1.0 + ExpectSweeps(1.0, settings.ConvergenceTolerance, contraction));
 }
 
 Relaxation::Method Relaxation::Choose(const SolverSettings& settings)
@@ -109,13 +141,14 @@ bool Relaxation::Sweep(double& maxUpdate)
 {
   const Clock::time_point sweepStart = Clock::now();
   const int done = static_cast<int>(this->Steps.size());
-  const auto progress = [&](double fraction)
+  ProgressPlan& plan = this->Reporting.Plan;
+  const double sweep = this->FirstSweep + done;
+  if (plan.GetSteps(this->Reporting.Phase) < sweep + 1.0)
   {
-    return !this->Progress ||
-      this->Progress(std::min(0.99, (done + fraction) / this->ExpectedSweeps));
-  };
+    plan.SetSteps(this->Reporting.Phase, sweep + 1.0); // a sweep the forecast did not expect
+  }
   SweepTally tally;
-  if (!this->Operator.Sweep(progress, tally))
+  if (!this->Operator.Sweep(plan.ReportStep(this->Reporting.Phase, sweep), tally))
   {
     return false;
   }
@@ -129,21 +162,30 @@ bool Relaxation::Sweep(double& maxUpdate)
   return true;
 }
 
-/// Geometric convergence: extrapolate the sweeps still needed from the last two residuals.
-void Relaxation::EstimateSweeps(double previous, double current)
+/**
+ * Geometric convergence: the sweeps still needed at the contraction of the update observed over
+ * the last two sweeps (the ratios of consecutive ones oscillate; over the last one until there
+ * are two), once light has reached every face (while it spreads, faces lit for the first time
+ * change by 100%).
+ */
+void Relaxation::ForecastSweeps()
 {
-  const double tolerance = this->Settings.ConvergenceTolerance;
-  const int done = static_cast<int>(this->Steps.size());
-  if (std::isfinite(previous) && current > 0.0 && current < previous)
+  const std::size_t done = this->Steps.size();
+  const double update = this->Steps.back().MaxUpdate;
+  for (int over = 2; over >= 1; --over)
   {
-    const double left = std::log(tolerance / current) / std::log(current / previous);
-    this->ExpectedSweeps =
-      std::min<double>(this->Settings.MaximumIterations, done + std::max(0.0, left) + 1.0);
+    const double before =
+      done > static_cast<std::size_t>(over) ? this->Steps[done - 1 - over].MaxUpdate : INFINITY;
+    if (before < SpreadingUpdate && update > 0.0 && update < before)
+    {
+      this->Contraction = std::pow(update / before, 1.0 / over);
+      break;
+    }
   }
-  else
-  {
-    this->ExpectedSweeps = std::max<double>(this->ExpectedSweeps, done + 1);
-  }
+  const double left =
+    std::min(static_cast<double>(this->Settings.MaximumIterations) - static_cast<double>(done),
+      ExpectSweeps(update, this->Reporting.Tolerance, this->Contraction));
+  this->Reporting.Plan.SetSteps(this->Reporting.Phase, this->FirstSweep + done + left);
 }
 
 /// Jacobi sweeps from the loaded faces; the operator keeps the faces between them.
@@ -157,7 +199,7 @@ bool Relaxation::Jacobi(bool untilSlow)
     {
       return false;
     }
-    this->EstimateSweeps(previous, this->Residual);
+    this->ForecastSweeps();
     // Judged over two sweeps (the ratios of consecutive ones oscillate) once light has reached
     // every face (while it spreads, faces lit for the first time change by 100%).
     const bool slow = untilSlow &&
@@ -198,6 +240,7 @@ bool Relaxation::Gmres(std::vector<float>& faces)
     {
       return false;
     }
+    this->ForecastSweeps();
     this->Operator.StoreFaces(this->Emission);
   }
   double sourceNorm = 0.0;
@@ -228,7 +271,7 @@ bool Relaxation::Gmres(std::vector<float>& faces)
     {
       return false;
     }
-    this->EstimateSweeps(previous, this->Residual);
+    this->ForecastSweeps();
     if (this->Residual < this->Settings.ConvergenceTolerance || sourceNorm == 0.0 ||
       static_cast<int>(this->Steps.size()) >= this->Settings.MaximumIterations)
     {
@@ -302,6 +345,7 @@ bool Relaxation::Gmres(std::vector<float>& faces)
       g[j] = cs[j] * g[j];
       ++j;
       this->Steps.back().MaxUpdate = std::fabs(g[j]) / sourceNorm;
+      this->ForecastSweeps();
       if (std::fabs(g[j]) < innerTolerance * sourceNorm || rho == 0.0)
       {
         break;

@@ -11,6 +11,7 @@
 #define globalcube_Relaxation_h
 
 #include "FlatSolver.h"
+#include "ProgressPlan.h"
 
 #include <cmath>
 
@@ -22,13 +23,27 @@ class Relaxation
 {
 public:
   /**
+   * Where a relaxation reports its progress: its sweeps are steps of Phase in Plan, after the
+   * steps the phase has done. The sweeps still to come are forecast down to Tolerance (a phase may
+   * span several relaxations, each to its own tolerance), at the contraction of the update per
+   * sweep Contraction until the relaxation observes its own.
+   */
+  struct Progress
+  {
+    ProgressPlan& Plan;
+    ProgressPlan::Phase Phase;
+    double Tolerance;
+    double Contraction;
+  };
+
+  /**
    * Relax @p sweep, whose sweep of zero faces is @p emission (Q e where every voxel is a
    * receiver; empty: unknown, GMRES then sweeps zero faces for it). Every sweep adds a row to the
    * steps, a copy of @p row with its step number (after @p firstStep), voxel steps, seconds and
-   * update. @p progress gets the fraction of this relaxation done.
+   * update, and reports to @p progress.
    */
   Relaxation(SweepOperator& sweep, std::vector<float> emission, const SolverSettings& settings,
-    const FlatSolver::ProgressCallback& progress, const RelaxationStep& row, int firstStep = 0);
+    const Progress& progress, const RelaxationStep& row, int firstStep = 0);
 
   /// Precondition GMRES with @p preconditioner (null: none; it must outlive the relaxation).
   void SetPreconditioner(const DiffusionPreconditioner* preconditioner)
@@ -54,6 +69,20 @@ public:
   /// thick media (docs/benchmarks.md, `bench albedo`).
   static constexpr double AutoContraction = 0.5;
 
+  /**
+   * The contraction of the update per sweep to expect of @p settings' method on @p medium before
+   * any sweep: no more than the medium's largest albedo (a sweep re-emits at most that share of
+   * the change of the light it collides), and no more than AutoContraction where GMRES may run
+   * (Auto leaves Jacobi where it is slower).
+   */
+  static double ExpectContraction(const SolverSettings& settings, const Medium& medium);
+  /// The sweeps still needed after one whose update was @p update to bring it below @p tolerance
+  /// at @p contraction per sweep.
+  static double ExpectSweeps(double update, double tolerance, double contraction);
+  /// The sweeps a relaxation to @p settings' tolerance is expected to need at @p contraction: the
+  /// first, which changes every face it lights by about 100%, and those after it.
+  static double ExpectRelaxationSweeps(const SolverSettings& settings, double contraction);
+
   /// Relax from @p faces until the update is below the tolerance (or MaximumIterations sweeps);
   /// false when aborted. The operator then holds the last sweep's outputs.
   bool Run(std::vector<float> faces, Method method);
@@ -63,10 +92,13 @@ public:
   std::vector<RelaxationStep>& GetSteps() { return this->Steps; }
   /// The last sweep's largest relative update.
   double GetResidual() const { return this->Residual; }
+  /// The contraction of the update per sweep last observed (or the one expected).
+  double GetContraction() const { return this->Contraction; }
 
 private:
   bool Sweep(double& maxUpdate);
-  void EstimateSweeps(double previous, double current);
+  /// The sweeps of the progress phase from the updates so far (after each sweep's is final).
+  void ForecastSweeps();
   /// Jacobi sweeps; with @p untilSlow, only while they converge fast (then SwitchToGmres is set).
   bool Jacobi(bool untilSlow = false);
   bool Gmres(std::vector<float>& faces);
@@ -76,14 +108,15 @@ private:
   const DiffusionPreconditioner* Preconditioner = nullptr;
   std::vector<float> Emission; ///< the sweep of zero faces, for ApplyK
   const SolverSettings& Settings;
-  const FlatSolver::ProgressCallback& Progress;
+  const Progress Reporting;
+  const double FirstSweep; ///< the progress phase's steps done before this relaxation
   const RelaxationStep Row;
   const int FirstStep;
   std::vector<RelaxationStep> Steps;
   double Residual = INFINITY;
   bool RanGmres = false;
   bool SwitchToGmres = false;
-  double ExpectedSweeps = 1.0;
+  double Contraction;
 };
 
 } // namespace globalcube

@@ -2,6 +2,7 @@
 #include "TransportBalance.h"
 
 #include "CellModel.h"
+#include "CpuSweep.h"
 #include "CubeTables.h"
 #include "FaceSlots.h"
 #include "Medium.h"
@@ -43,6 +44,7 @@ public:
     , Tables(tables)
     , Cell(cell)
     , Escape(escape)
+    , Total(escape.size(), 0)
   {
     // The unit: 2^-58 of pi times a voxel's surface, the largest cross-section a voxel has
     // (Cauchy), about the resolution of a double there. A face's collection is about its own
@@ -101,21 +103,27 @@ public:
     }
   }
 
-  void Reduce() {}
-
-  /// The collection cross-sections summed over the threads.
-  void AddCollection(std::vector<double>& total)
+  /**
+   * The threads' collections of one batch of receivers added to the total, and their buffers
+   * freed: every vtkSMPTools::For initialises its threads afresh, and may run on new ones.
+   */
+  void Reduce()
   {
-    std::vector<std::int64_t> sum(this->Escape.size(), 0);
-    for (const std::vector<std::int64_t>& local : this->Collection)
+    for (std::vector<std::int64_t>& local : this->Collection)
     {
-      for (std::size_t n = 0; n < sum.size(); ++n)
+      for (std::size_t n = 0; n < local.size(); ++n)
       {
-        sum[n] += local[n];
+        this->Total[n] += local[n];
       }
+      std::vector<std::int64_t>().swap(local);
     }
-    total.resize(sum.size());
-    std::transform(sum.begin(), sum.end(), total.begin(),
+  }
+
+  /// The collection cross-sections of every batch.
+  void TakeCollection(std::vector<double>& collection) const
+  {
+    collection.resize(this->Total.size());
+    std::transform(this->Total.begin(), this->Total.end(), collection.begin(),
       [this](std::int64_t quanta) { return static_cast<double>(quanta) * this->Quantum; });
   }
 
@@ -247,19 +255,30 @@ private:
   std::vector<PixelWalk> Walks;
   double Quantum = 0.0; ///< the cross-section of one fixed-point unit
   double UnitsPerCrossSection = 0.0;
+  std::vector<std::int64_t> Total; ///< the collections of the batches done, in quanta
   vtkSMPThreadLocal<std::vector<std::int64_t>> Collection;
   vtkSMPThreadLocal<std::vector<double>> Weights;
 };
 
 template <int Channels>
-void Backwards(const Medium& medium, const CubeTables& tables, const CellModel& cell,
-  std::vector<double>& collection, std::vector<double>& escape)
+bool Backwards(const Medium& medium, const CubeTables& tables, const CellModel& cell,
+  std::vector<double>& collection, std::vector<double>& escape, const BalanceProgress& progress)
 {
   const std::size_t voxels = medium.GetNumberOfVoxels();
   escape.assign(voxels * FaceCount * Channels, 0.0);
   BackwardGather<Channels> backward(medium, tables, cell, escape);
-  vtkSMPTools::For(0, static_cast<vtkIdType>(voxels), backward);
-  backward.AddCollection(collection);
+  const std::size_t batch = ReceiverBatch(voxels, tables.GetNumberOfPixels());
+  for (std::size_t begin = 0; begin < voxels; begin += batch)
+  {
+    const std::size_t end = std::min(voxels, begin + batch);
+    vtkSMPTools::For(static_cast<vtkIdType>(begin), static_cast<vtkIdType>(end), backward);
+    if (progress && !progress(static_cast<double>(end) / voxels))
+    {
+      return false;
+    }
+  }
+  backward.TakeCollection(collection);
+  return true;
 }
 } // namespace
 
@@ -302,27 +321,35 @@ void TransportBalance::EscapedPower(
   }
 }
 
-void GatherBackwards(const Medium& medium, const CubeTables& tables, const CellModel& cell,
-  std::vector<double>& collection, std::vector<double>& escape)
+bool GatherBackwards(const Medium& medium, const CubeTables& tables, const CellModel& cell,
+  std::vector<double>& collection, std::vector<double>& escape, const BalanceProgress& progress)
 {
   if (medium.GetNumberOfChannels() == 3)
   {
-    Backwards<3>(medium, tables, cell, collection, escape);
+    return Backwards<3>(medium, tables, cell, collection, escape, progress);
   }
-  else
-  {
-    Backwards<1>(medium, tables, cell, collection, escape);
-  }
+  return Backwards<1>(medium, tables, cell, collection, escape, progress);
 }
 
 TransportBalance BalanceTransport(
   const Medium& medium, const CubeTables& tables, const CellModel& cell)
 {
+  TransportBalance balance;
+  BalanceTransport(medium, tables, cell, BalanceProgress(), balance);
+  return balance;
+}
+
+bool BalanceTransport(const Medium& medium, const CubeTables& tables, const CellModel& cell,
+  const BalanceProgress& progress, TransportBalance& balance)
+{
   std::vector<double> collection;
   std::vector<double> escape;
-  GatherBackwards(medium, tables, cell, collection, escape);
+  if (!GatherBackwards(medium, tables, cell, collection, escape, progress))
+  {
+    return false;
+  }
   const int channels = medium.GetNumberOfChannels();
-  TransportBalance balance;
+  balance = TransportBalance();
   balance.Channels = channels;
   balance.Correction.assign(escape.size(), 1.0f);
   balance.Coupling.assign(escape.size(), 0.0f);
@@ -395,7 +422,7 @@ TransportBalance BalanceTransport(
       }
     }
   }
-  return balance;
+  return true;
 }
 
 std::size_t EstimateTransportBalanceMemory(std::size_t faceValues, std::size_t threads)

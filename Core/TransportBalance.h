@@ -28,6 +28,7 @@
 #define globalcube_TransportBalance_h
 
 #include <cstddef>
+#include <functional>
 #include <vector>
 
 namespace globalcube
@@ -60,17 +61,27 @@ struct TransportBalance
   void EscapedPower(const std::vector<float>& faces, std::vector<double>& escaped) const;
 };
 
+/// Gets the fraction of the backward pass done, between batches of receivers; returns false to
+/// abort it.
+using BalanceProgress = std::function<bool(double)>;
+
 /**
  * W_f (@p collection) and E_f (@p escape) per face value: every receiver's gather walked
  * backwards (CPU, threaded) for @p medium with the tables and cell model of a sweep. Both
- * backends gather the same rays and face slots (FaceSlots.h).
+ * backends gather the same rays and face slots (FaceSlots.h). Returns false when @p progress
+ * aborted the pass (the outputs are then incomplete).
  */
-void GatherBackwards(const Medium& medium, const CubeTables& tables, const CellModel& cell,
-  std::vector<double>& collection, std::vector<double>& escape);
+bool GatherBackwards(const Medium& medium, const CubeTables& tables, const CellModel& cell,
+  std::vector<double>& collection, std::vector<double>& escape,
+  const BalanceProgress& progress = BalanceProgress());
 
 /// The correction of the sweeps on @p medium with @p tables and @p cell (GatherBackwards).
 TransportBalance BalanceTransport(
   const Medium& medium, const CubeTables& tables, const CellModel& cell);
+/// The same into @p balance, reporting the backward pass to @p progress; false when it aborted
+/// (@p balance is then unspecified).
+bool BalanceTransport(const Medium& medium, const CubeTables& tables, const CellModel& cell,
+  const BalanceProgress& progress, TransportBalance& balance);
 
 /// Bytes BalanceTransport and its result take for @p values face values on @p threads threads.
 std::size_t EstimateTransportBalanceMemory(std::size_t faceValues, std::size_t threads);

@@ -316,6 +316,7 @@ public:
   /// The device gathers every voxel (a receiver list in the atlas is not implemented): the
   /// hierarchy gets correct leaves, and no saving from the voxels it does not read.
   void SetReceivers(const std::vector<std::size_t>&) override {}
+  bool GathersEveryVoxel() const override { return true; }
 
   bool Sweep(const std::function<bool(double)>& progress, globalcube::SweepTally& tally) override
   {

@@ -4,7 +4,7 @@ set(_gc_physics_tests
   TestReferenceSolutions
   TestInvariants)
 foreach (_gc_test IN LISTS _gc_physics_tests ITEMS TestHierarchicalSolver TestHardCases
-    TestRandomizedCases)
+    TestRandomizedCases TestRadiosityProgress)
   _gc_add_gtest(${_gc_test} LIBRARIES GlobalCube::Core GlobalCube::Filters VTK::CommonCore
     VTK::CommonDataModel VTK::CommonExecutionModel)
   vtk_module_autoinit(TARGETS ${_gc_test} MODULES GlobalCube::Filters GlobalCube::BackendOpenGL)
@@ -28,6 +28,8 @@ _gc_discover_tests(TestHierarchicalSolver SUFFIX .OpenGL TIMEOUT 900 LABEL openg
 # The hard cases again on the OpenGL backend (software renderer).
 _gc_discover_tests(TestHardCases SUFFIX .OpenGL TIMEOUT 900 LABEL opengl HEADLESS
   ENVIRONMENT GLOBALCUBE_TEST_BACKEND=opengl)
+# The progress the filter reports, on the CPU backend, the OpenGL one (software renderer) and Auto.
+_gc_discover_tests(TestRadiosityProgress TIMEOUT 900 HEADLESS)
 # The physics tests run on the CPU backend, and again on the OpenGL backend (software renderer,
 # slower: label "long" alone -- gtest_discover_tests passes one label -- outside the default
 # suite; `ctest -L long` runs them).

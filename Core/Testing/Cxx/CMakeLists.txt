@@ -1,8 +1,8 @@
 # Unit tests of the core (GoogleTest alone, no pipeline, no OpenGL): tables, cell model, medium,
 # Haar pyramid, the hierarchy's element tree and oracles, Monte Carlo, the conservative gather,
-# the effects analysis.
+# the effects analysis, the progress of a run.
 foreach (test IN ITEMS TestCubeTables TestCellModel TestMedium TestMonteCarlo TestHaarPyramid
-    TestElementTree TestRefinementOracles TestTransportBalance TestEffects)
+    TestElementTree TestRefinementOracles TestTransportBalance TestEffects TestProgressPlan)
   _gc_add_gtest(${test} LIBRARIES GlobalCube::Core)
   _gc_discover_tests(${test} TIMEOUT 900)
 endforeach ()

@@ -1,15 +1,16 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // The conservative gather (TransportBalance.h): its backward gather is the transpose of the
-// sweep's collided power, and its correction nearly vanishes where the transport is reciprocal.
+// sweep's collided power, and its correction nearly vanishes where the transport is reciprocal;
+// its backward pass reports its progress and stops inside when asked to.
 // (The energy balance it gives is in TestInvariants, TestHardCases and TestRandomizedCases.)
 #include "CellModel.h"
+#include "CoreTestHelpers.h"
 #include "CpuSweep.h"
 #include "CubeTables.h"
 #include "FlatSolver.h"
 #include "Medium.h"
 #include "PhaseTables.h"
 #include "SceneLibrary.h"
-#include "CoreTestHelpers.h"
 #include "TransportBalance.h"
 
 #include <gtest/gtest.h>
@@ -187,4 +188,44 @@ TEST(TransportBalance, OpticallyThinMediaNeedAlmostNoCorrection)
     result.LargestTransportCorrection);
   EXPECT_GT(result.SmallestTransportCorrection, 1.0 - 1e-3);
   EXPECT_LT(result.LargestTransportCorrection, 1.0 + 1e-3);
+}
+
+TEST(TransportBalance, TheBackwardPassReportsItsProgressAndStopsWhenAsked)
+{
+  const Medium medium = ToMedium(SceneLibrary::Make("haze-block", 16));
+  const CubeTables tables(8, medium.GetSpacing(), medium.GetExtent());
+  const CellModel cell(tables);
+  std::vector<double> fractions;
+  TransportBalance reported;
+  ASSERT_TRUE(BalanceTransport(
+    medium, tables, cell,
+    [&](double fraction)
+    {
+      fractions.push_back(fraction);
+      return true;
+    },
+    reported));
+  ASSERT_GE(fractions.size(), 4u);
+  for (std::size_t n = 1; n < fractions.size(); ++n)
+  {
+    EXPECT_GT(fractions[n], fractions[n - 1]);
+  }
+  EXPECT_EQ(fractions.back(), 1.0);
+  // In batches or in one, the same sums.
+  const TransportBalance whole = BalanceTransport(medium, tables, cell);
+  EXPECT_EQ(reported.Correction, whole.Correction);
+  EXPECT_EQ(reported.Coupling, whole.Coupling);
+  EXPECT_EQ(reported.Escape, whole.Escape);
+
+  std::size_t calls = 0;
+  TransportBalance aborted;
+  EXPECT_FALSE(BalanceTransport(
+    medium, tables, cell,
+    [&](double fraction)
+    {
+      EXPECT_LT(fraction, 1.0);
+      return ++calls < 2;
+    },
+    aborted));
+  EXPECT_EQ(calls, 2u);
 }
