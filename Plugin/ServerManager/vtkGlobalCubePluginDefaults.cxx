@@ -12,6 +12,7 @@
 #include "vtkSMProxyManager.h"
 #include "vtkSMSessionProxyManager.h"
 #include "vtkSMSourceProxy.h"
+#include "vtkSMTransferFunctionManager.h"
 #include "vtkSMTransferFunctionProxy.h"
 
 #include <cmath>
@@ -73,9 +74,13 @@ void ColourByLight(vtkObject*, unsigned long, void*, void* callData)
       const double brightest = array->GetComponentFiniteRange(-1)[1];
       if (brightest > 0.0)
       {
-        vtkSMPropertyHelper(colourMap, "UseLogScale").Set(1);
+        // The range first: a log scale refuses the new map's [0, 1]. It stays (no automatic
+        // rescale): the data's range starts at the dark voxels' 0, which a log scale cannot show.
         vtkSMTransferFunctionProxy::RescaleTransferFunction(
           colourMap, brightest * std::pow(10.0, -ShownDecades), brightest);
+        vtkSMPropertyHelper(colourMap, "UseLogScale").Set(1);
+        vtkSMPropertyHelper(colourMap, "AutomaticRescaleRangeMode")
+          .Set(vtkSMTransferFunctionManager::NEVER);
         colourMap->UpdateVTKObjects();
       }
     }

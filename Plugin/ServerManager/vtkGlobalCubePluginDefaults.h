@@ -6,7 +6,8 @@
  * Radiosity port (the XML's RepresentationType hint) is coloured by IncidentRadiation, not by the
  * first array ParaView would pick (the server-manager XML has no hint for the colour array), on a
  * new colour map that is log-scaled over the decades below the brightest voxel (light spans
- * decades: a lamp and what it lights). A representation or colour map the user or a state file
+ * decades: a lamp and what it lights) and kept there (the data range includes the dark voxels' 0,
+ * which a log scale cannot show). A representation or colour map the user or a state file
  * has set up is left as it is. (ParaView 5.11 does not apply array-specific colour-map settings,
  * so the colour map is set up here.)
  */
