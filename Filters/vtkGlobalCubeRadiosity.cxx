@@ -305,6 +305,10 @@ int vtkGlobalCubeRadiosity::RequestData(
   vtkImageData* output = vtkImageData::GetData(outputVector, 0);
   vtkMultiBlockDataSet* hierarchy = vtkMultiBlockDataSet::GetData(outputVector, 1);
   vtkTable* convergence = vtkTable::GetData(outputVector, 2);
+  // Bad input leaves empty outputs (the previous run's active scalars array would remain).
+  output->Initialize();
+  hierarchy->Initialize();
+  convergence->Initialize();
 
   globalcube::Medium medium;
   vtkGlobalCubeInputLayout layout;
