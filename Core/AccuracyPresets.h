@@ -2,7 +2,7 @@
 /**
  * @file AccuracyPresets.h
  * The accuracy presets: settings that trade accuracy for time, chosen from the Pareto front of
- * `globalcube bench accuracy` (docs/accuracy.md gives each preset's measured error and cost): the
+ * `globalcube-bench accuracy` (docs/accuracy.md gives each preset's measured error and cost): the
  * frame-buffer size sets the error, the tolerance matters little at moderate albedo. Draft and
  * Balanced lie on the front; Precise and Reference keep a tight tolerance, which costs sweeps at
  * moderate albedo and is what high albedo needs (the relaxation's error is about the tolerance

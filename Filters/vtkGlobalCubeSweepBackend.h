@@ -72,12 +72,6 @@ public:
   virtual std::unique_ptr<globalcube::SweepOperator> CreateSweep(
     const globalcube::SweepContext& context) = 0;
 
-  /**
-   * The device's raw ray-march limit: voxel steps per second of a kernel that only marches and
-   * composites a float volume of @p size^3 voxels, @p steps steps per ray (0 when no device).
-   */
-  virtual double MeasureRayMarchLimit(int size, int steps) = 0;
-
   /// CreateSweep as the solvers take it; this backend must outlive the factory.
   globalcube::SweepOperatorFactory GetSweepFactory();
 

@@ -16,7 +16,7 @@ include("${VTK_DIR}/vtkEncodeString.cmake")
 set(shader_sources)
 set(shader_headers)
 foreach (shader IN ITEMS GlobalCubeCommon CellModel ExpandFS ProjectionFS SigmaFS ReductionFS
-    MaximumFS RayMarchFS)
+    MaximumFS)
   vtk_encode_string(
     INPUT         "Shaders/${shader}.glsl"
     NAME          "vtkGlobalCube${shader}"

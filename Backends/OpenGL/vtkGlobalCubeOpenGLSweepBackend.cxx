@@ -14,7 +14,6 @@
 #include "vtkGlobalCubeGlobalCubeCommon.h"
 #include "vtkGlobalCubeMaximumFS.h"
 #include "vtkGlobalCubeProjectionFS.h"
-#include "vtkGlobalCubeRayMarchFS.h"
 #include "vtkGlobalCubeReductionFS.h"
 #include "vtkGlobalCubeSigmaFS.h"
 
@@ -28,7 +27,6 @@
 #include "vtk_glew.h"
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
@@ -855,47 +853,4 @@ std::unique_ptr<globalcube::SweepOperator> vtkGlobalCubeOpenGLSweepBackend::Crea
   }
   return std::unique_ptr<globalcube::SweepOperator>(
     new GpuSweep(this->Window, context, static_cast<std::size_t>(this->AtlasMemory) << 20));
-}
-
-double vtkGlobalCubeOpenGLSweepBackend::MeasureRayMarchLimit(int size, int steps)
-{
-  if (!this->CheckSupport({ size, size, size }, 1, 1).empty())
-  {
-    return 0.0;
-  }
-  this->Window->MakeCurrent();
-  constexpr int target = 1024;
-  std::vector<float> volume(static_cast<std::size_t>(size) * size * size);
-  for (std::size_t n = 0; n < volume.size(); ++n)
-  {
-    volume[n] = 0.001f * static_cast<float>(n % 97);
-  }
-  auto texture = NewFloatTexture(this->Window, 1);
-  Upload3D(texture, size, size, size, 1, volume);
-  auto output = NewFloatTexture(this->Window, 4);
-  output->Allocate2D(target, target, 4, VTK_FLOAT);
-  vtkNew<vtkOpenGLFramebufferObject> buffer;
-  buffer->SetContext(this->Window);
-  Pass march(this->Window, PassSource(vtkGlobalCubeRayMarchFS, 1));
-
-  const PassState passes(this->Window);
-  buffer->Bind();
-  buffer->AddColorAttachment(0, output);
-  buffer->ActivateDrawBuffers(1);
-  this->Window->GetState()->vtkglViewport(0, 0, target, target);
-  const auto run = [&]()
-  {
-    vtkShaderProgram* program = march.Use();
-    program->SetUniformi("steps", steps);
-    program->SetUniformi("size", size);
-    march.Bind("volumeTexture", texture);
-    march.Draw();
-    glFinish();
-  };
-  run(); // compile and warm up
-  const auto start = std::chrono::steady_clock::now();
-  run();
-  const double seconds =
-    std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  return static_cast<double>(target) * target * steps / seconds;
 }

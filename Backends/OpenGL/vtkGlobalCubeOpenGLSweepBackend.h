@@ -46,14 +46,13 @@ public:
   /**
    * The headless context's device (Device: AUTO_DEVICE, SOFTWARE for Mesa's llvmpipe, GPU through
    * EGL's device platform), its "vendor | renderer | version", whether it is hardware; the sweep
-   * operator on it; the raw ray-march limit of a fragment shader on it (over a 1024^2 target).
+   * operator on it.
    */
   std::string CheckSupport(const std::array<int, 3>& extent, int channels, int resolution) override;
   std::string GetDeviceDescription() const override;
   bool IsHardware() const override;
   std::unique_ptr<globalcube::SweepOperator> CreateSweep(
     const globalcube::SweepContext& context) override;
-  double MeasureRayMarchLimit(int size, int steps) override;
   ///@}
 
 protected:

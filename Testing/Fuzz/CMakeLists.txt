@@ -42,7 +42,7 @@ set(CMAKE_MAKE_PROGRAM \"${CMAKE_MAKE_PROGRAM}\" CACHE FILEPATH \"\")
 set(CMAKE_CXX_COMPILER_LAUNCHER \"${CMAKE_CXX_COMPILER_LAUNCHER}\" CACHE STRING \"\")
 set(VTK_DIR \"${VTK_DIR}\" CACHE PATH \"\")
 set(GLOBALCUBE_FUZZ_SANITIZERS \"${GLOBALCUBE_FUZZ_SANITIZERS}\" CACHE STRING \"\" FORCE)
-set(GLOBALCUBE_FUZZ_APPS_DIR \"${CMAKE_SOURCE_DIR}/Apps\" CACHE PATH \"\" FORCE)
+set(GLOBALCUBE_FUZZ_APPS_DIR \"${CMAKE_SOURCE_DIR}/Apps/Common\" CACHE PATH \"\" FORCE)
 set(GLOBALCUBE_FUZZ_MODULES \"Core;Filters;Rendering\" CACHE STRING \"\" FORCE)
 ")
 foreach (_gc_module IN ITEMS Core Filters Rendering)
@@ -74,7 +74,7 @@ add_test(NAME Fuzz.ImageInput.Long
     -P "${CMAKE_CURRENT_SOURCE_DIR}/RunFuzz.cmake")
 # All build the same clang project: never at the same time. Outside the default suite (label
 # long): the seeded search depends on the instrumented binary, so a finding at one commit says
-# nothing of the next. ReadImage reads in a child process (Apps/ChildProcess.h), so a VTK reader
+# nothing of the next. ReadImage reads in a child process (Apps/Common/ChildProcess.h), so a VTK reader
 # crash is a UsageError here too; the fork per input is why the seeded run has 20 minutes.
 set_tests_properties(Fuzz.ImageInput.Deterministic PROPERTIES TIMEOUT 1200 LABELS "fuzz;long"
   RESOURCE_LOCK globalcube_fuzz_build ENVIRONMENT_MODIFICATION "DISPLAY=unset:")

@@ -2,20 +2,21 @@
 /**
  * @file FuzzImageInput.cxx
  * libFuzzer target over the command line's input path: every input is the content of a .vti file,
- * read by globalcube::cli::ReadImage (Apps/CommandLine.cxx, compiled in) exactly as
+ * read by globalcube::cli::ReadImage (Apps/Common/Files.cxx, compiled in) exactly as
  * `globalcube solve` reads its input file, and an image that reads is solved by
  * vtkGlobalCubeRadiosity on the CPU backend, flat and with one hierarchy level. Whatever the bytes,
  * the run must end in a UsageError, in filter errors with no output, or in finite results: a
  * crash, a hang, an uncaught exception or a NaN/Inf in the outputs (abort() here) is a bug, and
  * libFuzzer keeps the input that did it. The corpus holds such inputs: ReadImage refuses the VTK
- * reader crashes (Apps/ReaderHazards.h; any other reader crash ends in ReadImage's child process,
- * Apps/ChildProcess.h), and the solver handles Anisotropy near +-1 and Sources near the float
- * range.
+ * reader crashes (Apps/Common/ReaderHazards.h; any other reader crash ends in ReadImage's child
+ * process, Apps/Common/ChildProcess.h), and the solver handles Anisotropy near +-1 and Sources near
+ * the float range.
  *
  * The file goes through a real temporary file (not vtkXMLReader's input string) because
  * ReadImage's own checks (cannot open, not a .vti file) work on the path.
  */
-#include "CommandLine.h"
+#include "Files.h"
+#include "UsageError.h"
 #include "vtkGlobalCubeRadiosity.h"
 
 #include <vtkCallbackCommand.h>

@@ -31,7 +31,7 @@ set(GLOBALCUBE_FUZZ_SANITIZERS "fuzzer" CACHE STRING "-fsanitize= list (fuzzer[,
 
 # The VTK modules the module links, and those the command line's reading code needs (as in the
 # main project, VTK::mpi needs MPI::MPI_C to exist).
-set(_gc_components CommonCore CommonDataModel CommonExecutionModel IOXML IOImage RenderingCore)
+set(_gc_components CommonCore CommonDataModel CommonExecutionModel IOCore IOXML IOImage RenderingCore)
 set(_gc_other_libraries)
 foreach (_gc_library IN LISTS _gc_module_libraries)
   if (_gc_library MATCHES "^VTK::(.+)$")
@@ -54,13 +54,15 @@ list(REMOVE_DUPLICATES _gc_include_dirs)
 
 add_executable(FuzzImageInput
   "${CMAKE_CURRENT_SOURCE_DIR}/../FuzzImageInput.cxx"
-  "${GLOBALCUBE_FUZZ_APPS_DIR}/CommandLine.cxx" # the command line's own ReadImage
+  "${GLOBALCUBE_FUZZ_APPS_DIR}/Files.cxx" # the command line's own ReadImage
+  "${GLOBALCUBE_FUZZ_APPS_DIR}/ErrorCollector.cxx"
   "${GLOBALCUBE_FUZZ_APPS_DIR}/ReaderHazards.cxx"
   "${GLOBALCUBE_FUZZ_APPS_DIR}/ChildProcess.cxx"
   ${_gc_module_sources})
 # Their warnings are the main build's business (g++, its own flags).
-set_source_files_properties("${GLOBALCUBE_FUZZ_APPS_DIR}/CommandLine.cxx"
-  "${GLOBALCUBE_FUZZ_APPS_DIR}/ReaderHazards.cxx" "${GLOBALCUBE_FUZZ_APPS_DIR}/ChildProcess.cxx"
+set_source_files_properties("${GLOBALCUBE_FUZZ_APPS_DIR}/Files.cxx"
+  "${GLOBALCUBE_FUZZ_APPS_DIR}/ErrorCollector.cxx" "${GLOBALCUBE_FUZZ_APPS_DIR}/ReaderHazards.cxx"
+  "${GLOBALCUBE_FUZZ_APPS_DIR}/ChildProcess.cxx"
   ${_gc_module_sources} PROPERTIES COMPILE_OPTIONS -w)
 target_include_directories(FuzzImageInput PRIVATE "${GLOBALCUBE_FUZZ_APPS_DIR}" ${_gc_include_dirs})
 list(TRANSFORM _gc_components PREPEND "VTK::" OUTPUT_VARIABLE _gc_vtk_libraries)

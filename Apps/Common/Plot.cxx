@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "Plot.h"
 
-#include "CommandLine.h"
+#include "Files.h"
 
 #include "vtkGlobalCubeOffscreenWindow.h"
 
@@ -30,11 +30,8 @@ namespace cli
 Plot ConvergencePlot(const std::vector<int>& levels, const std::vector<double>& seconds,
   const std::vector<double>& updates)
 {
-  Plot plot;
-  plot.Title = "Relaxation: the update per step and level";
-  plot.XLabel = "seconds (cumulative)";
-  plot.YLabel = "largest relative face update";
-  plot.LogY = true;
+  Plot plot("Relaxation: the update per step and level", "seconds (cumulative)",
+    "largest relative face update", Plot::Axes::LogY);
   double elapsed = 0.0;
   for (std::size_t step = 0; step < levels.size(); ++step)
   {

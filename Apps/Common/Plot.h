@@ -1,12 +1,14 @@
 // SPDX-License-Identifier: BSD-3-Clause
 /**
  * @file Plot.h
- * Line plots of the benchmarks (vtkChartXY) rendered on the headless window and written as PNG.
+ * Line plots of the studies and of a run's convergence (vtkChartXY), rendered on the headless
+ * window and written as PNG.
  */
 #ifndef globalcube_Plot_h
 #define globalcube_Plot_h
 
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace globalcube
@@ -24,6 +26,24 @@ struct PlotSeries
 
 struct Plot
 {
+  /// Which axes are logarithmic.
+  enum class Axes
+  {
+    Linear,
+    LogY,
+    LogLog
+  };
+
+  Plot() = default;
+  Plot(std::string title, std::string xLabel, std::string yLabel, Axes axes)
+    : Title(std::move(title))
+    , XLabel(std::move(xLabel))
+    , YLabel(std::move(yLabel))
+    , LogX(axes == Axes::LogLog)
+    , LogY(axes != Axes::Linear)
+  {
+  }
+
   std::string Title;
   std::string XLabel;
   std::string YLabel;

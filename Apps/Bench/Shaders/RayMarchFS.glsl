@@ -1,17 +1,23 @@
-// SPDX-License-Identifier: BSD-3-Clause
+//VTK::System::Dec
 // The raw ray-march limit of a context: every fragment marches `steps` voxels of a float 3D
-// texture along a fixed direction and composites them front to back, nothing else. The OpenGL
-// backend's voxel steps per second are reported as a fraction of this.
+// texture along a fixed direction and composites them front to back, nothing else. `bench
+// backends` gives the OpenGL backend's voxel steps per second as a fraction of this.
 
 uniform sampler3D volumeTexture;
 uniform int steps;
 uniform int size;
 
+// vtkOpenGLQuadHelper's texture coordinate: read, so that the program keeps the attribute.
+in vec2 texCoord;
+
 //VTK::Output::Dec
 
 void main()
 {
-  KeepQuadInputs();
+  if (texCoord.x < -1.0)
+  {
+    discard;
+  }
   ivec2 fragment = ivec2(gl_FragCoord.xy);
   // Start points spread over the volume, directions varied per fragment.
   vec3 position = vec3(fragment.x % size, fragment.y % size, (fragment.x + fragment.y) % size) + 0.5;
