@@ -188,7 +188,6 @@ void WriteCsv(vtkTable* table, const std::string& path)
 {
   vtkNew<vtkDelimitedTextWriter> writer;
   writer->SetInputData(table);
-  writer->SetUseStringDelimiter(false);
   writer->WriteToOutputStringOn();
   if (!writer->Write())
   {

@@ -32,7 +32,8 @@ void WriteMultiBlock(vtkMultiBlockDataSet* hierarchy, const std::string& path);
 void WriteText(const std::string& path, const std::string& text);
 /**
  * Write @p table to @p path as CSV (vtkDelimitedTextWriter): a header row of the column names,
- * numbers to 6 significant digits, strings unquoted (no value of these tables holds a comma).
+ * numbers to 6 significant digits, the names and strings in double quotes (a renderer's name
+ * holds commas).
  */
 void WriteCsv(vtkTable* table, const std::string& path);
 /// Write what @p window shows to @p path as PNG.

@@ -8,27 +8,28 @@ work="$2"
 source "$(dirname "${BASH_SOURCE[0]}")/Expectations.sh"
 rm -rf "$work" && mkdir -p "$work" && cd "$work" || exit 1
 
-# study NAME LINES HEADER [options...]: run the study; its table has LINES lines starting with
-# HEADER, and a plot.
+# study NAME LINES HEADER [options...]: run the study; its table NAME.csv has LINES lines, the
+# first HEADER (the names unquoted), and a plot; NAME.plain is the table without the quotes.
 study() {
   local name="$1" lines="$2" header="$3"
   shift 3
   "$bench" "$name" "$@" --csv "$name.csv" --plot "$name.png" >"$name.txt" 2>&1 || fail "bench $name: $(tail -3 "$name.txt")"
+  tr -d '"' <"$name.csv" >"$name.plain"
   [ "$(wc -l <"$name.csv")" -eq "$lines" ] || fail "bench $name: $(wc -l <"$name.csv") lines, expected $lines"
-  head -1 "$name.csv" | grep -q "^$header" || fail "bench $name: the header is $(head -1 "$name.csv")"
+  head -1 "$name.plain" | grep -q "^$header" || fail "bench $name: the header is $(head -1 "$name.csv")"
   is_png "$name.png" || fail "bench $name wrote no plot"
 }
 
 study flat 3 'size,voxels,rays_per_step,seconds_per_step' --sizes 4,6 --framebuffer 2 --steps 1
 study backends 3 'size,backend,rays_per_step' --sizes 4 --framebuffer 2 --steps 1 --device software
-grep -qF ',opengl,' backends.csv && grep -qF 'llvmpipe' backends.csv || fail "bench backends: no OpenGL row on llvmpipe"
-awk -F, 'NR > 1 && !($6 > 0) { bad = 1 } END { exit bad }' backends.csv || fail "bench backends: no raw ray-march limit"
+grep -qF ',opengl,' backends.plain && grep -qF 'llvmpipe' backends.plain || fail "bench backends: no OpenGL row on llvmpipe"
+awk -F, 'NR > 1 && !($6 > 0) { bad = 1 } END { exit bad }' backends.plain || fail "bench backends: no raw ray-march limit"
 study table1 5 'level,step,elements,rays,seconds,max_update' --scene lounge --size 8 --framebuffer 4 --levels 1 --final-gathers 1
-[ "$(cut -d, -f1 table1.csv | sort -u | tr '\n' ' ')" = "0 1 level " ] || fail "bench table1: the table lacks levels: $(cut -d, -f1 table1.csv | sort -u)"
+[ "$(cut -d, -f1 table1.plain | LC_ALL=C sort -u | tr '\n' ' ')" = "0 1 level " ] || fail "bench table1: the table lacks levels: $(cut -d, -f1 table1.plain | sort -u)"
 study framebuffer 4 'framebuffer,seconds,error_radiosity,error_incident_radiation' --size 6 --sizes 2,4 --reference 8
-awk -F, '$1 == 2 { r2 = $4 } $1 == 4 { r4 = $4 } END { exit !(r2 > r4 && r4 > 0) }' framebuffer.csv || fail "bench framebuffer: G's error does not fall with R"
+awk -F, '$1 == 2 { r2 = $4 } $1 == 4 { r4 = $4 } END { exit !(r2 > r4 && r4 > 0) }' framebuffer.plain || fail "bench framebuffer: G's error does not fall with R"
 study threshold 4 'threshold,seconds,speedup,voxel_leaves' --size 8 --framebuffer 4 --levels 1 --thresholds 0.3,0.1
-grep -q '^flat,' threshold.csv || fail "bench threshold: no flat row"
+grep -q '^flat,' threshold.plain || fail "bench threshold: no flat row"
 # The albedo study: the four methods.
 study albedo 5 'albedo,method,sweeps' --size 4 --albedos 0.5
 # The accuracy study: a row per setting (the reference, R 2 and 4, one tolerance, one
@@ -37,9 +38,9 @@ study albedo 5 'albedo,method,sweeps' --size 4 --albedos 0.5
 study accuracy 13 'scene,size,channels,setting,group,backend,framebuffer,tolerance,acceleration,levels,radiosity_threshold,final_gathers,steps,converged,seconds,cpu_seconds,peak_mib,rms_error_g,max_error_g,rms_error_radiosity,max_error_radiosity,pareto,same_as,standard_error_g$' \
   --scenes haze-block:6 --reference 8 --framebuffers 2,4 --tolerances 1e-3 --methods jacobi --levels-list 1 \
   --thresholds 0.3 --final-gathers 1 --device software --monte-carlo haze-block:2000
-[ "$(grep -c ',preset,' accuracy.csv)" -eq 4 ] || fail "bench accuracy: not four presets"
+[ "$(grep -c ',preset,' accuracy.plain)" -eq 4 ] || fail "bench accuracy: not four presets"
 awk -F, '$22 == 1 { front++ } $4 == "R 2" { r2 = $18 } $4 == "R 4" { r4 = $18 } $5 == "monte-carlo" { mc = $24 }
-  END { exit !(front >= 1 && r2 > r4 && r4 > 0 && mc > 0) }' accuracy.csv ||
+  END { exit !(front >= 1 && r2 > r4 && r4 > 0 && mc > 0) }' accuracy.plain ||
   fail "bench accuracy: no Pareto front, G's error does not fall with R, or no Monte Carlo error"
 # The effects study: a row per shortcut.
 study effects 6 'shortcut,scene,seconds,full_model_seconds' --size 4 --framebuffer 2

@@ -41,8 +41,8 @@ done
   --level-framebuffer 4,4,2 --hierarchy lh.vtm --table lh.csv --json lh.json 2>/dev/null || fail "solve --levels"
 grep -qF '"HierarchyLevels": 2' lh.json || fail "the summary does not give the hierarchy levels"
 [ -s lh.vtm ] && grep -qF 'name="Level 2"' lh.vtm || fail "the hierarchy has no block Level 2"
-head -1 lh.csv | grep -qF 'Level,Step,Elements,Rays' || fail "the convergence CSV has no header"
-[ "$(cut -d, -f1 lh.csv | sort -u | tr '\n' ' ')" = "0 1 2 Level " ] || fail "the table lacks levels: $(cut -d, -f1 lh.csv | sort -u)"
+head -1 lh.csv | grep -qF '"Level","Step","Elements","Rays"' || fail "the convergence CSV has no header"
+[ "$(cut -d, -f1 lh.csv | LC_ALL=C sort -u | tr '\n' ' ')" = '"Level" 0 1 2 ' ] || fail "the table lacks levels: $(cut -d, -f1 lh.csv | sort -u)"
 
 # A preset: its settings in the summary; a hand-set option beside it is refused.
 "$globalcube" solve scene.vti -o draft.vti --accuracy draft --backend cpu --json draft.json 2>/dev/null || fail "solve --accuracy draft"
