@@ -8,6 +8,7 @@
 #include <vtkStringArray.h>
 #include <vtkTable.h>
 #include <vtkTypeInt64Array.h>
+#include <vtkVariantArray.h>
 
 #include <algorithm>
 #include <cstdio>
@@ -76,9 +77,14 @@ vtkSmartPointer<vtkTable> MakeTable(
     {
       column = vtkSmartPointer<vtkDoubleArray>::New();
     }
-    else
+    else if (all([](const vtkVariant& value) { return !value.IsNumeric(); }))
     {
       column = vtkSmartPointer<vtkStringArray>::New();
+    }
+    else
+    {
+      // Numbers with gaps or words among them: each value keeps its type (CSV: numbers bare).
+      column = vtkSmartPointer<vtkVariantArray>::New();
     }
     column->SetName(names[c].c_str());
     column->SetNumberOfTuples(static_cast<vtkIdType>(values.size()));

@@ -85,8 +85,8 @@ private:
 
 /**
  * The table of @p values (a row each) under the column @p names: a column whose values are all
- * whole numbers is a vtkTypeInt64Array, all numbers a vtkDoubleArray, else a vtkStringArray (an
- * invalid value an empty string).
+ * whole numbers is a vtkTypeInt64Array, all numbers a vtkDoubleArray, no numbers a
+ * vtkStringArray, else a vtkVariantArray; an invalid value is an empty string.
  */
 vtkSmartPointer<vtkTable> MakeTable(
   const std::vector<std::string>& names, const std::vector<std::vector<vtkVariant>>& values);
