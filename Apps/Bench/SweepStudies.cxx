@@ -255,7 +255,7 @@ public:
     BackendRow cpu;
     cpu.Size = size;
     cpu.Backend = "cpu";
-    cpu.Device = "CPU, " + std::to_string(CpuThreads(this->Settings.NumberOfThreads)) + " threads";
+    cpu.Device = std::to_string(CpuThreads(this->Settings.NumberOfThreads)) + " threads";
     cpu.Rate = MeasureSweeps(medium, this->Settings);
     cpu.RawLimit = this->RawLimit;
     cpu.CpuSeconds = cpu.Rate.Seconds;

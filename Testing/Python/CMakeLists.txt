@@ -30,6 +30,12 @@ add_test(NAME Python.BadInput
 set_tests_properties(Python.BadInput PROPERTIES
   TIMEOUT 60 LABELS python PASS_REGULAR_EXPRESSION "bad input OK" ${_gc_python_environment})
 # The ParaView panel's defaults, enumerations and ranges are the settings of Core/Settings.h.
+# The measured tables of docs/benchmarks.md and docs/accuracy.md are what docs/data/*.csv give
+# (scripts/benchmark-tables.py).
+add_test(NAME Docs.TablesFromData
+  COMMAND "${Python3_EXECUTABLE}" "${CMAKE_SOURCE_DIR}/scripts/benchmark-tables.py" --check)
+set_tests_properties(Docs.TablesFromData PROPERTIES TIMEOUT 60
+  PASS_REGULAR_EXPRESSION "are what docs/data gives")
 add_test(NAME Python.PanelVocabulary
   COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/TestPanelVocabulary.py"
     "${CMAKE_SOURCE_DIR}/Plugin/GlobalCube.xml")
