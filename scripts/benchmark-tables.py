@@ -277,6 +277,49 @@ def accuracy_monte_carlo(name):
                      "its standard error (RMS)"], rows, [":--", ":--", "--:", "--:", "--:"])
 
 
+# --- the method's figures (docs/accuracy.md; scripts/method-figures.py measures them) ---------
+
+
+def grid(r):
+    return f"{r['size']}^3"
+
+
+def relaxation_sweeps(name):
+    rows = [[r["case"], grid(r), r["framebuffer"], significant(3)(r["tolerance"]), r["acceleration"], r["sweeps"],
+             r["relaxation"]] for r in read(name)]
+    return markdown(["case", "grid", "R", "tolerance", "Acceleration", "sweeps", "what relaxed"], rows)
+
+
+def energy_balance(name):
+    rows = [[r["case"], grid(r), r["framebuffer"], shown(lambda x: f"{x:.1e}")(r["energy_balance_error"]),
+             f"{number(r['smallest_transport_correction']):.3f} .. {number(r['largest_transport_correction']):.3f}"]
+            for r in read(name)]
+    return markdown(["scene", "grid", "R", "balance", "correction"], rows)
+
+
+def monte_carlo_totals(name):
+    def against(cube, walk):
+        return f"{100 * (number(cube) / number(walk) - 1):+.1f}%"
+
+    rows = [[r["case"], grid(r), r["framebuffer"], significant(4)(r["monte_carlo_absorbed"]),
+             against(r["absorbed"], r["monte_carlo_absorbed"]), significant(4)(r["monte_carlo_escaped"]),
+             against(r["escaped"], r["monte_carlo_escaped"])] for r in read(name)]
+    return markdown(["scene", "grid", "R", "Monte Carlo absorbed", "global cube", "Monte Carlo escaped",
+                     "global cube"], rows)
+
+
+def hierarchy_convergence(name):
+    rows = [[r["threshold"], r["voxel_leaves"], shown(scientific)(r["rms_difference_radiosity"])]
+            for r in read(name)]
+    return markdown(["threshold", "voxel leaves (of 4096)", "RMS difference of Radiosity"], rows)
+
+
+def effects_tests(name):
+    rows = [[f"`{r['test']}`", r["compared"], shown(scientific)(r["largest_relative_difference"])]
+            for r in read(name)]
+    return markdown(["test", "compared", "largest relative difference"], rows)
+
+
 KINDS = {
     "flat": flat,
     "backends": backends,
@@ -288,6 +331,11 @@ KINDS = {
     "accuracy-scene": accuracy_scene,
     "accuracy-presets": accuracy_presets,
     "accuracy-monte-carlo": accuracy_monte_carlo,
+    "relaxation-sweeps": relaxation_sweeps,
+    "energy-balance": energy_balance,
+    "monte-carlo-totals": monte_carlo_totals,
+    "hierarchy-convergence": hierarchy_convergence,
+    "effects-tests": effects_tests,
 }
 
 
