@@ -16,6 +16,7 @@
 #include "CommandLine.h"
 
 #include <algorithm>
+#include <iostream>
 #include <memory>
 #include <sstream>
 

@@ -11,7 +11,6 @@
 #include <vtkVariantArray.h>
 
 #include <algorithm>
-#include <cstdio>
 #include <iostream>
 
 namespace globalcube

@@ -23,6 +23,7 @@
 
 #include <vtkSMPTools.h>
 
+#include <algorithm>
 #include <chrono>
 #include <memory>
 #include <sstream>

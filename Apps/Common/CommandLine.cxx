@@ -9,6 +9,26 @@ namespace globalcube
 {
 namespace cli
 {
+namespace
+{
+/// Throw UsageError for the first argument of @p command that none of its options took.
+void RejectUnusedArguments(const CLI::App& command)
+{
+  const std::vector<std::string> unused = command.remaining();
+  if (unused.empty())
+  {
+    return;
+  }
+  for (const std::string& argument : unused)
+  {
+    if (argument.size() > 1 && argument[0] == '-' && !IsNumber<double>(argument))
+    {
+      throw UsageError("unknown option '" + argument + "'");
+    }
+  }
+  throw UsageError("unexpected argument '" + unused.front() + "'");
+}
+} // namespace
 
 CLI::App* AddCommand(CLI::App& program, const std::string& name, const std::string& description,
   const std::function<void()>& run)
@@ -26,23 +46,6 @@ CLI::App* AddCommand(CLI::App& program, const std::string& name, const std::stri
   return command;
 }
 
-void RejectUnusedArguments(const CLI::App& command)
-{
-  const std::vector<std::string> unused = command.remaining();
-  if (unused.empty())
-  {
-    return;
-  }
-  for (const std::string& argument : unused)
-  {
-    if (argument.size() > 1 && argument[0] == '-' && !IsNumber<double>(argument))
-    {
-      throw UsageError("unknown option '" + argument + "'");
-    }
-  }
-  throw UsageError("unexpected argument '" + unused.front() + "'");
-}
-
 int RunCommandLine(CLI::App& program, int argc, char* argv[])
 {
   program.allow_extras();
@@ -51,11 +54,13 @@ int RunCommandLine(CLI::App& program, int argc, char* argv[])
     program.parse(argc, argv);
     if (program.get_subcommands().empty())
     {
-      if (!program.remaining().empty())
+      const std::vector<std::string> unused = program.remaining();
+      if (!unused.empty() && unused.front()[0] != '-')
       {
-        throw UsageError("unknown command '" + program.remaining().front() + "' (see " +
-          program.get_name() + " --help)");
+        throw UsageError(
+          "unknown command '" + unused.front() + "' (see " + program.get_name() + " --help)");
       }
+      RejectUnusedArguments(program);
       std::cout << program.help();
       return 1;
     }

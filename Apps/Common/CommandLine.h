@@ -37,9 +37,6 @@ constexpr int MaximumThreads = 4096;
 CLI::App* AddCommand(CLI::App& program, const std::string& name, const std::string& description,
   const std::function<void()>& run);
 
-/// Throw UsageError for the first argument of @p command that none of its options took.
-void RejectUnusedArguments(const CLI::App& command);
-
 /**
  * Parse @p argv and run the subcommand it names. --help prints the help (status 0); no
  * arguments print it too (status 1); an error prints "PROGRAM: error: MESSAGE" on stderr and

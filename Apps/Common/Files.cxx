@@ -122,9 +122,8 @@ vtkSmartPointer<vtkImageData> ReadImage(const std::string& path)
     throw UsageError("cannot read '" + path + "': " + hazard);
   }
   // The reader runs in a child process (ChildProcess.h): here only its well-formed re-encoding
-  // is parsed.
-  // VTK's reader also loops on some malformed files (Fuzz corpus hang-component-count-beyond-int:
-  // still in vtkXMLReader::CreateArray after a minute): it gets 5 s of CPU time and 1 s per MiB.
+  // is parsed. VTK's reader also loops on some malformed files (Fuzz corpus
+  // hang-component-count-beyond-int), so it gets 5 s of CPU time and 1 s per MiB.
   const double cpuSeconds = 5.0 + static_cast<double>(bytes.size()) / (1 << 20);
   std::string image;
   try
