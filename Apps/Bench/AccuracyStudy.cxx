@@ -198,13 +198,10 @@ std::string FormatSetting(const std::string& what, double value)
   return text.str();
 }
 
-class AccuracyStudy : public Study<AccuracySetting, AccuracyRow>
+class AccuracyStudy : public Study<AccuracyOptions, AccuracySetting, AccuracyRow>
 {
 public:
-  explicit AccuracyStudy(const AccuracyOptions& options)
-    : Options(options)
-  {
-  }
+  using Study::Study;
 
   std::vector<AccuracySetting> Plan() override
   {
@@ -560,7 +557,6 @@ private:
     return front;
   }
 
-  AccuracyOptions Options;
   std::vector<AccuracyScene> Scenes;
   vtkSmartPointer<vtkGlobalCubeSweepBackend> Backend;
   SolverResult Reference; ///< of the scene being measured

@@ -58,13 +58,10 @@ struct AlbedoRow
   double CentreOverLimit = 0.0;
 };
 
-class AlbedoStudy : public Study<AlbedoSetting, AlbedoRow>
+class AlbedoStudy : public Study<AlbedoOptions, AlbedoSetting, AlbedoRow>
 {
 public:
-  explicit AlbedoStudy(const AlbedoOptions& options)
-    : Options(options)
-  {
-  }
+  using Study::Study;
 
   std::vector<AlbedoSetting> Plan() override
   {
@@ -158,7 +155,6 @@ public:
   }
 
 private:
-  AlbedoOptions Options;
   Medium TheMedium;
   SolverResult First;
 };

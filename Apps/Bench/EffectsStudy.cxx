@@ -68,13 +68,10 @@ struct EffectsRow
   double Difference = 0.0;
 };
 
-class EffectsStudy : public Study<ShortcutCase, EffectsRow>
+class EffectsStudy : public Study<EffectsOptions, ShortcutCase, EffectsRow>
 {
 public:
-  explicit EffectsStudy(const EffectsOptions& options)
-    : Options(options)
-  {
-  }
+  using Study::Study;
 
   std::vector<ShortcutCase> Plan() override
   {
@@ -157,9 +154,6 @@ public:
     }
     return plot;
   }
-
-private:
-  EffectsOptions Options;
 };
 } // namespace
 

@@ -110,11 +110,11 @@ struct Errors
 
 /// A study of one scene (--scene, --size) with its settings planned as they are given.
 template <typename Setting, typename Row>
-class SceneStudy : public Study<Setting, Row>
+class SceneStudy : public Study<HierarchyOptions, Setting, Row>
 {
 public:
   SceneStudy(const HierarchyOptions& options, std::vector<Setting> plan)
-    : Options(options)
+    : Study<HierarchyOptions, Setting, Row>(options)
     , Planned(std::move(plan))
   {
   }
@@ -135,7 +135,6 @@ protected:
     return text.str();
   }
 
-  HierarchyOptions Options;
   Medium TheMedium;
 
 private:

@@ -39,13 +39,18 @@ struct Column
 };
 
 /**
- * What a study plans, measures and reports. @p Setting is what the plan lists, @p Row a row of
- * the table; a setting may give several rows (a solve's relaxation steps, a backend each).
+ * What a study plans, measures and reports, from the @p OptionsType it was given. @p Setting is
+ * what the plan lists, @p Row a row of the table; a setting may give several rows (a solve's
+ * relaxation steps, a backend each).
  */
-template <typename Setting, typename Row>
+template <typename OptionsType, typename Setting, typename Row>
 class Study
 {
 public:
+  explicit Study(const OptionsType& options)
+    : Options(options)
+  {
+  }
   virtual ~Study() = default;
   /// The settings to measure, in order; a bad option or an unusable device throws here.
   virtual std::vector<Setting> Plan() = 0;
@@ -59,6 +64,9 @@ public:
   virtual std::vector<Column<Row>> Columns() const = 0;
   /// The plot of the measured rows.
   virtual Plot Draw(const std::vector<Row>& rows) const = 0;
+
+protected:
+  const OptionsType Options;
 };
 
 /// Where a study's report goes: the table (CSV) and the plot (PNG).
@@ -95,8 +103,8 @@ vtkSmartPointer<vtkTable> MakeTable(
 void WriteReport(const ReportFiles& files, vtkTable* table, const Plot& plot);
 
 /// Plan, measure and report @p study (its rows printed as they are measured).
-template <typename Setting, typename Row>
-void RunStudy(Study<Setting, Row>& study, const ReportFiles& files)
+template <typename OptionsType, typename Setting, typename Row>
+void RunStudy(Study<OptionsType, Setting, Row>& study, const ReportFiles& files)
 {
   const std::vector<Setting> plan = study.Plan();
   const std::vector<Column<Row>> columns = study.Columns();

@@ -123,11 +123,11 @@ struct FlatRow
   double PeakMiB = 0.0;
 };
 
-class FlatStudy : public Study<int, FlatRow>
+class FlatStudy : public Study<SweepOptions, int, FlatRow>
 {
 public:
   explicit FlatStudy(const SweepOptions& options)
-    : Options(options)
+    : Study(options)
     , Settings(SweepSettings(options))
   {
   }
@@ -188,7 +188,6 @@ public:
   }
 
 private:
-  SweepOptions Options;
   SolverSettings Settings;
 };
 
@@ -209,13 +208,12 @@ struct BackendsOptions
   Device TheDevice = Device::Auto;
 };
 
-class BackendsStudy : public Study<int, BackendRow>
+class BackendsStudy : public Study<BackendsOptions, int, BackendRow>
 {
 public:
   explicit BackendsStudy(const BackendsOptions& options)
-    : Options(options.Sweeps)
+    : Study(options)
     , Settings(SweepSettings(options.Sweeps))
-    , TheDevice(options.TheDevice)
   {
   }
 
@@ -226,16 +224,17 @@ public:
     {
       throw std::runtime_error("no accelerated sweep backend is registered");
     }
-    this->Backend->SetDevice(static_cast<int>(this->TheDevice));
-    const int largest = *std::max_element(this->Options.Sizes.begin(), this->Options.Sizes.end());
+    this->Backend->SetDevice(static_cast<int>(this->Options.TheDevice));
+    const int largest =
+      *std::max_element(this->Options.Sweeps.Sizes.begin(), this->Options.Sweeps.Sizes.end());
     const std::string unsupported =
       this->Backend->CheckSupport({ largest, largest, largest }, 1, this->Settings.FrameBufferSize);
     if (!unsupported.empty())
     {
       throw std::runtime_error(unsupported);
     }
-    this->RawLimit = MeasureRayMarchLimit(static_cast<int>(this->TheDevice), 64, 256);
-    return this->Options.Sizes;
+    this->RawLimit = MeasureRayMarchLimit(static_cast<int>(this->Options.TheDevice), 64, 256);
+    return this->Options.Sweeps.Sizes;
   }
 
   std::string Describe() const override
@@ -305,9 +304,7 @@ public:
   }
 
 private:
-  SweepOptions Options;
   SolverSettings Settings;
-  Device TheDevice;
   vtkSmartPointer<vtkGlobalCubeSweepBackend> Backend;
   double RawLimit = 0.0;
 };
