@@ -49,6 +49,7 @@ struct SolveRun
   Backend TheBackend = static_cast<Backend>(Filter->GetBackend());
   Device TheDevice = static_cast<Device>(Filter->GetDevice());
   Acceleration TheAcceleration = static_cast<Acceleration>(Filter->GetAcceleration());
+  DirectLighting TheDirectLight = static_cast<DirectLighting>(Filter->GetDirectLight());
   Accuracy TheAccuracy = static_cast<Accuracy>(Filter->GetAccuracy());
   IncidentRadiation Where = IncidentRadiation::Everywhere;
 };
@@ -75,6 +76,7 @@ void Solve(SolveRun& run)
   filter->SetBackend(static_cast<int>(run.TheBackend));
   filter->SetDevice(static_cast<int>(run.TheDevice));
   filter->SetAcceleration(static_cast<int>(run.TheAcceleration));
+  filter->SetDirectLight(static_cast<int>(run.TheDirectLight));
   filter->SetAccuracy(static_cast<int>(run.TheAccuracy));
   filter->SetIncidentRadiationEverywhere(run.Where == IncidentRadiation::Everywhere);
 
@@ -128,6 +130,8 @@ void AddSolveCommand(CLI::App& program)
     filter->GetMaximumIterations(), "sweeps at most")
     ->check(AtLeast(1));
   AddChoiceOption(*solve, "--acceleration", run->TheAcceleration, "how the relaxation converges");
+  AddChoiceOption(*solve, "--direct-light", run->TheDirectLight,
+    "the light straight from the emitters by rays aimed at them (auto: where emission is compact)");
 
   AddChoiceOption(*solve, "--backend", run->TheBackend, "where the sweeps run");
   AddChoiceOption(*solve, "--device", run->TheDevice, "the OpenGL backend's device");

@@ -4,6 +4,8 @@ set(classes
   CellModel
   CpuSweep
   CubeTables
+  DirectLight
+  DirectLightSweep
   DiffusionPreconditioner
   Effects
   ElementTree

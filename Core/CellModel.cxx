@@ -128,6 +128,13 @@ CellModel::PowerWeights CellModel::GetPowerWeights(double sigma) const
   return { functions.PowerWeight, functions.FacePower, functions.UniformEscape };
 }
 
+double CellModel::CollisionCrossSection(double sigma, const CubePixel& pixel)
+{
+  return std::isinf(sigma)
+    ? pixel.ProjectedArea
+    : sigma * pixel.ProjectedArea * pixel.MeanChord * ChordAbsorptionRatio(sigma, pixel);
+}
+
 void CellModel::Update(const CellMaterial& material, const Gather& gather, CellUpdate& result) const
 {
   const double sigma = material.Extinction;

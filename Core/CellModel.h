@@ -107,6 +107,13 @@ public:
    */
   static double SurfaceEscapeProbability(double albedo);
 
+  /**
+   * The collision cross-section A_perp (1 - <exp(-sigma s)>) of a voxel of extinction @p sigma
+   * for a beam along @p pixel (A_perp where opaque): per unit radiance, the power a beam
+   * collides in the voxel, and by reciprocity the intensity a voxel of unit radiance sends along it.
+   */
+  static double CollisionCrossSection(double sigma, const CubePixel& pixel);
+
 private:
   struct SigmaFunctions;
   /// The per-pixel and per-face functions of @p sigma, cached per thread for the last value.

@@ -4,6 +4,10 @@
  * The global cube on one grid at one frame-buffer size: the pixel and traversal tables, the
  * phase tables, the cell model, the transport balance, and the sweep operator over them, and the
  * estimated work of its passes. The flat solver has one, the hierarchical solver one per level.
+ *
+ * With the direct light (DirectLight.h) the operator relaxes the scattered light only: it runs on
+ * the medium without its Source (TheMedium), the direct pass on the medium with it (Emitting), and
+ * the operator adds the direct light's first-collision source to every sweep.
  */
 #ifndef globalcube_Discretisation_h
 #define globalcube_Discretisation_h
@@ -11,12 +15,15 @@
 #include "CellModel.h"
 #include "CpuSweep.h"
 #include "CubeTables.h"
+#include "DirectLight.h"
+#include "DirectLightSweep.h"
 #include "Effects.h"
 #include "Medium.h"
 #include "PhaseTables.h"
 #include "SweepOperator.h"
 #include "TransportBalance.h"
 
+#include <algorithm>
 #include <memory>
 
 namespace globalcube
@@ -24,9 +31,11 @@ namespace globalcube
 
 struct Discretisation
 {
-  Discretisation(
-    const Medium& medium, int frameBufferSize, const CellModelOptions& options = CellModelOptions())
-    : TheMedium(medium)
+  Discretisation(const Medium& medium, int frameBufferSize,
+    const CellModelOptions& options = CellModelOptions(), bool directLight = false)
+    : ScatteringMedium(directLight ? std::make_unique<Medium>(WithoutSource(medium)) : nullptr)
+    , TheMedium(directLight ? *this->ScatteringMedium : medium)
+    , Emitting(medium)
     , Tables(frameBufferSize, medium.GetSpacing(), medium.GetExtent())
     , Phase(Tables)
     , Cell(Tables, &Phase, options)
@@ -47,15 +56,55 @@ struct Discretisation
    */
   bool MakeOperator(const SweepOperatorFactory& backend, const BalanceProgress& progress)
   {
-    if (!BalanceTransport(this->TheMedium, this->Tables, this->Cell, progress, this->Balance))
+    // The backward pass and the direct pass share the progress by their estimated work.
+    const double balanceShare =
+      this->EstimateBalanceWork() / std::max(1.0, this->EstimateSetupWork());
+    const auto part = [&](double from, double share)
+    { return [&progress, from, share](double f) { return !progress || progress(from + share * f); }; };
+    if (!BalanceTransport(
+          this->TheMedium, this->Tables, this->Cell, part(0.0, balanceShare), this->Balance))
     {
       return false;
     }
     const SweepContext context = { this->TheMedium, this->Tables, this->Phase, this->Cell,
       this->Balance };
     this->Operator = backend ? backend(context) : MakeCpuSweep(context);
+    if (this->ScatteringMedium)
+    {
+      this->Direct = std::make_unique<DirectLight>(this->Emitting, this->Tables, this->Cell);
+      if (!this->Direct->Compute(part(balanceShare, 1.0 - balanceShare)))
+      {
+        return false;
+      }
+      this->Operator = MakeDirectLightSweep(std::move(this->Operator), *this->Direct, this->Balance);
+    }
     return true;
   }
+
+  /// The faces of a sweep of zero faces: Q e, or with the direct light its first-collision source.
+  void SourceFaces(std::vector<float>& faces) const
+  {
+    if (this->Direct)
+    {
+      faces = this->Direct->GetSourceFaces();
+      return;
+    }
+    EmissionFaces(this->TheMedium, this->Cell, faces);
+  }
+  /// The faces of the result from the relaxed ones: with the direct light, the emitters' own added.
+  void AddEmitterFaces(std::vector<float>& faces) const
+  {
+    if (this->Direct)
+    {
+      const std::vector<float>& own = this->Direct->GetEmitterFaces();
+      for (std::size_t n = 0; n < faces.size(); ++n)
+      {
+        faces[n] += own[n];
+      }
+    }
+  }
+  /// The direct light, once MakeOperator made it (null without).
+  const DirectLight* GetDirectLight() const { return this->Direct.get(); }
 
   /// Valid once MakeOperator succeeded.
   SweepOperator& GetOperator() { return *this->Operator; }
@@ -83,8 +132,28 @@ struct Discretisation
     const EffectsAnalysis effects = AnalyseEffects(this->TheMedium);
     return BackwardStepCost * this->EstimateSweepWork(effects.Voxels - effects.Empty);
   }
+  /**
+   * The work of making the operator: the backward pass, and the direct pass where there is one
+   * (two passes over every receiver, each aiming some tens of rays across half the grid).
+   */
+  double EstimateSetupWork() const
+  {
+    constexpr double RaysPerReceiver = 32.0;
+    const std::array<int, 3>& e = this->TheMedium.GetExtent();
+    const double direct = this->ScatteringMedium
+      ? 2.0 * RaysPerReceiver * 0.5 * (e[0] + e[1] + e[2]) * this->TheMedium.GetNumberOfVoxels()
+      : 0.0;
+    return this->EstimateBalanceWork() + direct;
+  }
 
+private:
+  /// The medium the operator relaxes where the direct light carries the Source.
+  std::unique_ptr<const Medium> ScatteringMedium;
+
+public:
   const Medium& TheMedium;
+  /// The medium with its Source (the same as TheMedium without the direct light).
+  const Medium& Emitting;
   const CubeTables Tables;
   PhaseTables Phase;
   const CellModel Cell;
@@ -92,7 +161,15 @@ struct Discretisation
 private:
   double StepsPerReceiver = 0.0; ///< the voxel steps expected of one receiver's rays
   TransportBalance Balance;
+  std::unique_ptr<DirectLight> Direct;
   std::unique_ptr<SweepOperator> Operator;
+
+  static Medium WithoutSource(const Medium& medium)
+  {
+    Medium scattering = medium;
+    std::fill(scattering.Emission.begin(), scattering.Emission.end(), 0.0f);
+    return scattering;
+  }
 };
 
 } // namespace globalcube

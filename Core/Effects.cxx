@@ -5,7 +5,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <sstream>
+#include <string>
 
 namespace globalcube
 {
@@ -103,7 +105,53 @@ EffectsAnalysis AnalyseEffects(const Medium& medium)
   {
     analysis.LargestAlbedo = std::max<double>(analysis.LargestAlbedo, albedo);
   }
+  // Each voxel's light: its Source times its emissivity 1 - exp(-sigma h), comparable between
+  // thin and opaque voxels.
+  const std::array<double, 3>& h = medium.GetSpacing();
+  const double size = (h[0] + h[1] + h[2]) / 3.0;
+  const int channels = medium.GetNumberOfChannels();
+  std::vector<double> light;
+  double total = 0.0;
+  for (std::size_t v = 0; v < analysis.Voxels; ++v)
+  {
+    double sent = 0.0;
+    for (int c = 0; c < channels; ++c)
+    {
+      const std::size_t n = v * channels + c;
+      if (medium.Emission[n] > 0.0f && medium.Extinction[n] > 0.0f)
+      {
+        sent += medium.Emission[n] * -std::expm1(-static_cast<double>(medium.Extinction[n]) * size);
+      }
+    }
+    if (sent > 0.0)
+    {
+      light.push_back(sent);
+      total += sent;
+    }
+  }
+  analysis.Emitting = light.size();
+  std::sort(light.begin(), light.end(), std::greater<double>());
+  double carried = 0.0;
+  while (analysis.PowerCarriers < light.size() && carried < 0.9 * total)
+  {
+    carried += light[analysis.PowerCarriers++];
+  }
   return analysis;
+}
+
+bool UsesDirectLight(const SolverSettings& settings, const EffectsAnalysis& analysis)
+{
+  switch (settings.DirectLight)
+  {
+    case DirectLighting::On:
+      return analysis.Emitting > 0;
+    case DirectLighting::Off:
+      return false;
+    case DirectLighting::Auto:
+      break;
+  }
+  return analysis.Emitting > 0 &&
+    static_cast<double>(analysis.PowerCarriers) <= CompactEmission * analysis.Voxels;
 }
 
 Medium FirstChannel(const Medium& medium)
@@ -233,6 +281,29 @@ std::string DescribeEffects(
   else
   {
     text << "Henyey-Greenstein phase in " << analysis.Anisotropic << " voxels";
+  }
+  text << "; ";
+  if (result.Direct.Ran)
+  {
+    text << "direct light from " << analysis.Emitting << " emitting voxels by rays aimed at them ("
+         << (settings.DirectLight == DirectLighting::On
+                ? "DirectLight on"
+                : "compact emission: 90% of it in " + std::to_string(analysis.PowerCarriers) +
+                  " voxels")
+         << ")";
+  }
+  else if (analysis.Emitting == 0)
+  {
+    text << "nothing emits";
+  }
+  else
+  {
+    text << "the emitters gathered by the global cube ("
+         << (settings.DirectLight == DirectLighting::Off
+                ? std::string("DirectLight off")
+                : "spread emission: 90% of it in " + std::to_string(analysis.PowerCarriers) +
+                  " of " + std::to_string(analysis.Voxels) + " voxels")
+         << ")";
   }
   if (!flat)
   {

@@ -32,6 +32,9 @@ struct EffectsAnalysis
   std::size_t Thick = 0;       ///< optically thick or opaque in some channel (six face values)
   std::size_t Anisotropic = 0; ///< Henyey-Greenstein g != 0 in some channel
   double LargestAlbedo = 0.0;
+  std::size_t Emitting = 0; ///< Source > 0 and sigma_t > 0 in some channel
+  /// The fewest voxels that emit 90% of the light (by Source times the voxel's emissivity).
+  std::size_t PowerCarriers = 0;
 };
 
 EffectsAnalysis AnalyseEffects(const Medium& medium);
@@ -50,6 +53,16 @@ std::vector<std::size_t> NonEmptyVoxels(const Medium& medium);
  */
 bool RelaxScatteringOnly(
   const SolverSettings& settings, std::size_t scattering, std::size_t voxels);
+
+/**
+ * The share of the voxels that may emit 90% of the light for the emission to count as compact:
+ * the direct pass then aims few rays per receiver, and the global cube's fixed directions would
+ * miss the small sources (ray effects).
+ */
+constexpr double CompactEmission = 1.0 / 64.0;
+
+/// Whether a run with @p settings computes the direct light of a medium with @p analysis.
+bool UsesDirectLight(const SolverSettings& settings, const EffectsAnalysis& analysis);
 
 /// Channel 0 of @p medium as a gray medium.
 Medium FirstChannel(const Medium& medium);

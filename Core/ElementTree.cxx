@@ -60,6 +60,17 @@ ElementTree::ElementTree(const MediumHierarchy& media, std::vector<std::vector<f
   this->Synchronise();
 }
 
+void ElementTree::SetEmission(std::vector<std::vector<float>> emission)
+{
+  for (std::size_t m = 0; m < this->Levels.size(); ++m)
+  {
+    this->Levels[m].Emission = std::move(emission[m]);
+  }
+  ElementLevel& top = this->Levels.back();
+  top.Faces = top.Emission;
+  this->Synchronise();
+}
+
 std::array<int, 3> ElementTree::GetCoordinates(int level, std::size_t cell) const
 {
   const std::array<int, 3>& extent = this->Levels[level].TheMedium.GetExtent();

@@ -78,6 +78,12 @@ public:
    */
   ElementTree(const MediumHierarchy& media, std::vector<std::vector<float>> emission);
 
+  /**
+   * Replace the Emission of every level by @p emission (as the constructor takes it) while
+   * nothing is refined: the top level's leaves then show it.
+   */
+  void SetEmission(std::vector<std::vector<float>> emission);
+
   /// The coarsest level, M (level 0: the voxels).
   int GetTopLevel() const { return static_cast<int>(this->Levels.size()) - 1; }
   int GetNumberOfChannels() const { return this->Channels; }

@@ -103,7 +103,8 @@ public:
     const FlatSolver::ProgressCallback& progress, const SweepOperatorFactory& factory)
     : Settings(settings)
     , Factory(factory)
-    , Grid(medium, settings.FrameBufferSize, CellOptions(settings))
+    , Grid(medium, settings.FrameBufferSize, CellOptions(settings),
+        UsesDirectLight(settings, AnalyseEffects(medium)))
     , Plan(progress)
     , Contraction(Relaxation::ExpectContraction(settings, medium))
   {
@@ -114,8 +115,6 @@ public:
   {
     const Clock::time_point start = Clock::now();
     const Medium& medium = this->Grid.TheMedium;
-    std::vector<float> faces;
-    EmissionFaces(medium, this->Grid.Cell, faces);
     const std::size_t voxels = medium.GetNumberOfVoxels();
     // Only scattering voxels need relaxing: every other voxel's faces are its own Q e.
     const std::vector<std::size_t> scattering = this->Settings.Shortcuts.ScatteringReceivers
@@ -134,6 +133,8 @@ public:
       return false;
     }
     this->SetSweepWork(relaxed, passed);
+    std::vector<float> faces;
+    this->Grid.SourceFaces(faces);
     if (subset && !this->RelaxSubset(scattering, gathered, faces, result))
     {
       return false;
@@ -146,6 +147,8 @@ public:
     SweepOutputs outputs;
     sweep.StoreOutputs(outputs);
     result.TakeOutputs(std::move(outputs), medium.GetNumberOfChannels());
+    this->Grid.AddEmitterFaces(result.Faces);
+    result.Direct = DescribeDirectPass(this->Grid.GetDirectLight());
     result.SmallestTransportCorrection = this->Grid.GetBalance().SmallestCorrection;
     result.LargestTransportCorrection = this->Grid.GetBalance().LargestCorrection;
     result.Device = sweep.GetDeviceDescription();
@@ -177,7 +180,7 @@ private:
   {
     const double sweeps =
       relaxed > 0 ? Relaxation::ExpectRelaxationSweeps(this->Settings, this->Contraction) : 0.0;
-    this->Setup = this->Plan.AddPhase(1.0, this->Grid.EstimateBalanceWork());
+    this->Setup = this->Plan.AddPhase(1.0, this->Grid.EstimateSetupWork());
     this->Relaxing = this->Plan.AddPhase(sweeps, 0.0);
     this->Pass = this->Plan.AddPhase(passed > 0 ? 1.0 : 0.0, 0.0);
     this->SetSweepWork(relaxed, passed);
@@ -314,6 +317,21 @@ private:
 };
 } // namespace
 
+SolverResult::DirectPass DescribeDirectPass(const DirectLight* light)
+{
+  SolverResult::DirectPass pass;
+  if (light)
+  {
+    pass.Ran = true;
+    pass.Emitters = light->GetNumberOfEmitters();
+    pass.RaysPerReceiver = light->GetRaysPerReceiver();
+    pass.Seconds = light->GetSeconds();
+    pass.SmallestCorrection = light->GetSmallestCorrection();
+    pass.LargestCorrection = light->GetLargestCorrection();
+  }
+  return pass;
+}
+
 void EstimateErrors(std::vector<RelaxationStep>& steps)
 {
   for (std::size_t n = 0; n < steps.size(); ++n)
@@ -395,7 +413,10 @@ std::size_t FlatSolver::EstimateMemory(const Medium& medium, const SolverSetting
       + 3 * sizeof(double))                    // per-voxel energy tallies
     + templateSteps * sizeof(TraversalStep) + pixels * (sizeof(CubePixel) + sizeof(PixelWalk)) +
     threads * pixels * medium.GetNumberOfChannels() * 5 * sizeof(float) +
-    EstimateTransportBalanceMemory(values * FaceCount, balanceThreads);
+    EstimateTransportBalanceMemory(values * FaceCount, balanceThreads) +
+    (UsesDirectLight(settings, AnalyseEffects(medium))
+        ? DirectLight::EstimateMemory(medium) + values * 3 * sizeof(float) // + the medium without Source
+        : 0);
 }
 
 } // namespace globalcube

@@ -35,6 +35,8 @@ struct SolverSettings
   using AccelerationType = globalcube::Acceleration;
   AccelerationType Acceleration = AccelerationType::Auto;
   int KrylovDimension = defaults::KrylovDimension;
+  using DirectLightingType = globalcube::DirectLighting;
+  DirectLightingType DirectLight = DirectLightingType::Auto;
 
   /// The hierarchy (HierarchicalSolver.h): levels M above the voxels; 0 is the flat solve.
   int HierarchyLevels = defaults::HierarchyLevels;
@@ -155,10 +157,25 @@ struct SolverResult
   /// grid of the outputs: how far from reciprocal the discretised transport is there.
   double SmallestTransportCorrection = 1.0;
   double LargestTransportCorrection = 1.0;
+  /// The direct pass (DirectLight.h) of the finest grid, where it ran.
+  struct DirectPass
+  {
+    bool Ran = false;
+    std::size_t Emitters = 0;
+    double RaysPerReceiver = 0.0;
+    double Seconds = 0.0;
+    double SmallestCorrection = 1.0;
+    double LargestCorrection = 1.0;
+  };
+  DirectPass Direct;
 
   /// Faces, radiosity, G, absorbed power and the energy totals from the sweep that ends a run.
   void TakeOutputs(SweepOutputs&& outputs, int channels);
 };
+
+class DirectLight;
+/// What a result records of a grid's direct pass (null: none ran).
+SolverResult::DirectPass DescribeDirectPass(const DirectLight* light);
 
 class FlatSolver
 {

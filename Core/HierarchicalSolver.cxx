@@ -63,21 +63,23 @@ using LevelDiscretisations = std::vector<std::unique_ptr<LevelDiscretisation>>;
 LevelDiscretisations Discretise(const MediumHierarchy& media, const SolverSettings& settings)
 {
   LevelDiscretisations levels;
+  const bool directLight = UsesDirectLight(settings, AnalyseEffects(media.GetMedium(0)));
   for (int m = 0; m <= media.GetNumberOfLevels(); ++m)
   {
     levels.push_back(std::make_unique<LevelDiscretisation>(
-      media.GetMedium(m), settings.GetLevelFrameBufferSize(m)));
+      media.GetMedium(m), settings.GetLevelFrameBufferSize(m), CellModelOptions(), directLight));
   }
   return levels;
 }
 
-/// Q e of every cell of every level, as each level's cell model emits it.
+/// The faces of every cell of every level that a sweep of zero faces gives (Q e as each level's
+/// cell model emits it, or the first-collision source of its direct light once it is made).
 std::vector<std::vector<float>> LevelEmission(const LevelDiscretisations& levels)
 {
   std::vector<std::vector<float>> emission(levels.size());
   for (std::size_t m = 0; m < levels.size(); ++m)
   {
-    EmissionFaces(levels[m]->TheMedium, levels[m]->Cell, emission[m]);
+    levels[m]->SourceFaces(emission[m]);
   }
   return emission;
 }
@@ -274,6 +276,10 @@ public:
         return false;
       }
     }
+    if (this->Levels[0]->GetDirectLight())
+    {
+      this->Tree.SetEmission(LevelEmission(this->Levels));
+    }
     bool converged = true;
     for (int stage = top; stage >= 0; --stage)
     {
@@ -318,7 +324,7 @@ private:
     const double sweeps = Relaxation::ExpectRelaxationSweeps(this->Settings, this->Contraction);
     for (const std::unique_ptr<LevelDiscretisation>& level : this->Levels)
     {
-      this->Setup.push_back(this->Plan.AddPhase(1.0, level->EstimateBalanceWork()));
+      this->Setup.push_back(this->Plan.AddPhase(1.0, level->EstimateSetupWork()));
     }
     for (const std::unique_ptr<LevelDiscretisation>& level : this->Levels)
     {
@@ -422,6 +428,8 @@ private:
   void Finish(SolverResult& result, SweepOutputs& gathered, bool converged)
   {
     result.TakeOutputs(std::move(gathered), this->Tree.GetNumberOfChannels());
+    this->Levels[0]->AddEmitterFaces(result.Faces);
+    result.Direct = DescribeDirectPass(this->Levels[0]->GetDirectLight());
     result.Device = this->Sweep.GetDeviceDescription();
     result.Steps = std::move(this->Steps);
     result.Iterations = static_cast<int>(result.Steps.size());

@@ -45,6 +45,14 @@ enum class Acceleration
   Diffusion ///< GMRES preconditioned by diffusion synthetic acceleration
 };
 
+/// Whether the light straight from the emitters is computed by rays aimed at them (DirectLight.h).
+enum class DirectLighting
+{
+  Auto, ///< where the emission is compact (the effects analysis, Effects.h)
+  On,
+  Off ///< the global cube gathers the emitters too
+};
+
 /// Settings that trade accuracy for time (AccuracyPresets.h).
 enum class Accuracy
 {
@@ -75,6 +83,12 @@ template <>
 struct ChoiceNames<Acceleration>
 {
   static constexpr std::array<const char*, 4> Names = { "Auto", "Jacobi", "Krylov", "Diffusion" };
+};
+
+template <>
+struct ChoiceNames<DirectLighting>
+{
+  static constexpr std::array<const char*, 3> Names = { "Auto", "On", "Off" };
 };
 
 template <>

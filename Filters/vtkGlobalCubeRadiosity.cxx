@@ -54,6 +54,12 @@ static_assert(
     vtkGlobalCubeRadiosity::DIFFUSION == static_cast<int>(globalcube::Acceleration::Diffusion) &&
     globalcube::CountChoices<globalcube::Acceleration>() == 4,
   "AccelerationType is not globalcube::Acceleration");
+static_assert(vtkGlobalCubeRadiosity::AUTO_DIRECT_LIGHT ==
+      static_cast<int>(globalcube::DirectLighting::Auto) &&
+    vtkGlobalCubeRadiosity::DIRECT_LIGHT_ON == static_cast<int>(globalcube::DirectLighting::On) &&
+    vtkGlobalCubeRadiosity::DIRECT_LIGHT_OFF == static_cast<int>(globalcube::DirectLighting::Off) &&
+    globalcube::CountChoices<globalcube::DirectLighting>() == 3,
+  "DirectLightType is not globalcube::DirectLighting");
 static_assert(vtkGlobalCubeRadiosity::CUSTOM == static_cast<int>(globalcube::Accuracy::Custom) &&
     vtkGlobalCubeRadiosity::DRAFT == static_cast<int>(globalcube::Accuracy::Draft) &&
     vtkGlobalCubeRadiosity::BALANCED == static_cast<int>(globalcube::Accuracy::Balanced) &&
@@ -265,6 +271,7 @@ std::string vtkGlobalCubeRadiosity::CheckProperties() const
          ChoiceProblem<globalcube::Backend>("Backend", this->Backend),
          ChoiceProblem<globalcube::Device>("Device", this->Device),
          ChoiceProblem<globalcube::Acceleration>("Acceleration", this->Acceleration),
+         ChoiceProblem<globalcube::DirectLighting>("DirectLight", this->DirectLight),
          RangeProblem("HierarchyLevels", this->HierarchyLevels, this->HierarchyLevels >= 0, ">= 0"),
          RangeProblem("EmissionThreshold", this->EmissionThreshold,
            finiteNonNegative(this->EmissionThreshold), "finite and >= 0"),
@@ -355,6 +362,7 @@ globalcube::SolverSettings vtkGlobalCubeRadiosity::MakeSettings(
   settings.MaximumIterations = this->MaximumIterations;
   settings.NumberOfThreads = this->NumberOfThreads;
   settings.Acceleration = static_cast<globalcube::Acceleration>(this->Acceleration);
+  settings.DirectLight = static_cast<globalcube::DirectLighting>(this->DirectLight);
   settings.HierarchyLevels = this->HierarchyLevels;
   settings.EmissionThreshold = this->EmissionThreshold;
   settings.OpacityThreshold = this->OpacityThreshold;
@@ -504,6 +512,11 @@ const char* vtkGlobalCubeRadiosity::GetAccelerationName(int acceleration)
   return globalcube::GetChoiceName<globalcube::Acceleration>(acceleration);
 }
 
+const char* vtkGlobalCubeRadiosity::GetDirectLightName(int directLight)
+{
+  return globalcube::GetChoiceName<globalcube::DirectLighting>(directLight);
+}
+
 const char* vtkGlobalCubeRadiosity::GetAccuracyName(int accuracy)
 {
   return globalcube::GetChoiceName<globalcube::Accuracy>(accuracy);
@@ -523,6 +536,8 @@ void vtkGlobalCubeRadiosity::PrintSelf(ostream& os, vtkIndent indent)
   os << indent
      << "Acceleration: " << name(GetAccelerationName(this->Acceleration), this->Acceleration)
      << "\n";
+  os << indent
+     << "DirectLight: " << name(GetDirectLightName(this->DirectLight), this->DirectLight) << "\n";
   os << indent << "Accuracy: " << name(GetAccuracyName(this->Accuracy), this->Accuracy) << "\n";
   os << indent << "MemoryLimit: " << this->MemoryLimit << "\n";
   os << indent << "HierarchyLevels: " << this->HierarchyLevels << "\n";

@@ -159,6 +159,30 @@ public:
   vtkGetMacro(Acceleration, int);
   ///@}
 
+  /// Whether the light straight from the emitters is computed by rays aimed at them
+  /// (globalcube::DirectLighting).
+  enum DirectLightType
+  {
+    /// where the emission is compact: a small share of the voxels emits most of the light
+    AUTO_DIRECT_LIGHT = 0,
+    DIRECT_LIGHT_ON = 1,
+    /// the global cube gathers the emitters with the rest of the light
+    DIRECT_LIGHT_OFF = 2
+  };
+
+  ///@{
+  /**
+   * The direct light (AUTO_DIRECT_LIGHT, DIRECT_LIGHT_ON or DIRECT_LIGHT_OFF): the light that
+   * reaches each voxel straight from the emitters, by rays aimed at clusters of them with exact
+   * transmittance, before the global cube relaxes the scattered light. It removes the ray effects
+   * of small bright sources (voxels left dark between the cube's fixed directions). Auto runs it
+   * where a small share of the voxels emits most of the light (docs/method.md §4c); the run summary
+   * says which and why. Default AUTO_DIRECT_LIGHT.
+   */
+  vtkSetMacro(DirectLight, int);
+  vtkGetMacro(DirectLight, int);
+  ///@}
+
   ///@{
   /**
    * Levels M of the hierarchy above the voxels (paper §4): the run solves the Haar lowpass of
@@ -274,6 +298,7 @@ public:
   static const char* GetBackendName(int backend);
   static const char* GetDeviceName(int device);
   static const char* GetAccelerationName(int acceleration);
+  static const char* GetDirectLightName(int directLight);
   static const char* GetAccuracyName(int accuracy);
   static int GetMaximumFrameBufferSize() { return globalcube::limits::MaximumFrameBufferSize; }
   static int GetMaximumFinalGathers() { return globalcube::limits::MaximumFinalGathers; }
@@ -293,6 +318,7 @@ protected:
   int Backend = AUTO;
   int Device = AUTO_DEVICE;
   int Acceleration = AUTO_ACCELERATION;
+  int DirectLight = AUTO_DIRECT_LIGHT;
   double MemoryLimit = 0.0;
   int HierarchyLevels = globalcube::defaults::HierarchyLevels;
   double EmissionThreshold = globalcube::defaults::EmissionThreshold;

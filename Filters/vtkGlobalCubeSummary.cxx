@@ -49,6 +49,7 @@ void vtkGlobalCubeSummary::SetFromResult(const globalcube::SolverResult& result)
   this->EscapedPower = result.EscapedPower;
   this->TransportCorrection = { result.SmallestTransportCorrection,
     result.LargestTransportCorrection };
+  this->DirectLight = result.Direct;
   this->LeavesPerLevel.clear();
   for (const globalcube::HierarchyLevel& level : result.Hierarchy)
   {
@@ -101,6 +102,14 @@ void vtkGlobalCubeSummary::AddToFieldData(vtkFieldData* data) const
   if (!this->TransportCorrection.empty())
   {
     AddNumbers(data, "TransportCorrection", this->TransportCorrection);
+  }
+  if (this->DirectLight.Ran)
+  {
+    AddNumbers(data, "DirectLightEmitters", { static_cast<double>(this->DirectLight.Emitters) });
+    AddNumbers(data, "DirectLightRaysPerReceiver", { this->DirectLight.RaysPerReceiver });
+    AddNumbers(data, "DirectLightSeconds", { this->DirectLight.Seconds });
+    AddNumbers(data, "DirectLightCorrection",
+      { this->DirectLight.SmallestCorrection, this->DirectLight.LargestCorrection });
   }
 }
 

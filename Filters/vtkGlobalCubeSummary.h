@@ -35,6 +35,8 @@ struct vtkGlobalCubeSummary
   std::vector<double> EscapedPower;
   /// Smallest and largest correction of the conservative gather (TransportBalance.h).
   std::vector<double> TransportCorrection;
+  /// The direct pass (DirectLight.h), where it ran.
+  globalcube::SolverResult::DirectPass DirectLight;
   /// Elements at each level of the hierarchy (one level: the flat solve).
   std::vector<double> LeavesPerLevel;
 

@@ -172,6 +172,14 @@
           <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Accuracy" value="0" />
         </Hints>
       </IntVectorProperty>
+      <IntVectorProperty name="DirectLight" command="SetDirectLight" number_of_elements="1" default_values="0" panel_visibility="advanced">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Auto" />
+          <Entry value="1" text="On" />
+          <Entry value="2" text="Off" />
+        </EnumerationDomain>
+        <Documentation>The light straight from the emitters, by rays aimed at clusters of them with exact transmittance, before the global cube relaxes the scattered light: it removes the ray effects of small bright sources (voxels left dark between the cube's fixed directions). Auto runs it where a small share of the voxels emits most of the light; the run summary (Effects) says which and why. Off: the global cube gathers the emitters with the rest of the light.</Documentation>
+      </IntVectorProperty>
       <IntVectorProperty name="IncidentRadiationEverywhere" command="SetIncidentRadiationEverywhere" number_of_elements="1" default_values="1" panel_visibility="advanced">
         <BooleanDomain name="bool" />
         <Documentation>Compute IncidentRadiation in empty voxels (opacity 0) too. Off saves that share of the final pass where most of the volume is empty; the output then has an IncidentRadiationComputed array (1 where G was computed).</Documentation>
@@ -198,6 +206,7 @@
         <Property name="ConvergenceTolerance" />
         <Property name="MaximumIterations" />
         <Property name="Acceleration" />
+        <Property name="DirectLight" />
       </PropertyGroup>
       <PropertyGroup label="Hierarchy">
         <Property name="HierarchyLevels" />

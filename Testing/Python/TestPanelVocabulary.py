@@ -22,7 +22,7 @@ def parse(text, kind):
 
 
 # Names of the settings whose choices the filter names (vtkGlobalCubeRadiosity.Get<Setting>Name).
-NAMED_CHOICES = {"Backend", "Device", "Acceleration", "Accuracy"}
+NAMED_CHOICES = {"Backend", "Device", "Acceleration", "DirectLight", "Accuracy"}
 # Ranges that are limits of Settings.h (vtkGlobalCubeRadiosity.GetMaximum<Property>).
 LIMITED = {"FrameBufferSize", "FinalGathers"}
 

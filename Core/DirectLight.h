@@ -1,0 +1,145 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @file DirectLight.h
+ * The light that reaches each voxel straight from the emitters, computed by rays aimed at them
+ * (docs/method.md §4c): the first-collision source of discrete-ordinates codes, which removes the
+ * ray effects a fixed set of directions has around small bright sources.
+ *
+ * The faces of the global cube are split into the emitters' own light D = Q e and the scattered
+ * light X. The relaxation solves X = b + K X, where b, the faces the direct light makes by its
+ * first scattering, comes from here: at every receiver the emitters are cut into clusters of a
+ * binary tree (an opening-angle criterion, as in Barnes-Hut and Lightcuts, so that the clusters per
+ * receiver grow with the log of the emitters), each cluster's light travels to the receiver along
+ * one ray of exact transmittance (voxel traversal), and enters the receiver's cell model as the
+ * radiance of the pixel that looks at it. Emitters next to the receiver are sampled at sub-voxel
+ * points. The direct light is made conservative per emitter: the power all receivers collect from
+ * it plus what escapes the grid along its own rays is scaled to the power it emits, so that the
+ * direct pass delivers plus lets escape exactly what the emitters emit.
+ */
+#ifndef globalcube_DirectLight_h
+#define globalcube_DirectLight_h
+
+#include <array>
+#include <cstddef>
+#include <functional>
+#include <vector>
+
+namespace globalcube
+{
+class CellModel;
+class CubeTables;
+class Medium;
+struct SweepOutputs;
+
+class DirectLight
+{
+public:
+  /// How finely the emitters are clustered.
+  struct Options
+  {
+    /// A cluster stands for its emitters where its size over its distance from the receiver is
+    /// below this (radians); smaller is more accurate and costs more clusters per receiver.
+    double OpeningAngle = 0.25;
+    /// Emitters within this many voxels of a receiver (per axis) are sampled at sub-voxel points.
+    int NearField = 2;
+  };
+
+  /// Gets the fraction of the direct pass done; returns false to abort it.
+  using Progress = std::function<bool(double)>;
+
+  /**
+   * The direct light of the emitters of @p emitting (its Source) with the tables and cell model of
+   * a sweep on the same grid. Call Compute before anything else.
+   */
+  DirectLight(const Medium& emitting, const CubeTables& tables, const CellModel& cell);
+  DirectLight(const Medium& emitting, const CubeTables& tables, const CellModel& cell,
+    const Options& options);
+  DirectLight(const DirectLight&) = delete;
+  DirectLight& operator=(const DirectLight&) = delete;
+
+  /// Run the direct pass; false when @p progress aborted it.
+  bool Compute(const Progress& progress = Progress());
+
+  /// b per face value ((voxel * 6 + face) * channels + channel): the light the direct light
+  /// leaves each face with after its first scattering.
+  const std::vector<float>& GetSourceFaces() const { return this->SourceFaces; }
+  /// D per face value: the emitters' own Q e.
+  const std::vector<float>& GetEmitterFaces() const { return this->EmitterFaces; }
+
+  /**
+   * Adds to the outputs of a sweep of the scattered light X on the same grid (whose faces are X
+   * alone) what D and b contribute: radiosity, G, absorbed power, the emitted power, and the
+   * direct light that escapes the grid. @p escapedSource: the power escaping through the
+   * gather with faces b (TransportBalance::EscapedPower), per voxel and channel.
+   */
+  void AddTo(SweepOutputs& outputs, const std::vector<double>& escapedSource) const;
+
+  /// Emitting voxels (a Source and an extinction in some channel).
+  std::size_t GetNumberOfEmitters() const { return this->Emitters.size(); }
+  /// Rays aimed at clusters per receiver, on average.
+  double GetRaysPerReceiver() const { return this->RaysPerReceiver; }
+  /// The smallest and largest factor that made an emitter's direct light conservative (1, 1
+  /// without emitters): the direct pass's own discretisation error.
+  double GetSmallestCorrection() const { return this->SmallestCorrection; }
+  double GetLargestCorrection() const { return this->LargestCorrection; }
+  /// Seconds the direct pass took.
+  double GetSeconds() const { return this->Seconds; }
+
+  /// Bytes the direct light of @p medium takes (its per-voxel results).
+  static std::size_t EstimateMemory(const Medium& medium);
+
+private:
+  /// One emitting voxel; per channel its radiance S = Q e, the power P = S sum_k dOmega_k w_k
+  /// that leaves it, and the part of P that escapes the grid along its own rays.
+  struct Emitter
+  {
+    std::size_t Voxel;
+    std::array<int, 3> Index;
+    std::array<double, 3> Radiance;
+    std::array<double, 3> Power;
+    std::array<double, 3> Escape;
+  };
+  /// A node of the emitter tree: the emitters [Begin, End) in tree order.
+  struct Cluster
+  {
+    std::size_t Begin;
+    std::size_t End;
+    std::array<int, 3> Lower; ///< voxel index bounds, inclusive
+    std::array<int, 3> Upper;
+    std::array<double, 3> Centre; ///< power-weighted, world coordinates from the grid's corner
+    std::array<double, 3> Power;  ///< per channel
+    std::array<int, 2> Children;  ///< -1, -1 for a single emitter
+  };
+  class ReceiverPass;
+
+  int BuildNode(std::size_t begin, std::size_t end);
+  void EscapeOfEmitters();
+  /// The conservative factors per emitter and node from the power collected per node.
+  void Conserve(const std::vector<double>& collected);
+
+  const Medium& Emitting;
+  const CubeTables& Tables;
+  const CellModel& Cell;
+  const Options Settings;
+
+  std::vector<Emitter> Emitters; ///< in tree order
+  std::vector<Cluster> Nodes;    ///< Nodes[0] is the root
+  /// Per node (and leaf emitter) and channel: the factor that makes its direct light conservative.
+  std::vector<std::array<double, 3>> NodeScale;
+
+  std::vector<float> SourceFaces;
+  std::vector<float> EmitterFaces;
+  std::vector<float> Radiosity;
+  std::vector<float> IncidentRadiation;
+  std::vector<double> AbsorbedPower;
+  std::vector<double> EmittedPower;
+  std::vector<double> EscapedPower;
+  double RaysPerReceiver = 0.0;
+  double SmallestCorrection = 1.0;
+  double LargestCorrection = 1.0;
+  double Seconds = 0.0;
+};
+
+} // namespace globalcube
+
+#endif
