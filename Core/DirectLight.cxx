@@ -44,16 +44,17 @@ int CellOf(double x, double spacing, int extent)
 
 /**
  * The optical depth from @p from to @p to through the voxels between them (Amanatides-Woo), not
- * counting the voxel of @p from and, with @p skipLast, the voxel of @p to: their own chords are the
- * business of the receiver's cell model and of the emitter's radiance.
+ * counting the voxel of @p from (the receiver: its own chord is its cell model's business) and
+ * stopping where the segment enters the box [@p lower, @p upper] of voxel indices (the source:
+ * what happens inside it is in its intensity); with @p lower null, up to @p to itself.
  */
-Transmission Transmit(const Medium& medium, const Point& from, const Point& to, bool skipLast)
+Transmission Transmit(const Medium& medium, const Point& from, const Point& to,
+  const std::array<int, 3>* lower = nullptr, const std::array<int, 3>* upper = nullptr)
 {
   const std::array<int, 3>& extent = medium.GetExtent();
   const std::array<double, 3>& h = medium.GetSpacing();
   const int channels = medium.GetNumberOfChannels();
   std::array<int, 3> cell{};
-  std::array<int, 3> last{};
   std::array<int, 3> step{};
   std::array<double, 3> next{};
   std::array<double, 3> delta{};
@@ -64,30 +65,20 @@ Transmission Transmit(const Medium& medium, const Point& from, const Point& to, 
     d[a] = to[a] - from[a];
     length += d[a] * d[a];
     cell[a] = CellOf(from[a], h[a], extent[a]);
-    last[a] = CellOf(to[a], h[a], extent[a]);
   }
   length = std::sqrt(length);
   for (int a = 0; a < 3; ++a)
   {
-    if (d[a] > 0.0)
-    {
-      step[a] = 1;
-      next[a] = ((cell[a] + 1) * h[a] - from[a]) / d[a];
-      delta[a] = h[a] / d[a];
-    }
-    else if (d[a] < 0.0)
-    {
-      step[a] = -1;
-      next[a] = (cell[a] * h[a] - from[a]) / d[a];
-      delta[a] = -h[a] / d[a];
-    }
-    else
-    {
-      step[a] = 0;
-      next[a] = std::numeric_limits<double>::infinity();
-      delta[a] = 0.0;
-    }
+    step[a] = d[a] > 0.0 ? 1 : (d[a] < 0.0 ? -1 : 0);
+    next[a] = step[a] == 0 ? std::numeric_limits<double>::infinity()
+                           : ((cell[a] + (step[a] > 0 ? 1 : 0)) * h[a] - from[a]) / d[a];
+    delta[a] = step[a] == 0 ? 0.0 : h[a] / std::fabs(d[a]);
   }
+  const auto inSource = [&]()
+  {
+    return lower && cell[0] >= (*lower)[0] && cell[0] <= (*upper)[0] && cell[1] >= (*lower)[1] &&
+      cell[1] <= (*upper)[1] && cell[2] >= (*lower)[2] && cell[2] <= (*upper)[2];
+  };
   Transmission result;
   double t = 0.0;
   bool first = true;
@@ -95,31 +86,29 @@ Transmission Transmit(const Medium& medium, const Point& from, const Point& to, 
   {
     const int a = next[0] <= next[1] ? (next[0] <= next[2] ? 0 : 2) : (next[1] <= next[2] ? 1 : 2);
     const double end = std::min(next[a], 1.0);
-    const bool atLast = cell == last;
+    if (!first && inSource())
+    {
+      return result;
+    }
     const double chord = (end - t) * length;
-    if (!first && !(atLast && skipLast) && chord > 0.0)
+    if (!first && chord > 0.0)
     {
       const std::size_t voxel = medium.Index(cell[0], cell[1], cell[2]);
-      double deepest = 0.0;
+      double shallowest = INFINITY;
       for (int c = 0; c < channels; ++c)
       {
         const double sigma = medium.Extinction[voxel * channels + c];
-        if (std::isinf(sigma))
-        {
-          result.Blocked = true;
-          return result;
-        }
-        result.Depth[c] += sigma * chord;
+        result.Depth[c] += std::isinf(sigma) ? INFINITY : sigma * chord;
         result.LastExtinction[c] = sigma;
-        deepest = std::min(deepest == 0.0 ? result.Depth[c] : deepest, result.Depth[c]);
+        shallowest = std::min(shallowest, result.Depth[c]);
       }
-      if (deepest > NegligibleDepth)
+      if (shallowest > NegligibleDepth)
       {
         result.Blocked = true;
         return result;
       }
     }
-    if (atLast || next[a] >= 1.0)
+    if (next[a] >= 1.0)
     {
       return result;
     }
@@ -189,8 +178,9 @@ private:
 } // namespace
 
 /**
- * The light of the emitter tree at a range of receivers: with Collected set, the power every
- * cluster delivers (the first pass); else the pixel radiances and the cell updates (the second).
+ * The light of the emitters at a range of receivers: with Collected set, the power each emitter
+ * (leaf node) and cluster delivers (the first pass); else the pixel radiances and the cell updates
+ * with the conservative factors (the second).
  */
 class DirectLight::ReceiverPass
 {
@@ -237,7 +227,7 @@ public:
   }
 
 private:
-  /// What one receiver needs per channel, fixed before it meets the clusters.
+  /// What one receiver needs per channel, fixed before it meets the emitters.
   struct Receiver
   {
     std::size_t Voxel;
@@ -260,11 +250,15 @@ private:
     for (int c = 0; c < this->Channels; ++c)
     {
       receiver.Extinction[c] = this->TheMedium.Extinction[p * this->Channels + c];
-      receiver.UniformEscape[c] =
-        this->Collected ? this->Light.Cell.UniformEscapeProbability(receiver.Extinction[c]) : 0.0;
+      receiver.UniformEscape[c] = this->Light.Cell.UniformEscapeProbability(receiver.Extinction[c]);
     }
     std::vector<int>& touched = this->Touched.Local();
     touched.clear();
+    if (this->Light.NearEmitter[p])
+    {
+      this->GatherNearField(receiver, touched);
+    }
+    const int nearField = this->Light.Settings.NearField;
     int stack[128];
     int depth = 0;
     stack[depth++] = 0;
@@ -272,16 +266,23 @@ private:
     {
       const int n = stack[--depth];
       const Cluster& node = this->Light.Nodes[n];
+      bool near = true;
+      for (int a = 0; a < 3; ++a)
+      {
+        near = near && node.Lower[a] >= receiver.Index[a] - nearField &&
+          node.Upper[a] <= receiver.Index[a] + nearField;
+      }
+      if (near)
+      {
+        continue; // its emitters are all in the near field
+      }
       if (node.Children[0] < 0)
       {
-        if (this->Light.Emitters[node.Begin].Voxel != p)
-        {
-          this->VisitEmitter(receiver, n, touched);
-        }
+        this->AddEmitter(receiver, n, touched);
       }
       else if (this->Accepts(receiver, node))
       {
-        this->AddSample(receiver, n, node.Centre, Sample::Cluster, 1.0, touched);
+        this->AddCluster(receiver, n, touched);
       }
       else
       {
@@ -327,97 +328,145 @@ private:
     return size < this->Light.Settings.OpeningAngle * this->Light.Settings.OpeningAngle * gap;
   }
 
-  /// A single emitter: one sample at its centre, or sub-voxel samples next to the receiver.
-  void VisitEmitter(const Receiver& receiver, int n, std::vector<int>& touched)
+  /**
+   * A cluster: its translucent emitters isotropically from their power-weighted centre, and each
+   * direction of its opaque emitters' uncovered faces that the receiver lies in front of, by its
+   * cosine from those faces' weighted centre, just outside them; each path ends where it enters
+   * the cluster's box.
+   */
+  void AddCluster(const Receiver& receiver, int n, std::vector<int>& touched)
   {
-    const Emitter& emitter = this->Light.Emitters[this->Light.Nodes[n].Begin];
-    int distance = 0;
-    for (int a = 0; a < 3; ++a)
-    {
-      distance = std::max(distance, std::abs(emitter.Index[a] - receiver.Index[a]));
-    }
+    const Cluster& node = this->Light.Nodes[n];
     const std::array<double, 3>& h = this->TheMedium.GetSpacing();
-    const int nearField = this->Light.Settings.NearField;
-    if (distance > nearField)
+    const auto send = [&](const Point& at, int face)
     {
-      this->AddSample(receiver, n, CentreOf(emitter.Index, h), Sample::Emitter, 1.0, touched);
-      return;
-    }
-    const int split = 1 << (nearField - distance + 1);
-    const double share = 1.0 / (static_cast<double>(split) * split * split);
-    for (int k = 0; k < split; ++k)
-    {
-      for (int j = 0; j < split; ++j)
+      Point direction{};
+      double distance2 = 0.0;
+      if (!this->Aim(receiver, at, direction, distance2))
       {
-        for (int i = 0; i < split; ++i)
-        {
-          const Point at = { (emitter.Index[0] + (i + 0.5) / split) * h[0],
-            (emitter.Index[1] + (j + 0.5) / split) * h[1],
-            (emitter.Index[2] + (k + 0.5) / split) * h[2] };
-          this->AddSample(receiver, n, at, Sample::EmitterPart, share, touched);
-        }
+        return;
+      }
+      const Transmission path =
+        Transmit(this->TheMedium, receiver.Centre, at, &node.Lower, &node.Upper);
+      if (path.Blocked)
+      {
+        return;
+      }
+      std::array<double, 3> intensity{};
+      for (int c = 0; c < this->Channels; ++c)
+      {
+        intensity[c] = face < 0 ? node.Isotropic[c]
+                                : node.FaceIntensity[face][c] * std::fabs(direction[face / 2]);
+      }
+      this->Arrive(receiver, n, direction, distance2, intensity, path, touched);
+    };
+    double isotropic = 0.0;
+    for (int c = 0; c < this->Channels; ++c)
+    {
+      isotropic += node.Isotropic[c];
+    }
+    if (isotropic > 0.0)
+    {
+      send(node.Centre, -1);
+    }
+    for (int f = 0; f < FaceCount; ++f)
+    {
+      double intensity = 0.0;
+      for (int c = 0; c < this->Channels; ++c)
+      {
+        intensity += node.FaceIntensity[f][c];
+      }
+      const int axis = f / 2;
+      const double outwards = f % 2 ? 1.0 : -1.0;
+      Point at = node.FaceCentre[f];
+      at[axis] += outwards * 1e-6 * h[axis];
+      if (intensity > 0.0 && outwards * (receiver.Centre[axis] - at[axis]) > 0.0)
+      {
+        send(at, f);
       }
     }
   }
 
-  /// What a sample of node n stands for.
-  enum class Sample
+  /**
+   * A single emitter from afar. A translucent one sends, from its centre, its radiance times its
+   * collision cross-section towards the receiver; its light leaves from points a mean distance
+   * <l> = <s^2> / (2 <s>) from its exit along the direction, not from the centre, so the path
+   * outside it is longer than the segment from the centre's exit by the difference, in the voxel
+   * next to it. An opaque one sends the light of each uncovered face from the face's centre.
+   */
+  void AddEmitter(const Receiver& receiver, int n, std::vector<int>& touched)
   {
-    /// a cluster: its power, sent isotropically from its centre
-    Cluster,
-    /// a single emitter seen from afar: its radiance times its collision cross-section towards
-    /// the receiver, from its centre
-    Emitter,
-    /// a point of an emitter next to the receiver: its share of the volume emission, attenuated
-    /// from the point on (opaque emitters: as Emitter)
-    EmitterPart
-  };
-
-  /// The intensity towards the receiver per channel of a sample of node @p n, and the optical
-  /// depth of the path to it.
-  bool Intensity(const Receiver& receiver, int n, const Point& at, const Point& direction,
-    Sample kind, double share, std::array<double, 3>& intensity, Transmission& path) const
-  {
-    const Cluster& node = this->Light.Nodes[n];
-    const Emitter& emitter = this->Light.Emitters[node.Begin];
-    if (kind == Sample::Cluster)
-    {
-      path = Transmit(this->TheMedium, receiver.Centre, at, true);
-      for (int c = 0; c < this->Channels; ++c)
-      {
-        intensity[c] = node.Power[c] / (4.0 * M_PI);
-      }
-      return !path.Blocked;
-    }
+    const Emitter& emitter = this->Light.Emitters[this->Light.Nodes[n].Begin];
+    const std::array<double, 3>& h = this->TheMedium.GetSpacing();
+    const Point centre = CentreOf(emitter.Index, h);
+    bool translucent = false;
     bool opaque = false;
     for (int c = 0; c < this->Channels; ++c)
     {
-      opaque = opaque || std::isinf(this->TheMedium.Extinction[emitter.Voxel * this->Channels + c]);
+      const bool infinite =
+        std::isinf(this->TheMedium.Extinction[emitter.Voxel * this->Channels + c]);
+      opaque = opaque || infinite;
+      translucent = translucent || !infinite;
     }
-    if (kind == Sample::EmitterPart && !opaque)
+    if (opaque)
     {
-      path = Transmit(this->TheMedium, receiver.Centre, at, false);
-      for (int c = 0; c < this->Channels; ++c)
+      for (int f = 0; f < FaceCount; ++f)
       {
-        const double sigma = this->TheMedium.Extinction[emitter.Voxel * this->Channels + c];
-        intensity[c] = emitter.Power[c] > 0.0
-          ? share * emitter.Radiance[c] * sigma * this->TheMedium.GetVoxelVolume()
-          : 0.0;
+        const int axis = f / 2;
+        const double outwards = f % 2 ? 1.0 : -1.0;
+        Point at = centre;
+        // Just outside the face: the path ends in the voxel the face shines into.
+        at[axis] += outwards * 0.5 * h[axis] * (1.0 + 1e-6);
+        std::array<double, 3> intensity{};
+        double brightest = 0.0;
+        for (int c = 0; c < this->Channels; ++c)
+        {
+          intensity[c] = emitter.FaceIntensity[f][c];
+          brightest = std::max(brightest, intensity[c]);
+        }
+        // Only a face the receiver lies in front of.
+        if (!(brightest > 0.0) || outwards * (receiver.Centre[axis] - at[axis]) <= 0.0)
+        {
+          continue;
+        }
+        Point direction{};
+        double distance2 = 0.0;
+        if (!this->Aim(receiver, at, direction, distance2))
+        {
+          continue;
+        }
+        const Transmission path =
+          Transmit(this->TheMedium, receiver.Centre, at, &emitter.Index, &emitter.Index);
+        if (path.Blocked)
+        {
+          continue;
+        }
+        for (double& value : intensity)
+        {
+          value *= std::fabs(direction[axis]);
+        }
+        this->Arrive(receiver, n, direction, distance2, intensity, path, touched);
       }
-      return !path.Blocked;
     }
-    // The emitter's light leaves it from a point a mean distance <l> = <s^2> / (2 <s>) from its
-    // exit along the direction, not from its centre: the path outside it is longer than the
-    // segment from its centre's exit by the difference, in the voxel next to it.
-    path = Transmit(this->TheMedium, receiver.Centre, at, true);
+    if (!translucent)
+    {
+      return;
+    }
+    Point direction{};
+    double distance2 = 0.0;
+    if (!this->Aim(receiver, centre, direction, distance2))
+    {
+      return;
+    }
+    Transmission path =
+      Transmit(this->TheMedium, receiver.Centre, centre, &emitter.Index, &emitter.Index);
     if (path.Blocked)
     {
-      return false;
+      return;
     }
     const CubeTables& tables = this->Light.Tables;
     const CubePixel& emitting =
       tables.GetPixel(PixelAlong(tables, { -direction[0], -direction[1], -direction[2] }));
-    const std::array<double, 3>& h = this->TheMedium.GetSpacing();
     double centreExit = std::numeric_limits<double>::infinity();
     for (int a = 0; a < 3; ++a)
     {
@@ -432,28 +481,32 @@ private:
       secondMoment += emitting.ChordWeight[j] * emitting.ChordNode[j] * emitting.ChordNode[j];
     }
     const double meanExit = secondMoment / (2.0 * emitting.MeanChord);
+    std::array<double, 3> intensity{};
     for (int c = 0; c < this->Channels; ++c)
     {
       const double sigma = this->TheMedium.Extinction[emitter.Voxel * this->Channels + c];
+      if (std::isinf(sigma))
+      {
+        continue; // its faces' light is sent above
+      }
       path.Depth[c] += path.LastExtinction[c] * std::max(0.0, centreExit - meanExit);
-      intensity[c] = emitter.Power[c] > 0.0
-        ? share * emitter.Radiance[c] * CellModel::CollisionCrossSection(sigma, emitting)
-        : 0.0;
+      intensity[c] = emitter.Radiance[c] * CellModel::CollisionCrossSection(sigma, emitting);
     }
-    return true;
+    this->Arrive(receiver, n, direction, distance2, intensity, path, touched);
   }
 
-  /// The light of a sample of node @p n at @p at (Intensity) into the receiver's pixel that
-  /// looks at it, and into the faces that pixel's light enters.
-  void AddSample(const Receiver& receiver, int n, const Point& at, Sample kind, double share,
-    std::vector<int>& touched)
+  /// The unit vector and squared distance from the receiver's centre to @p at; counts the ray.
+  bool Aim(const Receiver& receiver, const Point& at, Point& direction, double& distance2)
   {
-    Point direction{};
-    double distance2 = 0.0;
+    distance2 = 0.0;
     for (int a = 0; a < 3; ++a)
     {
       direction[a] = at[a] - receiver.Centre[a];
       distance2 += direction[a] * direction[a];
+    }
+    if (!(distance2 > 0.0))
+    {
+      return false;
     }
     const double distance = std::sqrt(distance2);
     for (double& x : direction)
@@ -461,71 +514,219 @@ private:
       x /= distance;
     }
     ++this->Rays.Local();
-    std::array<double, 3> intensity{};
-    Transmission path;
-    if (!this->Intensity(receiver, n, at, direction, kind, share, intensity, path))
-    {
-      return;
-    }
-    const long long voxel =
-      kind == Sample::Cluster ? -1 : static_cast<long long>(this->Light.Emitters[this->Light.Nodes[n].Begin].Voxel);
+    return true;
+  }
+
+  /// The light of node @p n arriving along @p direction: into the pixel that looks at it, and into
+  /// the faces that pixel's light enters (its own ray, vacuum, or past the neighbour's half chord).
+  void Arrive(const Receiver& receiver, int n, const Point& direction, double distance2,
+    const std::array<double, 3>& intensity, const Transmission& path, std::vector<int>& touched)
+  {
     const CubeTables& tables = this->Light.Tables;
     const int k = PixelAlong(tables, direction);
     const CubePixel& pixel = tables.GetPixel(k);
-    const std::array<int, 3>& extent = this->TheMedium.GetExtent();
-    std::array<float, 3> slot{};
     for (int c = 0; c < this->Channels; ++c)
     {
       // Irradiance-like: the intensity towards the receiver over the squared distance.
-      const double arriving = intensity[c] * std::exp(-path.Depth[c]) / distance2 *
-        (this->Collected ? 1.0 : this->Light.NodeScale[n][c]);
+      const double arriving = intensity[c] * std::exp(-path.Depth[c]) / distance2;
       if (!(arriving > 0.0))
       {
         continue;
       }
+      const double radiance = arriving / pixel.SolidAngle;
+      std::array<double, 3> slot{};
+      for (int a = 0; a < 3; ++a)
+      {
+        slot[a] = radiance * this->SlotTransmittance(receiver, k, a, c);
+      }
+      this->Deposit(receiver, k, c, radiance, slot, n, touched);
+    }
+  }
+
+  /// What of the light along pixel @p k reaches face slot @p a of the receiver, channel @p c
+  /// (FaceSlots.h): all of it through the face the ray leaves by, none from vacuum, the part that
+  /// crosses the neighbour's half chord otherwise.
+  double SlotTransmittance(const Receiver& receiver, int k, int a, int c) const
+  {
+    const CubePixel& pixel = this->Light.Tables.GetPixel(k);
+    switch (SlotLightOf(
+      pixel, a, receiver.Thick.Channel[c], receiver.Index, this->TheMedium.GetExtent()))
+    {
+      case SlotLight::CentreRay:
+        return 1.0;
+      case SlotLight::Vacuum:
+        return 0.0;
+      case SlotLight::Neighbour:
+        break;
+    }
+    const std::array<int, 3> m = NeighbourAlong(pixel, a, receiver.Index);
+    const double sigma =
+      this->TheMedium.Extinction[this->TheMedium.Index(m[0], m[1], m[2]) * this->Channels + c];
+    return std::isinf(sigma) ? 0.0 : std::exp(-sigma * this->Light.Tables.GetReceiverExit(k));
+  }
+
+  /**
+   * Light of node @p n along pixel @p k, channel @p c: @p radiance on the centre ray, @p slot on
+   * the receiving face slots. The first pass counts the power it collides in the receiver (the
+   * cell model's sum, CellModel::Update); the second adds it to the pixel, scaled conservative.
+   */
+  void Deposit(const Receiver& receiver, int k, int c, double radiance,
+    const std::array<double, 3>& slot, int n, std::vector<int>& touched)
+  {
+    const CubePixel& pixel = this->Light.Tables.GetPixel(k);
+    if (this->Collected)
+    {
+      const double escape = receiver.UniformEscape[c];
       double entering = 0.0;
       for (int a = 0; a < 3; ++a)
       {
-        double factor = 1.0;
-        switch (SlotLightOf(pixel, a, receiver.Thick.Channel[c], receiver.Index, extent))
-        {
-          case SlotLight::CentreRay:
-            break;
-          case SlotLight::Vacuum:
-            factor = 0.0;
-            break;
-          case SlotLight::Neighbour:
-          {
-            const std::array<int, 3> m = NeighbourAlong(pixel, a, receiver.Index);
-            const std::size_t neighbour = this->TheMedium.Index(m[0], m[1], m[2]);
-            const double sigma = this->TheMedium.Extinction[neighbour * this->Channels + c];
-            factor = static_cast<long long>(neighbour) == voxel ? 1.0
-              : std::isinf(sigma)                              ? 0.0
-                : std::exp(-sigma * tables.GetReceiverExit(k));
-            break;
-          }
-        }
-        slot[a] = static_cast<float>(factor);
-        entering += pixel.FaceShare[a] *
-          (receiver.UniformEscape[c] + (1.0 - receiver.UniformEscape[c]) * factor);
+        entering += pixel.FaceShare[a] * (escape * radiance + (1.0 - escape) * slot[a]);
       }
-      if (this->Collected)
-      {
-        this->Collected->Add(static_cast<std::size_t>(n) * 3 + c,
-          arriving * CellModel::CollisionCrossSection(receiver.Extinction[c], pixel) * entering);
-        continue;
-      }
-      std::vector<float>& radiance = this->Radiance.Local();
-      std::vector<float>& faceRadiance = this->FaceRadiance.Local();
-      const float value = static_cast<float>(arriving / pixel.SolidAngle);
-      if (radiance[k * this->Channels + c] == 0.0f)
-      {
-        touched.push_back(k * this->Channels + c);
-      }
-      radiance[k * this->Channels + c] += value;
+      this->Collected->Add(static_cast<std::size_t>(n) * 3 + c,
+        pixel.SolidAngle * CellModel::CollisionCrossSection(receiver.Extinction[c], pixel) *
+          entering);
+      return;
+    }
+    const double scale = this->Light.NodeScale[n][c];
+    std::vector<float>& radiances = this->Radiance.Local();
+    std::vector<float>& faceRadiances = this->FaceRadiance.Local();
+    const int entry = k * this->Channels + c;
+    if (radiances[entry] == 0.0f && faceRadiances[3 * k * this->Channels + c] == 0.0f &&
+      faceRadiances[(3 * k + 1) * this->Channels + c] == 0.0f &&
+      faceRadiances[(3 * k + 2) * this->Channels + c] == 0.0f)
+    {
+      touched.push_back(entry);
+    }
+    radiances[entry] += static_cast<float>(scale * radiance);
+    for (int a = 0; a < 3; ++a)
+    {
+      faceRadiances[(3 * k + a) * this->Channels + c] += static_cast<float>(scale * slot[a]);
+    }
+  }
+
+  /**
+   * Walks the traversal template of pixel @p k from voxel @p start through the receiver's
+   * near-field box, compositing the emitters it crosses: @p visit(emitter, channel, radiance) gets
+   * each one's light as it arrives at @p start.
+   */
+  template <typename Visit>
+  void WalkNearField(const Receiver& receiver, int k, const std::array<int, 3>& start, Visit&& visit)
+  {
+    const CubeTables& tables = this->Light.Tables;
+    const Medium& medium = this->TheMedium;
+    const std::array<int, 3>& extent = medium.GetExtent();
+    const int nearField = this->Light.Settings.NearField;
+    const CubePixel& pixel = tables.GetPixel(k);
+    std::array<int, 3> sign{};
+    for (int a = 0; a < 3; ++a)
+    {
+      sign[a] = pixel.Direction[a] > 0.0 ? 1 : (pixel.Direction[a] < 0.0 ? -1 : 0);
+    }
+    std::array<double, 3> depth{};
+    std::array<int, 3> at = start;
+    const TraversalStep* step = tables.GetTemplate(k);
+    const TraversalStep* const last = step + tables.GetTemplateLength(k);
+    for (; step != last; ++step)
+    {
+      bool inside = true;
       for (int a = 0; a < 3; ++a)
       {
-        faceRadiance[(3 * k + a) * this->Channels + c] += value * slot[a];
+        at[a] += (step->AxisMask >> a) & 1u ? sign[a] : 0;
+        inside = inside && at[a] >= 0 && at[a] < extent[a] &&
+          std::abs(at[a] - receiver.Index[a]) <= nearField;
+      }
+      if (!inside)
+      {
+        return;
+      }
+      const std::size_t q = medium.Index(at[0], at[1], at[2]);
+      const int emitter = this->Light.EmitterAt(q);
+      bool open = false;
+      for (int c = 0; c < this->Channels; ++c)
+      {
+        const double sigma = medium.Extinction[q * this->Channels + c];
+        if (emitter >= 0 && depth[c] < NegligibleDepth)
+        {
+          const double opacity = std::isinf(sigma) ? 1.0 : -std::expm1(-sigma * step->Chord);
+          const double radiance =
+            std::exp(-depth[c]) * opacity * this->Light.Emitters[emitter].Radiance[c];
+          if (radiance > 0.0)
+          {
+            visit(emitter, c, radiance);
+          }
+        }
+        depth[c] += std::isinf(sigma) ? INFINITY : sigma * step->Chord;
+        open = open || depth[c] < NegligibleDepth;
+      }
+      if (!open)
+      {
+        return;
+      }
+    }
+  }
+
+  /**
+   * The emitters within NearField of the receiver, gathered as the global cube does: each pixel's
+   * ray walks the near-field box; a thick receiver's face slot past a neighbour sees the
+   * neighbour's own ray through the box and, where the neighbour emits, its own light through
+   * its half chord.
+   */
+  void GatherNearField(const Receiver& receiver, std::vector<int>& touched)
+  {
+    const CubeTables& tables = this->Light.Tables;
+    const Medium& medium = this->TheMedium;
+    const std::array<int, 3>& extent = medium.GetExtent();
+    for (int k = 0; k < tables.GetNumberOfPixels(); ++k)
+    {
+      const CubePixel& pixel = tables.GetPixel(k);
+      this->WalkNearField(receiver, k, receiver.Index,
+        [&](int emitter, int c, double radiance)
+        {
+          std::array<double, 3> slot{};
+          for (int a = 0; a < 3; ++a)
+          {
+            const SlotLight light =
+              SlotLightOf(pixel, a, receiver.Thick.Channel[c], receiver.Index, extent);
+            slot[a] = light == SlotLight::CentreRay ? radiance : 0.0;
+          }
+          this->Deposit(receiver, k, c, radiance, slot, this->Light.LeafOf[emitter], touched);
+        });
+      if (!receiver.Thick.Any)
+      {
+        continue;
+      }
+      for (int a = 0; a < 3; ++a)
+      {
+        if (SlotLightOf(pixel, a, true, receiver.Index, extent) != SlotLight::Neighbour)
+        {
+          continue;
+        }
+        const std::array<int, 3> m = NeighbourAlong(pixel, a, receiver.Index);
+        const std::size_t q = medium.Index(m[0], m[1], m[2]);
+        std::array<double, 3> halfChord{};
+        for (int c = 0; c < this->Channels; ++c)
+        {
+          const double sigma = medium.Extinction[q * this->Channels + c];
+          halfChord[c] =
+            std::isinf(sigma) ? 0.0 : std::exp(-sigma * tables.GetReceiverExit(k));
+        }
+        const auto slotOnly = [&](int emitter, int c, double radiance)
+        {
+          if (receiver.Thick.Channel[c] && radiance > 0.0)
+          {
+            std::array<double, 3> slot{};
+            slot[a] = radiance;
+            this->Deposit(receiver, k, c, 0.0, slot, this->Light.LeafOf[emitter], touched);
+          }
+        };
+        this->WalkNearField(receiver, k, m,
+          [&](int emitter, int c, double radiance)
+          { slotOnly(emitter, c, halfChord[c] * radiance); });
+        const int emitter = this->Light.EmitterAt(q);
+        for (int c = 0; emitter >= 0 && c < this->Channels; ++c)
+        {
+          slotOnly(emitter, c, (1.0 - halfChord[c]) * this->Light.Emitters[emitter].Radiance[c]);
+        }
       }
     }
   }
@@ -610,7 +811,15 @@ DirectLight::DirectLight(
 std::size_t DirectLight::EstimateMemory(const Medium& medium)
 {
   const std::size_t values = medium.GetNumberOfVoxels() * medium.GetNumberOfChannels();
-  return values * (2 * FaceCount * sizeof(float) + 2 * sizeof(float) + 3 * sizeof(double));
+  return values * (2 * FaceCount * sizeof(float) + 2 * sizeof(float) + 3 * sizeof(double)) +
+    medium.GetNumberOfVoxels() / 8;
+}
+
+int DirectLight::EmitterAt(std::size_t voxel) const
+{
+  const auto found = std::lower_bound(this->EmitterOfVoxel.begin(), this->EmitterOfVoxel.end(),
+    std::make_pair(voxel, -1));
+  return found != this->EmitterOfVoxel.end() && found->first == voxel ? found->second : -1;
 }
 
 int DirectLight::BuildNode(std::size_t begin, std::size_t end)
@@ -622,50 +831,167 @@ int DirectLight::BuildNode(std::size_t begin, std::size_t end)
   node.Lower = this->Emitters[begin].Index;
   node.Upper = node.Lower;
   node.Children = { -1, -1 };
-  double weight = 0.0;
+  const int channels = this->Emitting.GetNumberOfChannels();
+  double volumeWeight = 0.0;
+  std::array<double, FaceCount> faceWeight{};
   for (std::size_t e = begin; e < end; ++e)
   {
     const Emitter& emitter = this->Emitters[e];
-    double total = 0.0;
-    for (int c = 0; c < 3; ++c)
-    {
-      node.Power[c] += emitter.Power[c];
-      total += emitter.Power[c];
-    }
     const Point centre = CentreOf(emitter.Index, h);
+    for (int c = 0; c < channels; ++c)
+    {
+      // What it sends beyond its neighbours: a translucent emitter its power, isotropically from
+      // its volume; an opaque one the light of its uncovered faces (that of the covered ones goes
+      // into the neighbours, the near field's business).
+      node.Power[c] += emitter.Power[c];
+      if (std::isinf(this->Emitting.Extinction[emitter.Voxel * channels + c]))
+      {
+        for (int f = 0; f < FaceCount; ++f)
+        {
+          const double intensity = emitter.FaceIntensity[f][c];
+          node.FaceIntensity[f][c] += intensity;
+          node.Shining[c] += M_PI * intensity;
+          Point face = centre;
+          face[f / 2] += (f % 2 ? 0.5 : -0.5) * h[f / 2];
+          for (int a = 0; a < 3; ++a)
+          {
+            node.FaceCentre[f][a] += intensity * face[a];
+          }
+          faceWeight[f] += intensity;
+        }
+        continue;
+      }
+      node.Isotropic[c] += emitter.Power[c] / (4.0 * M_PI);
+      node.Shining[c] += emitter.Power[c];
+      for (int a = 0; a < 3; ++a)
+      {
+        node.Centre[a] += emitter.Power[c] * centre[a];
+      }
+      volumeWeight += emitter.Power[c];
+    }
     for (int a = 0; a < 3; ++a)
     {
       node.Lower[a] = std::min(node.Lower[a], emitter.Index[a]);
       node.Upper[a] = std::max(node.Upper[a], emitter.Index[a]);
-      node.Centre[a] += total * centre[a];
     }
-    weight += total;
   }
   for (int a = 0; a < 3; ++a)
   {
-    node.Centre[a] /= weight;
+    node.Centre[a] = volumeWeight > 0.0 ? node.Centre[a] / volumeWeight : 0.0;
+    for (int f = 0; f < FaceCount; ++f)
+    {
+      node.FaceCentre[f][a] = faceWeight[f] > 0.0 ? node.FaceCentre[f][a] / faceWeight[f] : 0.0;
+    }
   }
   const int n = static_cast<int>(this->Nodes.size());
   this->Nodes.push_back(node);
-  if (end - begin > 1)
+  if (end - begin == 1)
   {
-    int axis = 0;
-    for (int a = 1; a < 3; ++a)
+    this->LeafOf[begin] = n;
+    return n;
+  }
+  int axis = 0;
+  for (int a = 1; a < 3; ++a)
+  {
+    if ((node.Upper[a] - node.Lower[a]) * h[a] > (node.Upper[axis] - node.Lower[axis]) * h[axis])
     {
-      if ((node.Upper[a] - node.Lower[a]) * h[a] > (node.Upper[axis] - node.Lower[axis]) * h[axis])
+      axis = a;
+    }
+  }
+  const std::size_t middle = begin + (end - begin) / 2;
+  std::nth_element(this->Emitters.begin() + begin, this->Emitters.begin() + middle,
+    this->Emitters.begin() + end,
+    [axis](const Emitter& x, const Emitter& y)
+    {
+      return x.Index[axis] < y.Index[axis] ||
+        (x.Index[axis] == y.Index[axis] && x.Voxel < y.Voxel);
+    });
+  const int lower = this->BuildNode(begin, middle);
+  const int upper = this->BuildNode(middle, end);
+  this->Nodes[n].Children = { lower, upper };
+  return n;
+}
+
+void DirectLight::FindEmitters()
+{
+  const Medium& medium = this->Emitting;
+  const int channels = medium.GetNumberOfChannels();
+  const std::size_t voxels = medium.GetNumberOfVoxels();
+  const std::array<int, 3>& extent = medium.GetExtent();
+  const std::array<double, 3>& h = medium.GetSpacing();
+  const std::array<double, 3> faceArea = { h[1] * h[2], h[0] * h[2], h[0] * h[1] };
+  this->Emitters.clear();
+  CellUpdate own;
+  for (std::size_t v = 0; v < voxels; ++v)
+  {
+    Emitter emitter{};
+    emitter.Voxel = v;
+    emitter.Index = { static_cast<int>(v % extent[0]), static_cast<int>((v / extent[0]) % extent[1]),
+      static_cast<int>(v / (static_cast<std::size_t>(extent[0]) * extent[1])) };
+    bool emits = false;
+    for (int c = 0; c < channels; ++c)
+    {
+      const std::size_t n = v * channels + c;
+      if (!(medium.Emission[n] > 0.0f && medium.Extinction[n] > 0.0f))
       {
-        axis = a;
+        continue;
+      }
+      this->Cell.Update(
+        { medium.Extinction[n], medium.Albedo[n], medium.Emission[n], medium.Anisotropy[n] },
+        CellModel::Gather(), own);
+      emitter.Radiance[c] = own.Faces[0];
+      emitter.Power[c] = own.LeavingPower;
+      emits = emits || own.LeavingPower > 0.0;
+      if (std::isinf(medium.Extinction[n]))
+      {
+        for (int f = 0; f < FaceCount; ++f)
+        {
+          std::array<int, 3> m = emitter.Index;
+          m[f / 2] += f % 2 ? 1 : -1;
+          const bool inside = m[f / 2] >= 0 && m[f / 2] < extent[f / 2];
+          if (inside && !std::isinf(medium.Extinction[medium.Index(m[0], m[1], m[2]) * channels + c]))
+          {
+            emitter.FaceIntensity[f][c] = own.Faces[f] * faceArea[f / 2];
+          }
+        }
       }
     }
-    const std::size_t middle = begin + (end - begin) / 2;
-    std::nth_element(this->Emitters.begin() + begin, this->Emitters.begin() + middle,
-      this->Emitters.begin() + end, [axis](const Emitter& x, const Emitter& y)
-      { return x.Index[axis] < y.Index[axis] || (x.Index[axis] == y.Index[axis] && x.Voxel < y.Voxel); });
-    const int lower = this->BuildNode(begin, middle);
-    const int upper = this->BuildNode(middle, end);
-    this->Nodes[n].Children = { lower, upper };
+    if (emits)
+    {
+      this->Emitters.push_back(emitter);
+    }
   }
-  return n;
+  this->Nodes.clear();
+  this->LeafOf.assign(this->Emitters.size(), -1);
+  if (!this->Emitters.empty())
+  {
+    this->BuildNode(0, this->Emitters.size());
+  }
+  this->EmitterOfVoxel.clear();
+  for (std::size_t e = 0; e < this->Emitters.size(); ++e)
+  {
+    this->EmitterOfVoxel.emplace_back(this->Emitters[e].Voxel, static_cast<int>(e));
+  }
+  std::sort(this->EmitterOfVoxel.begin(), this->EmitterOfVoxel.end());
+  // The receivers with an emitter within NearField along every axis.
+  this->NearEmitter.assign(voxels, false);
+  const int reach = this->Settings.NearField;
+  for (const Emitter& emitter : this->Emitters)
+  {
+    for (int k = std::max(0, emitter.Index[2] - reach);
+         k <= std::min(extent[2] - 1, emitter.Index[2] + reach); ++k)
+    {
+      for (int j = std::max(0, emitter.Index[1] - reach);
+           j <= std::min(extent[1] - 1, emitter.Index[1] + reach); ++j)
+      {
+        for (int i = std::max(0, emitter.Index[0] - reach);
+             i <= std::min(extent[0] - 1, emitter.Index[0] + reach); ++i)
+        {
+          this->NearEmitter[medium.Index(i, j, k)] = true;
+        }
+      }
+    }
+  }
 }
 
 void DirectLight::EscapeOfEmitters()
@@ -674,6 +1000,23 @@ void DirectLight::EscapeOfEmitters()
   const int channels = medium.GetNumberOfChannels();
   const std::array<int, 3>& extent = medium.GetExtent();
   const std::array<double, 3>& h = medium.GetSpacing();
+  // The transmittance per channel from @p from along @p pixel to the grid's boundary.
+  const auto escaping = [&](const Point& from, const CubePixel& pixel)
+  {
+    double exit = std::numeric_limits<double>::infinity();
+    for (int a = 0; a < 3; ++a)
+    {
+      const double d = pixel.Direction[a];
+      if (d != 0.0)
+      {
+        exit = std::min(exit, ((d > 0.0 ? extent[a] * h[a] : 0.0) - from[a]) / d);
+      }
+    }
+    exit *= 1.0 - 1e-9; // just inside the grid
+    const Point boundary = { from[0] + exit * pixel.Direction[0],
+      from[1] + exit * pixel.Direction[1], from[2] + exit * pixel.Direction[2] };
+    return Transmit(medium, from, boundary);
+  };
   vtkSMPTools::For(0, static_cast<vtkIdType>(this->Emitters.size()),
     [&](vtkIdType begin, vtkIdType end)
     {
@@ -682,31 +1025,52 @@ void DirectLight::EscapeOfEmitters()
         Emitter& emitter = this->Emitters[e];
         const Point centre = CentreOf(emitter.Index, h);
         emitter.Escape = {};
+        // Translucent channels: the volume emission along every pixel from the centre.
         for (const CubePixel& pixel : this->Tables.GetPixels())
         {
-          // Where the pixel's ray leaves the grid, just inside it.
-          double exit = std::numeric_limits<double>::infinity();
-          for (int a = 0; a < 3; ++a)
-          {
-            const double d = pixel.Direction[a];
-            if (d != 0.0)
-            {
-              exit = std::min(exit, ((d > 0.0 ? extent[a] * h[a] : 0.0) - centre[a]) / d);
-            }
-          }
-          exit *= 1.0 - 1e-9;
-          const Point boundary = { centre[0] + exit * pixel.Direction[0],
-            centre[1] + exit * pixel.Direction[1], centre[2] + exit * pixel.Direction[2] };
-          const Transmission path = Transmit(medium, centre, boundary, false);
-          if (path.Blocked)
-          {
-            continue;
-          }
+          const Transmission path = escaping(centre, pixel);
           for (int c = 0; c < channels; ++c)
           {
             const double sigma = medium.Extinction[emitter.Voxel * channels + c];
-            emitter.Escape[c] += emitter.Radiance[c] * pixel.SolidAngle *
-              CellModel::CollisionCrossSection(sigma, pixel) * std::exp(-path.Depth[c]);
+            if (!path.Blocked && !std::isinf(sigma))
+            {
+              emitter.Escape[c] += emitter.Radiance[c] * pixel.SolidAngle *
+                CellModel::CollisionCrossSection(sigma, pixel) * std::exp(-path.Depth[c]);
+            }
+          }
+        }
+        // Opaque channels: each uncovered face over its half of the pixels, from its centre.
+        for (int f = 0; f < FaceCount; ++f)
+        {
+          const int axis = f / 2;
+          const double outwards = f % 2 ? 1.0 : -1.0;
+          bool shines = false;
+          for (int c = 0; c < channels; ++c)
+          {
+            shines = shines || emitter.FaceIntensity[f][c] > 0.0;
+          }
+          if (!shines)
+          {
+            continue;
+          }
+          Point at = centre;
+          at[axis] += outwards * 0.5 * h[axis] * (1.0 + 1e-6);
+          for (const CubePixel& pixel : this->Tables.GetPixels())
+          {
+            const double cosine = outwards * pixel.Direction[axis];
+            if (cosine <= 0.0)
+            {
+              continue;
+            }
+            const Transmission path = escaping(at, pixel);
+            for (int c = 0; c < channels; ++c)
+            {
+              if (!path.Blocked && emitter.FaceIntensity[f][c] > 0.0)
+              {
+                emitter.Escape[c] += emitter.FaceIntensity[f][c] * pixel.SolidAngle * cosine *
+                  std::exp(-path.Depth[c]);
+              }
+            }
           }
         }
       }
@@ -722,32 +1086,34 @@ void DirectLight::Conserve(const std::vector<double>& collected)
   this->LargestCorrection = 1.0;
   bool first = true;
   const std::function<void(int, std::array<double, 3>)> descend =
-    [&](int n, std::array<double, 3> perPower)
+    [&](int n, std::array<double, 3> perShining)
   {
     Cluster& node = this->Nodes[n];
-    for (int c = 0; c < channels; ++c)
-    {
-      perPower[c] += node.Power[c] > 0.0 ? collected[n * 3 + c] / node.Power[c] : 0.0;
-    }
     if (node.Children[0] >= 0)
     {
-      descend(node.Children[0], perPower);
-      descend(node.Children[1], perPower);
+      // A cluster's light is its emitters' by their share of what it sends.
+      for (int c = 0; c < channels; ++c)
+      {
+        perShining[c] += node.Shining[c] > 0.0 ? collected[n * 3 + c] / node.Shining[c] : 0.0;
+      }
+      descend(node.Children[0], perShining);
+      descend(node.Children[1], perShining);
       for (int c = 0; c < channels; ++c)
       {
         double weighted = 0.0;
         for (int child : node.Children)
         {
-          weighted += this->Nodes[child].Power[c] * this->NodeScale[child][c];
+          weighted += this->Nodes[child].Shining[c] * this->NodeScale[child][c];
         }
-        this->NodeScale[n][c] = node.Power[c] > 0.0 ? weighted / node.Power[c] : 1.0;
+        this->NodeScale[n][c] = node.Shining[c] > 0.0 ? weighted / node.Shining[c] : 1.0;
       }
       return;
     }
     const Emitter& emitter = this->Emitters[node.Begin];
     for (int c = 0; c < channels; ++c)
     {
-      const double delivered = perPower[c] * emitter.Power[c] + emitter.Escape[c];
+      const double delivered =
+        perShining[c] * node.Shining[c] + collected[n * 3 + c] + emitter.Escape[c];
       const double scale = delivered > 0.0 ? emitter.Power[c] / delivered : 1.0;
       this->NodeScale[n][c] = scale;
       if (emitter.Power[c] > 0.0)
@@ -778,47 +1144,11 @@ bool DirectLight::Compute(const Progress& progress)
   this->AbsorbedPower.assign(values, 0.0);
   this->EmittedPower.assign(values, 0.0);
   this->EscapedPower.assign(values, 0.0);
-
-  // The emitters: voxels that send light in some channel.
-  this->Emitters.clear();
-  this->Nodes.clear();
-  const std::array<int, 3>& extent = medium.GetExtent();
-  CellUpdate own;
-  std::array<double, 3> totalPower{};
-  for (std::size_t v = 0; v < voxels; ++v)
-  {
-    Emitter emitter{};
-    bool emits = false;
-    for (int c = 0; c < channels; ++c)
-    {
-      const std::size_t n = v * channels + c;
-      if (medium.Emission[n] > 0.0f && medium.Extinction[n] > 0.0f)
-      {
-        this->Cell.Update(
-          { medium.Extinction[n], medium.Albedo[n], medium.Emission[n], medium.Anisotropy[n] },
-          CellModel::Gather(), own);
-        emitter.Radiance[c] = own.Faces[0];
-        emitter.Power[c] = own.LeavingPower;
-        totalPower[c] += own.LeavingPower;
-        emits = emits || own.LeavingPower > 0.0;
-      }
-    }
-    if (emits)
-    {
-      emitter.Voxel = v;
-      emitter.Index = { static_cast<int>(v % extent[0]), static_cast<int>((v / extent[0]) % extent[1]),
-        static_cast<int>(v / (static_cast<std::size_t>(extent[0]) * extent[1])) };
-      this->Emitters.push_back(emitter);
-    }
-  }
-  if (!this->Emitters.empty())
-  {
-    this->BuildNode(0, this->Emitters.size());
-  }
+  this->FindEmitters();
   this->EscapeOfEmitters();
 
-  // Batches of receivers between progress reports: the first pass counts what every cluster
-  // delivers, the second applies the conservative factors and updates the cells.
+  // Batches of receivers between progress reports: the first pass counts what every emitter and
+  // cluster delivers, the second applies the conservative factors and updates the cells.
   const vtkIdType batch = std::max<vtkIdType>(1, static_cast<vtkIdType>(voxels / 32));
   const auto run = [&](ReceiverPass& pass, double from, double share)
   {
@@ -836,8 +1166,15 @@ bool DirectLight::Compute(const Progress& progress)
     }
     return true;
   };
-  const double largest = std::max({ totalPower[0], totalPower[1], totalPower[2] });
-  FixedPointSums collectedSums(this->Nodes.size() * 3, largest);
+  std::array<double, 3> total{};
+  for (const Emitter& emitter : this->Emitters)
+  {
+    for (int c = 0; c < channels; ++c)
+    {
+      total[c] += emitter.Power[c];
+    }
+  }
+  FixedPointSums collectedSums(this->Nodes.size() * 3, std::max({ total[0], total[1], total[2] }));
   ReceiverPass counting(*this, &collectedSums);
   if (!run(counting, 0.0, 0.5))
   {
@@ -850,31 +1187,17 @@ bool DirectLight::Compute(const Progress& progress)
   }
   this->Conserve(collected);
   ReceiverPass shading(*this, nullptr);
-  if (!this->Nodes.empty())
+  if (!run(shading, 0.5, 0.5))
   {
-    if (!run(shading, 0.5, 0.5))
-    {
-      return false;
-    }
+    return false;
   }
-  else
+  for (std::size_t e = 0; e < this->Emitters.size(); ++e)
   {
-    // Nothing emits: the outputs stay 0.
-    if (progress && !progress(1.0))
+    const Emitter& emitter = this->Emitters[e];
+    for (int c = 0; c < channels; ++c)
     {
-      return false;
-    }
-  }
-  for (std::size_t n = 0; n < this->Nodes.size(); ++n)
-  {
-    const Cluster& node = this->Nodes[n];
-    if (node.Children[0] < 0)
-    {
-      const Emitter& emitter = this->Emitters[node.Begin];
-      for (int c = 0; c < channels; ++c)
-      {
-        this->EscapedPower[emitter.Voxel * channels + c] = emitter.Escape[c] * this->NodeScale[n][c];
-      }
+      this->EscapedPower[emitter.Voxel * channels + c] =
+        emitter.Escape[c] * this->NodeScale[this->LeafOf[e]][c];
     }
   }
   this->RaysPerReceiver = voxels > 0 ? shading.CountRays() / voxels : 0.0;

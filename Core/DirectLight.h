@@ -11,10 +11,12 @@
  * binary tree (an opening-angle criterion, as in Barnes-Hut and Lightcuts, so that the clusters per
  * receiver grow with the log of the emitters), each cluster's light travels to the receiver along
  * one ray of exact transmittance (voxel traversal), and enters the receiver's cell model as the
- * radiance of the pixel that looks at it. Emitters next to the receiver are sampled at sub-voxel
- * points. The direct light is made conservative per emitter: the power all receivers collect from
- * it plus what escapes the grid along its own rays is scaled to the power it emits, so that the
- * direct pass delivers plus lets escape exactly what the emitters emit.
+ * radiance of the pixel that looks at it. Translucent emitters send their volume emission, opaque
+ * ones the light of their faces that no opaque neighbour covers. Emitters within NearField voxels
+ * of a receiver (per axis) subtend many of its pixels: there its own pixels' rays gather them,
+ * as the global cube does. The direct light is made conservative per emitter: the power all
+ * receivers collect from it plus what escapes the grid along its own rays is scaled to the power
+ * it emits, so that the direct pass delivers plus lets escape exactly what the emitters emit.
  */
 #ifndef globalcube_DirectLight_h
 #define globalcube_DirectLight_h
@@ -22,6 +24,7 @@
 #include <array>
 #include <cstddef>
 #include <functional>
+#include <utility>
 #include <vector>
 
 namespace globalcube
@@ -40,7 +43,7 @@ public:
     /// A cluster stands for its emitters where its size over its distance from the receiver is
     /// below this (radians); smaller is more accurate and costs more clusters per receiver.
     double OpeningAngle = 0.25;
-    /// Emitters within this many voxels of a receiver (per axis) are sampled at sub-voxel points.
+    /// Emitters within this many voxels of a receiver (per axis) are gathered by its pixels' rays.
     int NearField = 2;
   };
 
@@ -98,6 +101,9 @@ private:
     std::array<double, 3> Radiance;
     std::array<double, 3> Power;
     std::array<double, 3> Escape;
+    /// Per face and channel where the voxel is opaque: S times the face's area where no opaque
+    /// voxel covers the face (it then radiates as a Lambertian surface), else 0.
+    std::array<std::array<double, 3>, 6> FaceIntensity;
   };
   /// A node of the emitter tree: the emitters [Begin, End) in tree order.
   struct Cluster
@@ -106,13 +112,27 @@ private:
     std::size_t End;
     std::array<int, 3> Lower; ///< voxel index bounds, inclusive
     std::array<int, 3> Upper;
-    std::array<double, 3> Centre; ///< power-weighted, world coordinates from the grid's corner
+    /// The translucent emitters' power-weighted centre, world coordinates from the grid's corner.
+    std::array<double, 3> Centre;
+    /// Per face direction, the intensity-weighted centre of the opaque emitters' uncovered faces.
+    std::array<std::array<double, 3>, 6> FaceCentre;
     std::array<double, 3> Power;  ///< per channel
-    std::array<int, 2> Children;  ///< -1, -1 for a single emitter
+    /// Per channel, the power its emitters send beyond their neighbours (the weight of each
+    /// emitter's share of the cluster's light).
+    std::array<double, 3> Shining;
+    /// Per channel, the intensity of the translucent emitters (their power over 4 pi), and per
+    /// face direction that of the opaque emitters' uncovered faces (Emitter::FaceIntensity).
+    std::array<double, 3> Isotropic;
+    std::array<std::array<double, 3>, 6> FaceIntensity;
+    std::array<int, 2> Children; ///< -1, -1 for a single emitter
   };
   class ReceiverPass;
 
+  /// The emitters, their tree, and the receivers near them.
+  void FindEmitters();
   int BuildNode(std::size_t begin, std::size_t end);
+  /// The emitter of @p voxel (index into Emitters), or -1.
+  int EmitterAt(std::size_t voxel) const;
   void EscapeOfEmitters();
   /// The conservative factors per emitter and node from the power collected per node.
   void Conserve(const std::vector<double>& collected);
@@ -124,6 +144,10 @@ private:
 
   std::vector<Emitter> Emitters; ///< in tree order
   std::vector<Cluster> Nodes;    ///< Nodes[0] is the root
+  std::vector<int> LeafOf;       ///< per emitter: its leaf node
+  /// (voxel, emitter) in voxel order, and per voxel whether an emitter is within NearField.
+  std::vector<std::pair<std::size_t, int>> EmitterOfVoxel;
+  std::vector<bool> NearEmitter;
   /// Per node (and leaf emitter) and channel: the factor that makes its direct light conservative.
   std::vector<std::array<double, 3>> NodeScale;
 
