@@ -36,6 +36,22 @@ struct Transmission
 /// Optical depths beyond which the direct light is dropped (exp(-50) of the source).
 constexpr double NegligibleDepth = 50.0;
 
+/// The length unit of the geometry: the longest voxel edge. Points and distances are measured in
+/// it, on the voxel's shape, so that a grid scaled as a whole gives the same rays bit for bit.
+double UnitOf(const Medium& medium)
+{
+  const std::array<double, 3>& h = medium.GetSpacing();
+  return std::max({ h[0], h[1], h[2] });
+}
+
+/// The voxel's edges in that unit.
+std::array<double, 3> ShapeOf(const Medium& medium)
+{
+  const std::array<double, 3>& h = medium.GetSpacing();
+  const double unit = UnitOf(medium);
+  return { h[0] / unit, h[1] / unit, h[2] / unit };
+}
+
 /// The voxel index along axis @p a of the point at @p x (clamped to the grid).
 int CellOf(double x, double spacing, int extent)
 {
@@ -52,7 +68,8 @@ Transmission Transmit(const Medium& medium, const Point& from, const Point& to,
   const std::array<int, 3>* lower = nullptr, const std::array<int, 3>* upper = nullptr)
 {
   const std::array<int, 3>& extent = medium.GetExtent();
-  const std::array<double, 3>& h = medium.GetSpacing();
+  const std::array<double, 3> h = ShapeOf(medium);
+  const double unit = UnitOf(medium);
   const int channels = medium.GetNumberOfChannels();
   std::array<int, 3> cell{};
   std::array<int, 3> step{};
@@ -90,7 +107,7 @@ Transmission Transmit(const Medium& medium, const Point& from, const Point& to,
     {
       return result;
     }
-    const double chord = (end - t) * length;
+    const double chord = (end - t) * length * unit;
     if (!first && chord > 0.0)
     {
       const std::size_t voxel = medium.Index(cell[0], cell[1], cell[2]);
@@ -245,7 +262,7 @@ private:
     receiver.Voxel = p;
     receiver.Index = { static_cast<int>(p % extent[0]), static_cast<int>((p / extent[0]) % extent[1]),
       static_cast<int>(p / (static_cast<std::size_t>(extent[0]) * extent[1])) };
-    receiver.Centre = CentreOf(receiver.Index, this->TheMedium.GetSpacing());
+    receiver.Centre = CentreOf(receiver.Index, ShapeOf(this->TheMedium));
     receiver.Thick = this->ThickOf(p);
     for (int c = 0; c < this->Channels; ++c)
     {
@@ -313,7 +330,7 @@ private:
   /// Whether @p node is small enough, seen from the receiver, to stand for its emitters.
   bool Accepts(const Receiver& receiver, const Cluster& node) const
   {
-    const std::array<double, 3>& h = this->TheMedium.GetSpacing();
+    const std::array<double, 3> h = ShapeOf(this->TheMedium);
     double gap = 0.0;
     double size = 0.0;
     for (int a = 0; a < 3; ++a)
@@ -337,7 +354,7 @@ private:
   void AddCluster(const Receiver& receiver, int n, std::vector<int>& touched)
   {
     const Cluster& node = this->Light.Nodes[n];
-    const std::array<double, 3>& h = this->TheMedium.GetSpacing();
+    const std::array<double, 3> h = ShapeOf(this->TheMedium);
     const auto send = [&](const Point& at, int face)
     {
       Point direction{};
@@ -397,7 +414,7 @@ private:
   void AddEmitter(const Receiver& receiver, int n, std::vector<int>& touched)
   {
     const Emitter& emitter = this->Light.Emitters[this->Light.Nodes[n].Begin];
-    const std::array<double, 3>& h = this->TheMedium.GetSpacing();
+    const std::array<double, 3> h = ShapeOf(this->TheMedium);
     const Point centre = CentreOf(emitter.Index, h);
     bool translucent = false;
     bool opaque = false;
@@ -472,7 +489,8 @@ private:
     {
       if (direction[a] != 0.0)
       {
-        centreExit = std::min(centreExit, 0.5 * h[a] / std::fabs(direction[a]));
+        centreExit =
+          std::min(centreExit, 0.5 * h[a] * UnitOf(this->TheMedium) / std::fabs(direction[a]));
       }
     }
     double secondMoment = 0.0;
@@ -525,10 +543,11 @@ private:
     const CubeTables& tables = this->Light.Tables;
     const int k = PixelAlong(tables, direction);
     const CubePixel& pixel = tables.GetPixel(k);
+    const double unit2 = UnitOf(this->TheMedium) * UnitOf(this->TheMedium);
     for (int c = 0; c < this->Channels; ++c)
     {
       // Irradiance-like: the intensity towards the receiver over the squared distance.
-      const double arriving = intensity[c] * std::exp(-path.Depth[c]) / distance2;
+      const double arriving = intensity[c] * std::exp(-path.Depth[c]) / (distance2 * unit2);
       if (!(arriving > 0.0))
       {
         continue;
@@ -824,7 +843,7 @@ int DirectLight::EmitterAt(std::size_t voxel) const
 
 int DirectLight::BuildNode(std::size_t begin, std::size_t end)
 {
-  const std::array<double, 3>& h = this->Emitting.GetSpacing();
+  const std::array<double, 3> h = ShapeOf(this->Emitting);
   Cluster node{};
   node.Begin = begin;
   node.End = end;
@@ -999,7 +1018,7 @@ void DirectLight::EscapeOfEmitters()
   const Medium& medium = this->Emitting;
   const int channels = medium.GetNumberOfChannels();
   const std::array<int, 3>& extent = medium.GetExtent();
-  const std::array<double, 3>& h = medium.GetSpacing();
+  const std::array<double, 3> h = ShapeOf(medium);
   // The transmittance per channel from @p from along @p pixel to the grid's boundary.
   const auto escaping = [&](const Point& from, const CubePixel& pixel)
   {

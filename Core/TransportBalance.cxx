@@ -392,7 +392,7 @@ bool BalanceTransport(const Medium& medium, const CubeTables& tables, const Cell
       // face the cell model can produce non-negative: with isotropic scattering a face is at
       // least P_u times the mean (S_f = Q e + R (P_u cbar + (1 - P_u) c_f), cbar the mean of the
       // c_f). Opaque voxels (P_u = 0) and anisotropic ones are corrected face by face.
-      double shared = medium.Anisotropy[v * channels + c] == 0.0f ? 1.0 : 0.0;
+      double shared = medium.Anisotropy[v * channels + c] == 0.0f && !std::isinf(sigma) ? 1.0 : 0.0;
       for (int f = 0; f < FaceCount; ++f)
       {
         const double excess = balance.Correction[at(f)] - whole;
