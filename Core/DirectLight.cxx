@@ -271,46 +271,161 @@ private:
     }
     std::vector<int>& touched = this->Touched.Local();
     touched.clear();
+    double total = 0.0; // the light so far at the receiver, summed over the channels
     if (this->Light.NearEmitter[p])
     {
-      this->GatherNearField(receiver, touched);
+      total += this->GatherNearField(receiver, touched);
     }
-    const int nearField = this->Light.Settings.NearField;
-    int stack[128];
-    int depth = 0;
-    stack[depth++] = 0;
-    while (depth > 0)
+    // The cut: a cluster stands for its emitters where it looks small (the opening angle) or
+    // where a bound on its light is below ClusterError times the receiver's light (Lightcuts);
+    // else the cluster with the largest bound is refined. The receiver's light for the criterion
+    // is the near field's and the clusters' unshadowed; rays go only to the clusters of the cut.
+    std::vector<CutEntry>& cut = this->Cut.Local();
+    cut.clear();
+    const auto byBound = [](const CutEntry& x, const CutEntry& y) { return x.Bound < y.Bound; };
+    const auto expand = [&](int n)
     {
-      const int n = stack[--depth];
       const Cluster& node = this->Light.Nodes[n];
-      bool near = true;
-      for (int a = 0; a < 3; ++a)
+      CutEntry entry{ 0.0, n, 0.0 };
+      if (!this->Outside(receiver, node))
       {
-        near = near && node.Lower[a] >= receiver.Index[a] - nearField &&
-          node.Upper[a] <= receiver.Index[a] + nearField;
-      }
-      if (near)
-      {
-        continue; // its emitters are all in the near field
-      }
-      if (node.Children[0] < 0)
-      {
-        this->AddEmitter(receiver, n, touched);
-      }
-      else if (this->Accepts(receiver, node))
-      {
-        this->AddCluster(receiver, n, touched);
+        entry.Bound = node.Children[0] < 0 ? 0.0 : INFINITY; // a leaf: in the near field
+        entry.Node = node.Children[0] < 0 ? -1 : n;
       }
       else
       {
-        stack[depth++] = node.Children[1];
-        stack[depth++] = node.Children[0];
+        entry.Estimate = this->Unshadowed(receiver, node);
+        entry.Bound = this->Small(receiver, node) ? 0.0 : this->Bound(receiver, node);
+      }
+      total += entry.Estimate;
+      cut.push_back(entry);
+      std::push_heap(cut.begin(), cut.end(), byBound);
+    };
+    expand(0);
+    while (!cut.empty() && cut.front().Bound > this->Light.Settings.ClusterError * total)
+    {
+      std::pop_heap(cut.begin(), cut.end(), byBound);
+      const CutEntry refined = cut.back();
+      cut.pop_back();
+      total -= refined.Estimate;
+      const Cluster& node = this->Light.Nodes[refined.Node];
+      if (node.Children[0] >= 0)
+      {
+        expand(node.Children[0]);
+        expand(node.Children[1]);
+      }
+    }
+    for (const CutEntry& entry : cut)
+    {
+      if (entry.Node >= 0)
+      {
+        if (this->Light.Nodes[entry.Node].Children[0] < 0)
+        {
+          this->AddEmitter(receiver, entry.Node, touched);
+        }
+        else
+        {
+          this->AddCluster(receiver, entry.Node, touched);
+        }
       }
     }
     if (!this->Collected)
     {
       this->Update(receiver, touched);
     }
+  }
+
+  /// Whether all of @p node's emitters lie beyond the receiver's near field (none is gathered by
+  /// its pixels' rays): only then does it stand for them.
+  bool Outside(const Receiver& receiver, const Cluster& node) const
+  {
+    const int nearField = this->Light.Settings.NearField;
+    for (int a = 0; a < 3; ++a)
+    {
+      if (node.Upper[a] < receiver.Index[a] - nearField ||
+        node.Lower[a] > receiver.Index[a] + nearField)
+      {
+        return true;
+      }
+    }
+    return false;
+  }
+
+  /// Whether @p node looks small from the receiver: its size over its distance is below the
+  /// opening angle (Barnes-Hut), so that its representative rays stand for it.
+  bool Small(const Receiver& receiver, const Cluster& node) const
+  {
+    const std::array<double, 3> h = ShapeOf(this->TheMedium);
+    double gap = 0.0;
+    double size = 0.0;
+    for (int a = 0; a < 3; ++a)
+    {
+      const double lower = node.Lower[a] * h[a];
+      const double upper = (node.Upper[a] + 1) * h[a];
+      const double x = receiver.Centre[a];
+      const double outside = x < lower ? lower - x : (x > upper ? x - upper : 0.0);
+      gap += outside * outside;
+      size += (upper - lower) * (upper - lower);
+    }
+    const double angle = this->Light.Settings.OpeningAngle;
+    return size < angle * angle * gap;
+  }
+
+  /// The light of @p node at the receiver without shadows, summed over the channels: its whole
+  /// intensity from its centre over the squared distance.
+  double Unshadowed(const Receiver& receiver, const Cluster& node) const
+  {
+    const std::array<double, 3> h = ShapeOf(this->TheMedium);
+    const double unit = UnitOf(this->TheMedium);
+    double distance2 = 0.0;
+    double intensity = 0.0;
+    for (int a = 0; a < 3; ++a)
+    {
+      const double d = 0.5 * (node.Lower[a] + node.Upper[a] + 1) * h[a] - receiver.Centre[a];
+      distance2 += d * d;
+    }
+    for (int c = 0; c < this->Channels; ++c)
+    {
+      intensity += node.Isotropic[c];
+      for (int f = 0; f < FaceCount; ++f)
+      {
+        intensity += node.FaceIntensity[f][c] / M_PI;
+      }
+    }
+    return intensity / (distance2 * unit * unit);
+  }
+
+  /// A bound on the light of @p node at the receiver, summed over the channels: its largest
+  /// intensity (twice the isotropic part bounds a translucent emitter's collision cross-section
+  /// over its mean) over the squared distance to its box; 0 for a single emitter (nothing to
+  /// refine).
+  double Bound(const Receiver& receiver, const Cluster& node) const
+  {
+    if (node.Children[0] < 0)
+    {
+      return 0.0;
+    }
+    const std::array<double, 3> h = ShapeOf(this->TheMedium);
+    const double unit = UnitOf(this->TheMedium);
+    double gap = 0.0;
+    for (int a = 0; a < 3; ++a)
+    {
+      const double lower = node.Lower[a] * h[a];
+      const double upper = (node.Upper[a] + 1) * h[a];
+      const double x = receiver.Centre[a];
+      const double outside = x < lower ? lower - x : (x > upper ? x - upper : 0.0);
+      gap += outside * outside;
+    }
+    double intensity = 0.0;
+    for (int c = 0; c < this->Channels; ++c)
+    {
+      intensity += 2.0 * node.Isotropic[c];
+      for (int f = 0; f < FaceCount; ++f)
+      {
+        intensity += node.FaceIntensity[f][c];
+      }
+    }
+    return gap > 0.0 ? intensity / (gap * unit * unit) : INFINITY;
   }
 
   ThickChannels<3> ThickOf(std::size_t p) const
@@ -325,24 +440,6 @@ private:
       return thick;
     }
     return ThickChannelsOf<3>(this->TheMedium, p, this->Light.Cell.GetOptions().ShadeAllFaces);
-  }
-
-  /// Whether @p node is small enough, seen from the receiver, to stand for its emitters.
-  bool Accepts(const Receiver& receiver, const Cluster& node) const
-  {
-    const std::array<double, 3> h = ShapeOf(this->TheMedium);
-    double gap = 0.0;
-    double size = 0.0;
-    for (int a = 0; a < 3; ++a)
-    {
-      const double lower = node.Lower[a] * h[a];
-      const double upper = (node.Upper[a] + 1) * h[a];
-      const double x = receiver.Centre[a];
-      const double outside = x < lower ? lower - x : (x > upper ? x - upper : 0.0);
-      gap += outside * outside;
-      size += (upper - lower) * (upper - lower);
-    }
-    return size < this->Light.Settings.OpeningAngle * this->Light.Settings.OpeningAngle * gap;
   }
 
   /**
@@ -690,8 +787,9 @@ private:
    * neighbour's own ray through the box and, where the neighbour emits, its own light through
    * its half chord.
    */
-  void GatherNearField(const Receiver& receiver, std::vector<int>& touched)
+  double GatherNearField(const Receiver& receiver, std::vector<int>& touched)
   {
+    double total = 0.0;
     const CubeTables& tables = this->Light.Tables;
     const Medium& medium = this->TheMedium;
     const std::array<int, 3>& extent = medium.GetExtent();
@@ -709,6 +807,7 @@ private:
             slot[a] = light == SlotLight::CentreRay ? radiance : 0.0;
           }
           this->Deposit(receiver, k, c, radiance, slot, this->Light.LeafOf[emitter], touched);
+          total += pixel.SolidAngle * radiance;
         });
       if (!receiver.Thick.Any)
       {
@@ -748,6 +847,7 @@ private:
         }
       }
     }
+    return total;
   }
 
   /// The receiver's cell model from the direct light: b, and its share of the outputs.
@@ -803,10 +903,20 @@ private:
     touched.clear();
   }
 
+  /// A cluster in the cut: a bound on its light, and its unshadowed light (Node -1: a leaf in
+  /// the near field, gathered by the pixels' rays).
+  struct CutEntry
+  {
+    double Bound;
+    int Node;
+    double Estimate;
+  };
+
   DirectLight& Light;
   const Medium& TheMedium;
   const int Channels;
   FixedPointSums* Collected;
+  vtkSMPThreadLocal<std::vector<CutEntry>> Cut;
   vtkSMPThreadLocal<std::vector<float>> Radiance;
   vtkSMPThreadLocal<std::vector<float>> FaceRadiance;
   vtkSMPThreadLocal<std::vector<int>> Touched;

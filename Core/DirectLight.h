@@ -8,8 +8,9 @@
  * The faces of the global cube are split into the emitters' own light D = Q e and the scattered
  * light X. The relaxation solves X = b + K X, where b, the faces the direct light makes by its
  * first scattering, comes from here: at every receiver the emitters are cut into clusters of a
- * binary tree (an opening-angle criterion, as in Barnes-Hut and Lightcuts, so that the clusters per
- * receiver grow with the log of the emitters), each cluster's light travels to the receiver along
+ * binary tree (a cluster stands for its emitters where it looks small from the receiver, as in
+ * Barnes-Hut, or where a bound on its light is a small share of the receiver's, as in
+ * Lightcuts; so the clusters per receiver grow with the log of the emitters), each cluster's light travels to the receiver along
  * one ray of exact transmittance (voxel traversal), and enters the receiver's cell model as the
  * radiance of the pixel that looks at it. Translucent emitters send their volume emission, opaque
  * ones the light of their faces that no opaque neighbour covers. Emitters within NearField voxels
@@ -41,8 +42,11 @@ public:
   struct Options
   {
     /// A cluster stands for its emitters where its size over its distance from the receiver is
-    /// below this (radians); smaller is more accurate and costs more clusters per receiver.
+    /// below this (radians; Barnes-Hut's opening angle)...
     double OpeningAngle = 0.25;
+    /// ... or where a bound on its light is below this share of the receiver's direct light (the
+    /// Lightcuts criterion). Both 0: every emitter is aimed at.
+    double ClusterError = 0.01;
     /// Emitters within this many voxels of a receiver (per axis) are gathered by its pixels' rays.
     int NearField = 2;
   };
