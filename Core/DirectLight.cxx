@@ -33,6 +33,10 @@ struct Transmission
   bool Blocked = false;
 };
 
+/// The largest optical size (the largest extinction of its translucent emitters times its
+/// diagonal) of a cluster that stands for its emitters.
+constexpr double ThinCluster = 0.05;
+
 /// Optical depths beyond which the direct light is dropped (exp(-50) of the source).
 constexpr double NegligibleDepth = 50.0;
 
@@ -352,7 +356,8 @@ private:
   }
 
   /// Whether @p node looks small from the receiver: its size over its distance is below the
-  /// opening angle (Barnes-Hut), so that its representative rays stand for it.
+  /// opening angle (Barnes-Hut), and it is optically thin, so that its representative rays stand
+  /// for it.
   bool Small(const Receiver& receiver, const Cluster& node) const
   {
     const std::array<double, 3> h = ShapeOf(this->TheMedium);
@@ -368,7 +373,11 @@ private:
       size += (upper - lower) * (upper - lower);
     }
     const double angle = this->Light.Settings.OpeningAngle;
-    return size < angle * angle * gap;
+    // Its path ends where it enters the cluster's box: the light of translucent emitters inside
+    // is attenuated on the way out by up to its optical size, which must stay small.
+    const double unit = UnitOf(this->TheMedium);
+    const double opticalSize = node.Extinction * std::sqrt(size) * unit;
+    return size < angle * angle * gap && opticalSize <= ThinCluster;
   }
 
   /// The light of @p node at the receiver without shadows, summed over the channels: its whole
@@ -992,6 +1001,8 @@ int DirectLight::BuildNode(std::size_t begin, std::size_t end)
       }
       node.Isotropic[c] += emitter.Power[c] / (4.0 * M_PI);
       node.Shining[c] += emitter.Power[c];
+      node.Extinction = std::max<double>(
+        node.Extinction, this->Emitting.Extinction[emitter.Voxel * channels + c]);
       for (int a = 0; a < 3; ++a)
       {
         node.Centre[a] += emitter.Power[c] * centre[a];

@@ -128,6 +128,7 @@ private:
     /// face direction that of the opaque emitters' uncovered faces (Emitter::FaceIntensity).
     std::array<double, 3> Isotropic;
     std::array<std::array<double, 3>, 6> FaceIntensity;
+    double Extinction; ///< the largest of its translucent emitters, any channel
     std::array<int, 2> Children; ///< -1, -1 for a single emitter
   };
   class ReceiverPass;
