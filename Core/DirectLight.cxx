@@ -211,6 +211,7 @@ public:
     , TheMedium(light.Emitting)
     , Channels(light.Emitting.GetNumberOfChannels())
     , Collected(collected)
+    , CentreShift(std::array<double, 3>{})
     , Rays(0.0)
   {
   }
@@ -649,7 +650,17 @@ private:
     const CubeTables& tables = this->Light.Tables;
     const int k = PixelAlong(tables, direction);
     const CubePixel& pixel = tables.GetPixel(k);
-    const double unit2 = UnitOf(this->TheMedium) * UnitOf(this->TheMedium);
+    const double unit = UnitOf(this->TheMedium);
+    const double unit2 = unit * unit;
+    const std::array<double, 3> h = ShapeOf(this->TheMedium);
+    double centreExit = INFINITY;
+    for (int a = 0; a < 3; ++a)
+    {
+      if (direction[a] != 0.0)
+      {
+        centreExit = std::min(centreExit, 0.5 * h[a] * unit / std::fabs(direction[a]));
+      }
+    }
     for (int c = 0; c < this->Channels; ++c)
     {
       // Irradiance-like: the intensity towards the receiver over the squared distance.
@@ -665,6 +676,17 @@ private:
         slot[a] = radiance * this->SlotTransmittance(receiver, k, a, c);
       }
       this->Deposit(receiver, k, c, radiance, slot, n, touched);
+      if (!this->Collected)
+      {
+        // G at the centre: the cell model passes the pixel's light through the receiver's half
+        // chord along the pixel; this light comes along the exact direction.
+        const double sigma = receiver.Extinction[c];
+        const double exact = std::isinf(sigma) ? 0.0 : std::exp(-sigma * centreExit);
+        const double alongPixel =
+          std::isinf(sigma) ? 0.0 : std::exp(-sigma * tables.GetReceiverExit(k));
+        this->CentreShift.Local()[c] +=
+          this->Light.NodeScale[n][c] * arriving * (exact - alongPixel);
+      }
     }
   }
 
@@ -894,11 +916,12 @@ private:
         this->Light.EmitterFaces[face] = static_cast<float>(own.Faces[f]);
       }
       this->Light.Radiosity[n] = static_cast<float>(direct.MeanRadiance + own.MeanRadiance);
-      this->Light.IncidentRadiation[n] =
-        static_cast<float>(direct.IncidentRadiation + own.IncidentRadiation);
+      this->Light.IncidentRadiation[n] = static_cast<float>(std::max(
+        0.0, direct.IncidentRadiation + own.IncidentRadiation + this->CentreShift.Local()[c]));
       this->Light.AbsorbedPower[n] = direct.AbsorbedPower + own.AbsorbedPower;
       this->Light.EmittedPower[n] = own.EmittedPower;
     }
+    this->CentreShift.Local() = {};
     for (int entry : touched)
     {
       radiance[entry] = 0.0f;
@@ -929,6 +952,8 @@ private:
   vtkSMPThreadLocal<std::vector<float>> Radiance;
   vtkSMPThreadLocal<std::vector<float>> FaceRadiance;
   vtkSMPThreadLocal<std::vector<int>> Touched;
+  /// Per channel, what G at the receiver's centre gains from the exact half chords (Arrive).
+  vtkSMPThreadLocal<std::array<double, 3>> CentreShift;
   vtkSMPThreadLocal<double> Rays;
 };
 
