@@ -12,6 +12,8 @@
  * - hierarchy: each HierarchyLevels of --levels-list that the grid has, each RadiosityThreshold of
  *   --thresholds and each FinalGathers of --final-gathers, at R = --framebuffer, --tolerance;
  * - backend: the flat solve at R = 8, --tolerance, on the OpenGL backend (--device);
+ * - directlight: the flat solve at each R of --framebuffers below the reference's with the direct
+ *   light on and off (the framebuffer group leaves it to the effects analysis);
  * - preset: the four accuracy presets as ApplyAccuracy sets them for the scene.
  * A row scores its seconds (wall time; and the process's CPU seconds, which other jobs on a shared
  * machine do not inflate), the peak resident memory of the process during its run, and the RMS
@@ -54,14 +56,15 @@ enum class AccuracyGroup
   Acceleration,
   Hierarchy,
   Backend,
+  DirectLight,
   Preset
 };
 
 template <>
 struct ChoiceNames<AccuracyGroup>
 {
-  static constexpr std::array<const char*, 6> Names = { "Framebuffer", "Tolerance", "Acceleration",
-    "Hierarchy", "Backend", "Preset" };
+  static constexpr std::array<const char*, 7> Names = { "Framebuffer", "Tolerance", "Acceleration",
+    "Hierarchy", "Backend", "DirectLight", "Preset" };
 };
 
 namespace bench
@@ -122,7 +125,7 @@ struct AccuracyOptions
   int Reference = 128;
   std::vector<AccuracyGroup> Groups = { AccuracyGroup::FrameBuffer, AccuracyGroup::Tolerance,
     AccuracyGroup::Acceleration, AccuracyGroup::Hierarchy, AccuracyGroup::Backend,
-    AccuracyGroup::Preset };
+    AccuracyGroup::DirectLight, AccuracyGroup::Preset };
   std::vector<int> FrameBuffers = { 2, 4, 8, 16, 32, 64 };
   int FrameBufferSize = defaults::FrameBufferSize;
   std::vector<double> Tolerances = { 1e-2, 1e-3, 1e-4, 1e-5, 1e-6 };
@@ -166,7 +169,8 @@ bool SameRun(const AccuracySetting& a, const AccuracySetting& b)
     b.Group != MonteCarloGroup && a.OpenGL == b.OpenGL && x.FrameBufferSize == y.FrameBufferSize &&
     x.ConvergenceTolerance == y.ConvergenceTolerance &&
     x.MaximumIterations == y.MaximumIterations && x.Acceleration == y.Acceleration &&
-    x.KrylovDimension == y.KrylovDimension && x.HierarchyLevels == y.HierarchyLevels;
+    x.KrylovDimension == y.KrylovDimension && x.HierarchyLevels == y.HierarchyLevels &&
+    x.DirectLight == y.DirectLight;
   return same &&
     (x.HierarchyLevels == 0 ||
       (x.EmissionThreshold == y.EmissionThreshold && x.OpacityThreshold == y.OpacityThreshold &&
@@ -183,6 +187,7 @@ struct AccuracyRow
   double PeakMiB = 0.0;
   int Steps = 0;
   bool Converged = false;
+  bool DirectLight = false; ///< the direct pass ran
   double RmsG = 0.0;
   double MaxG = 0.0;
   double RmsRadiosity = 0.0;
@@ -292,6 +297,7 @@ public:
       row.PeakMiB = PeakMemorySinceResetMiB();
       row.Steps = static_cast<int>(result.Steps.size());
       row.Converged = result.Converged;
+      row.DirectLight = result.Direct.Ran;
       if (setting.Group == ReferenceGroup)
       {
         this->Reference = std::move(result);
@@ -436,6 +442,21 @@ private:
         case AccuracyGroup::Backend:
           settings.FrameBufferSize = BackendFrameBufferSize;
           add("backend opengl R " + std::to_string(BackendFrameBufferSize), token, settings, true);
+          break;
+        case AccuracyGroup::DirectLight:
+          for (int size : this->Options.FrameBuffers)
+          {
+            for (DirectLighting direct : { DirectLighting::On, DirectLighting::Off })
+            {
+              settings.FrameBufferSize = size;
+              settings.DirectLight = direct;
+              if (size < scene.ReferenceSize)
+              {
+                add("R " + std::to_string(size) + " direct light " + GetChoiceToken(direct), token,
+                  settings, false);
+              }
+            }
+          }
           break;
         case AccuracyGroup::Preset:
           for (Accuracy accuracy :
@@ -599,6 +620,7 @@ std::vector<Column<AccuracyRow>> AccuracyStudy::Columns() const
     { "acceleration",
       setting([](const SolverSettings& s) { return vtkVariant(GetChoiceToken(s.Acceleration)); }) },
     { "levels", setting([](const SolverSettings& s) { return vtkVariant(s.HierarchyLevels); }) },
+    { "direct_light", solved([](const Row& row) { return vtkVariant(row.DirectLight ? 1 : 0); }) },
     { "radiosity_threshold",
       hierarchy([](const SolverSettings& s) { return vtkVariant(s.RadiosityThreshold); }) },
     { "final_gathers",
