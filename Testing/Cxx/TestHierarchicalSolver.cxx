@@ -212,15 +212,23 @@ TEST(HierarchicalSolver, ConvergesToTheFlatSolveAsTheThresholdsDecrease)
 
 TEST(HierarchicalSolver, TheFlatSolveConvergesAsTheFrameBufferGrows)
 {
-  // The paper's Fig. 9 on a small scene: the error against R = 32 shrinks as R grows.
+  // The paper's Fig. 9 on a small scene: the error against R = 32 shrinks as R grows. The
+  // gather's own convergence: with the direct light (docs/method.md §4c) R = 8 is already within
+  // the reference's error.
   const Medium medium = ToMedium(SceneLibrary::Make("haze-block", 10));
+  const auto gatherOnly = [](int size)
+  {
+    SolverSettings settings = Settings(size, 0, 0.0);
+    settings.DirectLight = DirectLighting::Off;
+    return settings;
+  };
   SolverResult reference;
-  ASSERT_TRUE(FlatSolver(medium, Settings(32, 0, 0.0)).Solve(reference, {}, test::TestBackend()));
+  ASSERT_TRUE(FlatSolver(medium, gatherOnly(32)).Solve(reference, {}, test::TestBackend()));
   double previous = INFINITY;
   for (int size : { 2, 4, 8, 16 })
   {
     SolverResult result;
-    ASSERT_TRUE(FlatSolver(medium, Settings(size, 0, 0.0)).Solve(result, {}, test::TestBackend()));
+    ASSERT_TRUE(FlatSolver(medium, gatherOnly(size)).Solve(result, {}, test::TestBackend()));
     const double error = RelativeRms(result.IncidentRadiation, reference.IncidentRadiation);
     std::cout << "R = " << size << ": RMS difference of G to R = 32: " << error << "\n";
     EXPECT_LT(error, previous) << "R = " << size;
