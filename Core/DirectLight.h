@@ -70,6 +70,12 @@ public:
   /// b per face value ((voxel * 6 + face) * channels + channel): the light the direct light
   /// leaves each face with after its first scattering.
   const std::vector<float>& GetSourceFaces() const { return this->SourceFaces; }
+  /**
+   * Replace b by @p faces (as GetSourceFaces holds them): a coarse level of the hierarchy takes
+   * the voxels' b aggregated as the element tree aggregates faces, so that its leaves carry the
+   * light the final gathers start from.
+   */
+  void SetSourceFaces(std::vector<float> faces) { this->SourceFaces = std::move(faces); }
   /// D per face value: the emitters' own Q e.
   const std::vector<float>& GetEmitterFaces() const { return this->EmitterFaces; }
 

@@ -19,9 +19,9 @@ public:
     const TransportBalance& balance)
     : Scattered(std::move(scattered))
     , Light(light)
+    , Balance(balance)
     , Channels(static_cast<std::size_t>(balance.Channels))
   {
-    balance.EscapedPower(light.GetSourceFaces(), this->SourceEscape);
   }
 
   void LoadFaces(const std::vector<float>& faces) override
@@ -84,7 +84,9 @@ public:
     this->Scattered->StoreOutputs(outputs);
     outputs.Faces = this->Swept;
     // What the faces of b and the direct light add, which the scattered operator does not see.
-    this->Light.AddTo(outputs, this->SourceEscape);
+    std::vector<double> sourceEscape;
+    this->Balance.EscapedPower(this->Light.GetSourceFaces(), sourceEscape);
+    this->Light.AddTo(outputs, sourceEscape);
   }
   std::string GetDeviceDescription() const override
   {
@@ -94,8 +96,8 @@ public:
 private:
   std::unique_ptr<SweepOperator> Scattered;
   const DirectLight& Light;
+  const TransportBalance& Balance;
   const std::size_t Channels;
-  std::vector<double> SourceEscape;
   std::vector<std::size_t> Receivers;
   std::vector<float> Loaded;
   std::vector<float> Swept;

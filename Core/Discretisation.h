@@ -91,6 +91,15 @@ struct Discretisation
     }
     EmissionFaces(this->TheMedium, this->Cell, faces);
   }
+  /// With the direct light, its first-collision source replaced by @p faces
+  /// (DirectLight::SetSourceFaces).
+  void SetSourceFaces(std::vector<float> faces)
+  {
+    if (this->Direct)
+    {
+      this->Direct->SetSourceFaces(std::move(faces));
+    }
+  }
   /// The faces of the result from the relaxed ones: with the direct light, the emitters' own added.
   void AddEmitterFaces(std::vector<float>& faces) const
   {

@@ -60,8 +60,9 @@ ElementTree::ElementTree(const MediumHierarchy& media, std::vector<std::vector<f
   this->Synchronise();
 }
 
-void ElementTree::SetEmission(std::vector<std::vector<float>> emission)
+void ElementTree::SetEmission(std::vector<std::vector<float>> emission, bool ownEmissionBelow)
 {
+  this->OwnEmissionBelow = ownEmissionBelow;
   for (std::size_t m = 0; m < this->Levels.size(); ++m)
   {
     this->Levels[m].Emission = std::move(emission[m]);
@@ -193,8 +194,14 @@ void ElementTree::Synchronise()
       this->ForEachChild(m, cell,
         [&](std::size_t child, unsigned)
         {
-          std::copy_n(level.Faces.begin() + cell * FaceCount * channels, FaceCount * channels,
-            finer.Faces.begin() + child * FaceCount * channels);
+          const std::size_t from = cell * FaceCount * channels;
+          const std::size_t to = child * FaceCount * channels;
+          std::copy_n(level.Faces.begin() + from, FaceCount * channels, finer.Faces.begin() + to);
+          for (int n = 0; this->OwnEmissionBelow && n < FaceCount * channels; ++n)
+          {
+            finer.Faces[to + n] = std::max(
+              0.0f, finer.Faces[to + n] - level.Emission[from + n] + finer.Emission[to + n]);
+          }
           for (const auto values : CellValues)
           {
             std::copy_n((level.*values).begin() + cell * channels, channels,

@@ -80,9 +80,12 @@ public:
 
   /**
    * Replace the Emission of every level by @p emission (as the constructor takes it) while
-   * nothing is refined: the top level's leaves then show it.
+   * nothing is refined: the top level's leaves then show it. With @p ownEmissionBelow, a leaf's
+   * values repeated in the cells it covers (Synchronise) carry each cell's own Emission in place
+   * of the leaf's: for a first-collision source (DirectLight.h), exact per voxel where the
+   * scattered light is smooth.
    */
-  void SetEmission(std::vector<std::vector<float>> emission);
+  void SetEmission(std::vector<std::vector<float>> emission, bool ownEmissionBelow = false);
 
   /// The coarsest level, M (level 0: the voxels).
   int GetTopLevel() const { return static_cast<int>(this->Levels.size()) - 1; }
@@ -116,7 +119,7 @@ public:
   /**
    * Averages the values of split cells from their children (a face of the parent from its
    * children's faces on that side: the light that leaves the parent there), level by level
-   * upwards, then repeats every leaf's values in the cells it covers, downwards.
+   * upwards, then repeats every leaf's values in the cells it covers, downwards (SetEmission).
    */
   void Synchronise();
 
@@ -138,6 +141,7 @@ private:
   const int Channels;
   std::vector<ElementLevel> Levels;
   std::size_t LeafCount = 0;
+  bool OwnEmissionBelow = false; ///< SetEmission
 };
 
 template <typename Visit>

@@ -84,6 +84,44 @@ std::vector<std::vector<float>> LevelEmission(const LevelDiscretisations& levels
   return emission;
 }
 
+/// The faces of level @p m's cells from the faces @p finer of level m - 1: each face the mean of
+/// the children's faces on its side (as ElementTree::Synchronise aggregates them).
+std::vector<float> AggregateFaces(const ElementTree& tree, int m, const std::vector<float>& finer)
+{
+  const int channels = tree.GetNumberOfChannels();
+  const std::size_t cells = tree.GetLevel(m).State.size();
+  std::vector<float> faces(cells * FaceCount * channels, 0.0f);
+  for (std::size_t cell = 0; cell < cells; ++cell)
+  {
+    std::array<double, FaceCount * 3> sums{};
+    std::array<int, FaceCount> counts{};
+    tree.ForEachChild(m, cell,
+      [&](std::size_t child, unsigned onParent)
+      {
+        for (int f = 0; f < FaceCount; ++f)
+        {
+          if (onParent & (1u << f))
+          {
+            ++counts[f];
+            for (int c = 0; c < channels; ++c)
+            {
+              sums[f * channels + c] += finer[(child * FaceCount + f) * channels + c];
+            }
+          }
+        }
+      });
+    for (int f = 0; f < FaceCount; ++f)
+    {
+      for (int c = 0; c < channels && counts[f] > 0; ++c)
+      {
+        faces[(cell * FaceCount + f) * channels + c] =
+          static_cast<float>(sums[f * channels + c] / counts[f]);
+      }
+    }
+  }
+  return faces;
+}
+
 /// Copies the per-cell values @p swept of the leaves @p leaves into @p values.
 void CopyLeafValues(const std::vector<float>& swept, const std::vector<std::size_t>& leaves,
   int channels, std::vector<float>& values)
@@ -278,7 +316,15 @@ public:
     }
     if (this->Levels[0]->GetDirectLight())
     {
-      this->Tree.SetEmission(LevelEmission(this->Levels));
+      // Every level's first-collision source is the voxels', aggregated as the tree aggregates
+      // faces: the final gathers then start from the source the leaves carried.
+      for (int m = 1; m <= top; ++m)
+      {
+        std::vector<float> finer;
+        this->Levels[m - 1]->SourceFaces(finer);
+        this->Levels[m]->SetSourceFaces(AggregateFaces(this->Tree, m, finer));
+      }
+      this->Tree.SetEmission(LevelEmission(this->Levels), true);
     }
     bool converged = true;
     for (int stage = top; stage >= 0; --stage)
