@@ -206,3 +206,38 @@ TEST(Effects, ThePhaseFunctionOnlyWhereAnAnisotropyIsSet)
   EXPECT_TRUE(Says(anisotropic, "Henyey-Greenstein phase in 1 voxels")) << anisotropic.Effects;
   EXPECT_GT(LargestDifference(anisotropic.Faces, shortcut.Faces), 1e-4);
 }
+
+TEST(Effects, TheDirectLightWhereTheEmissionIsCompactAndTheSummarySaysWhy)
+{
+  // A point source (one emitting voxel) calls for the direct light; an isothermal medium (every
+  // voxel emits) does not; On and Off force it either way. The run's effects say which and why.
+  const Medium compact = ToMedium(SceneLibrary::Make("point-source", 9, { { "c", 0.0 } }));
+  const Medium spread = ToMedium(SceneLibrary::Make("isothermal-cube", 8));
+  SolverSettings settings;
+  settings.FrameBufferSize = 2;
+  const EffectsAnalysis point = AnalyseEffects(compact);
+  const EffectsAnalysis isothermal = AnalyseEffects(spread);
+  EXPECT_EQ(point.Emitting, 1u);
+  EXPECT_EQ(point.PowerCarriers, 1u);
+  EXPECT_EQ(isothermal.Emitting, isothermal.Voxels);
+  EXPECT_TRUE(UsesDirectLight(settings, point));
+  EXPECT_FALSE(UsesDirectLight(settings, isothermal));
+  settings.DirectLight = DirectLighting::Off;
+  EXPECT_FALSE(UsesDirectLight(settings, point));
+  settings.DirectLight = DirectLighting::On;
+  EXPECT_TRUE(UsesDirectLight(settings, isothermal));
+
+  settings.DirectLight = DirectLighting::Auto;
+  const SolverResult direct = SolveScene(compact, settings);
+  EXPECT_TRUE(direct.Direct.Ran);
+  EXPECT_EQ(direct.Direct.Emitters, 1u);
+  EXPECT_NE(direct.Effects.find("direct light from 1 emitting voxels by rays aimed at them "
+                                "(compact emission: 90% of it in 1 voxels)"),
+    std::string::npos)
+    << direct.Effects;
+  const SolverResult gathered = SolveScene(spread, settings);
+  EXPECT_FALSE(gathered.Direct.Ran);
+  EXPECT_NE(gathered.Effects.find("the emitters gathered by the global cube (spread emission"),
+    std::string::npos)
+    << gathered.Effects;
+}
