@@ -56,6 +56,39 @@ std::array<double, 3> ShapeOf(const Medium& medium)
   return { h[0] / unit, h[1] / unit, h[2] / unit };
 }
 
+/// The squared distance from @p point to the box of voxels [@p lower, @p upper], in the unit of
+/// UnitOf (0 inside it).
+double SquaredGapToBox(const Medium& medium, const std::array<double, 3>& point,
+  const std::array<int, 3>& lower, const std::array<int, 3>& upper)
+{
+  const std::array<double, 3> h = ShapeOf(medium);
+  double gap = 0.0;
+  for (int a = 0; a < 3; ++a)
+  {
+    const double from = lower[a] * h[a];
+    const double to = (upper[a] + 1) * h[a];
+    const double outside = point[a] < from ? from - point[a] : (point[a] > to ? point[a] - to : 0.0);
+    gap += outside * outside;
+  }
+  return gap;
+}
+
+/// The distance (world units) from a voxel's centre to its boundary along the unit @p direction.
+double CentreExit(const Medium& medium, const std::array<double, 3>& direction)
+{
+  const std::array<double, 3> h = ShapeOf(medium);
+  const double unit = UnitOf(medium);
+  double exit = INFINITY;
+  for (int a = 0; a < 3; ++a)
+  {
+    if (direction[a] != 0.0)
+    {
+      exit = std::min(exit, 0.5 * h[a] * unit / std::fabs(direction[a]));
+    }
+  }
+  return exit;
+}
+
 /// The voxel index along axis @p a of the point at @p x (clamped to the grid).
 int CellOf(double x, double spacing, int extent)
 {
@@ -362,16 +395,12 @@ private:
   bool Small(const Receiver& receiver, const Cluster& node) const
   {
     const std::array<double, 3> h = ShapeOf(this->TheMedium);
-    double gap = 0.0;
+    const double gap = SquaredGapToBox(this->TheMedium, receiver.Centre, node.Lower, node.Upper);
     double size = 0.0;
     for (int a = 0; a < 3; ++a)
     {
-      const double lower = node.Lower[a] * h[a];
-      const double upper = (node.Upper[a] + 1) * h[a];
-      const double x = receiver.Centre[a];
-      const double outside = x < lower ? lower - x : (x > upper ? x - upper : 0.0);
-      gap += outside * outside;
-      size += (upper - lower) * (upper - lower);
+      const double edge = (node.Upper[a] + 1 - node.Lower[a]) * h[a];
+      size += edge * edge;
     }
     const double angle = this->Light.Settings.OpeningAngle;
     // Its path ends where it enters the cluster's box: the light of translucent emitters inside
@@ -415,17 +444,8 @@ private:
     {
       return 0.0;
     }
-    const std::array<double, 3> h = ShapeOf(this->TheMedium);
     const double unit = UnitOf(this->TheMedium);
-    double gap = 0.0;
-    for (int a = 0; a < 3; ++a)
-    {
-      const double lower = node.Lower[a] * h[a];
-      const double upper = (node.Upper[a] + 1) * h[a];
-      const double x = receiver.Centre[a];
-      const double outside = x < lower ? lower - x : (x > upper ? x - upper : 0.0);
-      gap += outside * outside;
-    }
+    const double gap = SquaredGapToBox(this->TheMedium, receiver.Centre, node.Lower, node.Upper);
     double intensity = 0.0;
     for (int c = 0; c < this->Channels; ++c)
     {
@@ -591,15 +611,7 @@ private:
     const CubeTables& tables = this->Light.Tables;
     const CubePixel& emitting =
       tables.GetPixel(PixelAlong(tables, { -direction[0], -direction[1], -direction[2] }));
-    double centreExit = std::numeric_limits<double>::infinity();
-    for (int a = 0; a < 3; ++a)
-    {
-      if (direction[a] != 0.0)
-      {
-        centreExit =
-          std::min(centreExit, 0.5 * h[a] * UnitOf(this->TheMedium) / std::fabs(direction[a]));
-      }
-    }
+    const double centreExit = CentreExit(this->TheMedium, direction);
     double secondMoment = 0.0;
     for (int j = 0; j < 3; ++j)
     {
@@ -652,15 +664,7 @@ private:
     const CubePixel& pixel = tables.GetPixel(k);
     const double unit = UnitOf(this->TheMedium);
     const double unit2 = unit * unit;
-    const std::array<double, 3> h = ShapeOf(this->TheMedium);
-    double centreExit = INFINITY;
-    for (int a = 0; a < 3; ++a)
-    {
-      if (direction[a] != 0.0)
-      {
-        centreExit = std::min(centreExit, 0.5 * h[a] * unit / std::fabs(direction[a]));
-      }
-    }
+    const double centreExit = CentreExit(this->TheMedium, direction);
     for (int c = 0; c < this->Channels; ++c)
     {
       // Irradiance-like: the intensity towards the receiver over the squared distance.
