@@ -47,6 +47,7 @@ public:
     this->FaceRadiance.Local().assign(3 * values, 0.0f);
     this->MaxUpdate.Local() = 0.0;
     this->Steps.Local() = 0.0;
+    this->Incident.Local() = SweepTally();
   }
 
   void operator()(vtkIdType begin, vtkIdType end)
@@ -55,6 +56,7 @@ public:
     std::vector<float>& faceRadiance = this->FaceRadiance.Local();
     double& maxUpdate = this->MaxUpdate.Local();
     double& steps = this->Steps.Local();
+    SweepTally& incident = this->Incident.Local();
     const std::array<int, 3>& extent = this->TheMedium.GetExtent();
     const int pixels = this->Tables.GetNumberOfPixels();
     const double volume = this->TheMedium.GetVoxelVolume();
@@ -103,7 +105,9 @@ public:
           this->Outputs.Faces[(p * FaceCount + f) * Channels + c] = value;
         }
         this->Outputs.Radiosity[n] = static_cast<float>(update.MeanRadiance);
-        this->Outputs.IncidentRadiation[n] = static_cast<float>(update.IncidentRadiation);
+        const float g = static_cast<float>(update.IncidentRadiation);
+        incident.AddIncident(&this->Outputs.IncidentRadiation[n], &g, 1, volume);
+        this->Outputs.IncidentRadiation[n] = g;
         this->Outputs.AbsorbedPowerDensity[n] = static_cast<float>(update.AbsorbedPower / volume);
         this->Outputs.Emitted[n] = update.EmittedPower;
         this->Outputs.Absorbed[n] = update.AbsorbedPower;
@@ -115,6 +119,7 @@ public:
   {
     this->SweepMaxUpdate = 0.0;
     this->SweepSteps = 0.0;
+    this->SweepIncident = SweepTally();
     // Thread-local values outlive one vtkSMPTools::For: take them and reset them for the next
     // batch.
     for (double& value : this->MaxUpdate)
@@ -127,10 +132,17 @@ public:
       this->SweepSteps += value;
       value = 0.0;
     }
+    for (SweepTally& value : this->Incident)
+    {
+      this->SweepIncident.IncidentChange += value.IncidentChange;
+      this->SweepIncident.Incident += value.Incident;
+      value = SweepTally();
+    }
   }
 
   double SweepMaxUpdate = 0.0;
   double SweepSteps = 0.0;
+  SweepTally SweepIncident; ///< its IncidentChange and Incident
 
 private:
   /**
@@ -192,6 +204,7 @@ private:
   vtkSMPThreadLocal<std::vector<float>> FaceRadiance;
   vtkSMPThreadLocal<double> MaxUpdate;
   vtkSMPThreadLocal<double> Steps;
+  vtkSMPThreadLocal<SweepTally> Incident;
 };
 
 /// The CPU backend: receivers in batches of vtkSMPTools::For, each writing only its own outputs,
@@ -237,6 +250,8 @@ public:
       vtkSMPTools::For(begin, end, functor);
       tally.VoxelSteps += functor.SweepSteps;
       tally.MaxUpdate = std::max(tally.MaxUpdate, functor.SweepMaxUpdate);
+      tally.IncidentChange += functor.SweepIncident.IncidentChange;
+      tally.Incident += functor.SweepIncident.Incident;
       if (progress && !progress(static_cast<double>(end) / count))
       {
         return false;

@@ -1388,4 +1388,28 @@ void DirectLight::AddTo(SweepOutputs& outputs, const std::vector<double>& escape
   }
 }
 
+void DirectLight::AddIncident(const std::vector<std::size_t>& receivers, SweepTally& tally) const
+{
+  const double volume = this->Emitting.GetVoxelVolume();
+  const std::size_t channels = static_cast<std::size_t>(this->Emitting.GetNumberOfChannels());
+  const auto add = [&](std::size_t voxel)
+  {
+    for (std::size_t n = voxel * channels; n < (voxel + 1) * channels; ++n)
+    {
+      tally.Incident += volume * this->IncidentRadiation[n];
+    }
+  };
+  if (receivers.empty())
+  {
+    for (std::size_t voxel = 0; voxel < this->IncidentRadiation.size() / channels; ++voxel)
+    {
+      add(voxel);
+    }
+  }
+  for (std::size_t voxel : receivers)
+  {
+    add(voxel);
+  }
+}
+
 } // namespace globalcube

@@ -34,6 +34,7 @@ class CellModel;
 class CubeTables;
 class Medium;
 struct SweepOutputs;
+struct SweepTally;
 
 class DirectLight
 {
@@ -86,6 +87,9 @@ public:
    * gather with faces b (TransportBalance::EscapedPower), per voxel and channel.
    */
   void AddTo(SweepOutputs& outputs, const std::vector<double>& escapedSource) const;
+  /// Adds to @p tally's Incident the direct light's G (times the voxel volume) at @p receivers
+  /// (empty: every voxel), which no sweep changes.
+  void AddIncident(const std::vector<std::size_t>& receivers, SweepTally& tally) const;
 
   /// Emitting voxels (a Source and an extinction in some channel).
   std::size_t GetNumberOfEmitters() const { return this->Emitters.size(); }

@@ -75,6 +75,7 @@ public:
       largest = largestUpdate(voxel, largest);
     }
     tally.MaxUpdate = largest;
+    this->Light.AddIncident(this->Receivers, tally);
     return true;
   }
   void ChainFaces() override { this->LoadFaces(this->Swept); }

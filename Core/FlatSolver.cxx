@@ -270,6 +270,10 @@ private:
         result.IncidentRadiationComputed[v] = 1;
       }
     }
+    // G of the relaxed voxels, for what the pass changes.
+    SweepOutputs outputs;
+    sweep.StoreOutputs(outputs);
+    const std::vector<float> relaxed = std::move(outputs.IncidentRadiation);
     sweep.SetReceivers(gathered);
     sweep.LoadFaces(faces);
     const Clock::time_point start = Clock::now();
@@ -280,15 +284,20 @@ private:
     }
     RelaxationStep pass =
       this->Row(gathered.empty() ? medium.GetNumberOfVoxels() : gathered.size());
+    pass.Type = RelaxationStep::Kind::Gather;
     pass.Step = static_cast<int>(result.Steps.size()) + 1;
     pass.VoxelSteps = tally.VoxelSteps;
     pass.Seconds = std::chrono::duration<double>(Clock::now() - start).count();
-    // The update of the relaxed faces only: the others are evaluated here for the first time.
-    std::vector<float> passed;
-    sweep.StoreFaces(passed);
-    const std::size_t values = FaceCount * static_cast<std::size_t>(medium.GetNumberOfChannels());
+    // The update of the relaxed voxels only: the others are evaluated here for the first time.
+    sweep.StoreOutputs(outputs);
+    const std::vector<float>& passed = outputs.Faces;
+    const std::size_t channels = static_cast<std::size_t>(medium.GetNumberOfChannels());
+    const std::size_t values = FaceCount * channels;
+    SweepTally change;
     for (std::size_t v : scattering)
     {
+      change.AddIncident(relaxed.data() + v * channels,
+        outputs.IncidentRadiation.data() + v * channels, channels, 1.0);
       for (std::size_t n = v * values; n < (v + 1) * values; ++n)
       {
         if (passed[n] > 0.0f)
@@ -298,6 +307,8 @@ private:
         }
       }
     }
+    pass.Change = change.GetRelativeIncidentChange();
+    result.GatherChange = pass.Change;
     result.Steps.push_back(pass);
     if (scattering.empty())
     {
@@ -332,23 +343,60 @@ SolverResult::DirectPass DescribeDirectPass(const DirectLight* light)
   return pass;
 }
 
+const char* RelaxationStep::GetKindName(Kind kind)
+{
+  switch (kind)
+  {
+    case Kind::Krylov:
+      return "Krylov";
+    case Kind::Gather:
+      return "Gather";
+    default:
+      return "Jacobi";
+  }
+}
+
 void EstimateErrors(std::vector<RelaxationStep>& steps)
 {
+  using Kind = RelaxationStep::Kind;
+  // The contraction of the Jacobi sweeps, from the ratios of consecutive changes in a series.
+  double rho = INFINITY;
+  double lastRatio = INFINITY;
+  std::size_t seriesStart = 0;
   for (std::size_t n = 0; n < steps.size(); ++n)
   {
     RelaxationStep& step = steps[n];
+    const RelaxationStep* previous = n > 0 ? &steps[n - 1] : nullptr;
+    const bool continues = previous && previous->Type == step.Type && previous->Level == step.Level;
+    seriesStart = continues ? seriesStart : n;
     step.ErrorEstimate = 1.0;
-    if (step.MaxUpdate == 0.0)
+    if (step.Type == Kind::Krylov)
+    {
+      if (step.MaxUpdate == 0.0)
+      {
+        step.ErrorEstimate = 0.0;
+      }
+      else if (continues && previous->MaxUpdate > step.MaxUpdate)
+      {
+        const double fall = step.MaxUpdate / previous->MaxUpdate;
+        step.ErrorEstimate = std::min(1.0, step.MaxUpdate * fall / (1.0 - fall));
+      }
+      continue;
+    }
+    if (step.Change == 0.0)
     {
       step.ErrorEstimate = 0.0; // a fixed point: nothing changes any more
+      continue;
     }
-    else if (n > 0 && steps[n - 1].Level == step.Level && steps[n - 1].MaxUpdate > 0.0)
+    if (step.Type == Kind::Jacobi && continues && n >= seriesStart + 2)
     {
-      const double rho = step.MaxUpdate / steps[n - 1].MaxUpdate;
-      if (rho < 1.0)
-      {
-        step.ErrorEstimate = std::min(1.0, step.MaxUpdate * rho / (1.0 - rho));
-      }
+      const double ratio = step.Change / previous->Change;
+      rho = n >= seriesStart + 3 ? std::max(ratio, lastRatio) : ratio;
+      lastRatio = ratio;
+    }
+    if (rho < 1.0)
+    {
+      step.ErrorEstimate = std::min(1.0, step.Change * rho / (1.0 - rho));
     }
   }
 }

@@ -94,6 +94,18 @@ struct SolverSettings
 /// One relaxation sweep, a row of the convergence table (the paper's Table 1).
 struct RelaxationStep
 {
+  /// A sweep of a Jacobi relaxation (or the Jacobi sweep that starts a GMRES cycle), a sweep of
+  /// GMRES's Krylov space, or a gather of every voxel from a relaxed subset (the hierarchy's
+  /// final gathers, the flat solve's pass after relaxing its scattering voxels).
+  enum class Kind
+  {
+    Jacobi,
+    Krylov,
+    Gather
+  };
+  static const char* GetKindName(Kind kind);
+
+  Kind Type = Kind::Jacobi;
   int Level = 0;
   int Step = 0;
   std::size_t Elements = 0; ///< receivers gathered
@@ -104,10 +116,22 @@ struct RelaxationStep
   /// GMRES's estimate of the residual relative to the emission.
   double MaxUpdate = 0.0;
   /**
-   * What a user can act on: a bound on the relative error of the faces left after this step,
-   * MaxUpdate rho / (1 - rho) for the contraction rho = MaxUpdate / previous MaxUpdate of the
-   * level (geometric convergence; at most 1, and 1 while the update is not shrinking). For the
-   * final gathers it bounds their remaining distance to the flat solve.
+   * The share of the light this step moved: the change of G relative to G over its receivers
+   * (sum of |Delta G| over sum of G, each weighted by its cell's volume; SweepTally), which does
+   * not see dark faces as MaxUpdate does. For the Jacobi sweep that starts a GMRES cycle, the
+   * change of the faces relative to them (2-norm: the relative residual); NaN for the sweeps of
+   * the Krylov space, whose G belong to basis vectors, not to iterates.
+   */
+  double Change = 0.0;
+  /**
+   * What a user can act on: an estimate of the relative error of G that the relaxation leaves
+   * after this step, Change rho / (1 - rho) for the contraction rho of the Jacobi sweeps
+   * (geometric convergence: the distance to the fixed point is at most that). rho is the larger of
+   * the last two ratios of consecutive changes in a series of Jacobi sweeps of one level, the
+   * first sweep of a series (a jump from a start or a refinement) left out; at most 1, and 1
+   * while no such ratio is below 1. For the gathers that end a run it estimates their remaining
+   * distance to the flat solve. The sweeps of a Krylov space carry GMRES's estimate of the
+   * residual relative to the emission, extrapolated as it falls.
    */
   double ErrorEstimate = 1.0;
 };
@@ -144,6 +168,9 @@ struct SolverResult
   bool Accelerated = false;    ///< GMRES was used
   bool Preconditioned = false; ///< by diffusion synthetic acceleration
   double ErrorEstimate = 1.0;  ///< the last step's (RelaxationStep::ErrorEstimate)
+  /// The relative change of G (RelaxationStep::Change) from before the run's gathers of
+  /// every voxel to its output; 0 where there are none.
+  double GatherChange = 0.0;
   /// What the run simulated and skipped, and why (Effects.h).
   std::string Effects;
   /// Per voxel: 1 where IncidentRadiation was computed; empty: everywhere.

@@ -191,6 +191,8 @@ public:
       swept += levelWork;
     }
     tally.MaxUpdate = this->TakeFaces(false);
+    this->TallyIncident(tally);
+    this->TakeOutputs();
     return true;
   }
   /// The leaves' faces become their last sweep's, and every level is synchronised.
@@ -232,6 +234,23 @@ public:
   }
 
 private:
+  /// The change of the leaves' G in their levels' last sweep over the G the tree holds.
+  void TallyIncident(SweepTally& tally) const
+  {
+    const int channels = this->Tree.GetNumberOfChannels();
+    for (int m = 0; m <= this->Tree.GetTopLevel(); ++m)
+    {
+      const ElementLevel& cells = this->Tree.GetLevel(m);
+      const std::vector<float>& swept = this->Levels[m]->Outputs.IncidentRadiation;
+      const double volume = this->Levels[m]->TheMedium.GetVoxelVolume();
+      for (std::size_t cell : cells.Leaves)
+      {
+        tally.AddIncident(cells.IncidentRadiation.data() + cell * channels,
+          swept.data() + cell * channels, channels, volume);
+      }
+    }
+  }
+
   /// The brightest face value of the leaves' last sweep.
   float BrightestSweptFace() const
   {
@@ -444,6 +463,9 @@ private:
     SweepOperator& sweep = grid.GetOperator();
     const int gathers = std::max(1, this->Settings.FinalGathers);
     const std::size_t count = grid.TheMedium.GetNumberOfVoxels();
+    // G of the hierarchy, its leaves' values repeated in the voxels they cover.
+    const std::vector<float> relaxed = this->Tree.GetLevel(0).IncidentRadiation;
+    std::vector<float> previous = relaxed;
     sweep.SetReceivers({});
     for (int gather = 0; gather < gathers; ++gather)
     {
@@ -456,6 +478,7 @@ private:
       }
       sweep.StoreOutputs(outputs);
       RelaxationStep row;
+      row.Type = RelaxationStep::Kind::Gather;
       row.Level = 0;
       row.Step = this->Steps.empty() ? 1 : this->Steps.back().Step + 1;
       row.Elements = count;
@@ -464,10 +487,13 @@ private:
       const float brightest = *std::max_element(outputs.Faces.begin(), outputs.Faces.end());
       row.MaxUpdate = LargestUpdate(
         faces.data(), outputs.Faces.data(), outputs.Faces.size(), DarkFaces * brightest);
+      row.Change = RelativeIncidentChange(previous, outputs.IncidentRadiation);
       row.Seconds = std::chrono::duration<double>(Clock::now() - start).count();
       this->Steps.push_back(row);
       faces = outputs.Faces;
+      previous = outputs.IncidentRadiation;
     }
+    this->GatherChange = RelativeIncidentChange(relaxed, previous);
     return true;
   }
 
@@ -481,6 +507,7 @@ private:
     result.Iterations = static_cast<int>(result.Steps.size());
     result.Residual = this->Residual;
     result.Converged = converged;
+    result.GatherChange = this->GatherChange;
     result.Accelerated = this->UsedGmres;
     result.SmallestTransportCorrection = this->Levels[0]->GetBalance().SmallestCorrection;
     result.LargestTransportCorrection = this->Levels[0]->GetBalance().LargestCorrection;
@@ -506,6 +533,7 @@ private:
   double Contraction;
   std::vector<RelaxationStep> Steps;
   bool UsedGmres = false;     ///< some relaxation ran GMRES
+  double GatherChange = 0.0;  ///< SolverResult::GatherChange
   double Residual = INFINITY; ///< the last relaxation's
 };
 } // namespace

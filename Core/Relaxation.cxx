@@ -44,6 +44,23 @@ void Axpy(double alpha, const std::vector<double>& x, std::vector<double>& y)
     y[n] += alpha * x[n];
   }
 }
+
+/// The row of the Jacobi sweep from the GMRES iterate @p from to @p swept: its change is the
+/// relative residual of the iterate (the G of the sweep before belong to a basis vector).
+void MarkCycleStart(
+  const std::vector<float>& from, const std::vector<float>& swept, RelaxationStep& row)
+{
+  double change = 0.0;
+  double norm = 0.0;
+  for (std::size_t n = 0; n < swept.size(); ++n)
+  {
+    const double difference = static_cast<double>(swept[n]) - from[n];
+    change += difference * difference;
+    norm += static_cast<double>(swept[n]) * swept[n];
+  }
+  row.Type = RelaxationStep::Kind::Jacobi;
+  row.Change = norm > 0.0 ? std::sqrt(change / norm) : 0.0;
+}
 } // namespace
 
 Relaxation::Relaxation(SweepOperator& sweep, std::vector<float> emission,
@@ -129,6 +146,7 @@ bool Relaxation::Run(std::vector<float> faces, Method method)
     this->Operator.StoreFaces(faces);
   }
   this->RanGmres = true;
+  this->SweepKind = RelaxationStep::Kind::Krylov;
   return this->Gmres(faces);
 }
 
@@ -158,6 +176,9 @@ bool Relaxation::Sweep(double& maxUpdate)
   row.VoxelSteps = tally.VoxelSteps;
   row.Seconds = std::chrono::duration<double>(Clock::now() - sweepStart).count();
   row.MaxUpdate = maxUpdate;
+  row.Type = this->SweepKind;
+  row.Change =
+    this->SweepKind == RelaxationStep::Kind::Krylov ? NAN : tally.GetRelativeIncidentChange();
   this->Steps.push_back(row);
   return true;
 }
@@ -272,6 +293,8 @@ bool Relaxation::Gmres(std::vector<float>& faces)
       return false;
     }
     this->ForecastSweeps();
+    this->Operator.StoreFaces(swept);
+    MarkCycleStart(argument, swept, this->Steps.back());
     if (this->Residual < this->Settings.ConvergenceTolerance || sourceNorm == 0.0 ||
       static_cast<int>(this->Steps.size()) >= this->Settings.MaximumIterations)
     {
@@ -284,9 +307,9 @@ bool Relaxation::Gmres(std::vector<float>& faces)
     if (stagnantCycles >= 2)
     {
       this->Operator.ChainFaces();
+      this->SweepKind = RelaxationStep::Kind::Jacobi;
       return this->Jacobi();
     }
-    this->Operator.StoreFaces(swept);
     std::vector<double>& r = basis[0];
     for (std::size_t n = 0; n < size; ++n)
     {

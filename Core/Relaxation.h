@@ -116,6 +116,8 @@ private:
   double Residual = INFINITY;
   bool RanGmres = false;
   bool SwitchToGmres = false;
+  /// The kind of the sweeps now run (RelaxationStep::Type).
+  RelaxationStep::Kind SweepKind = RelaxationStep::Kind::Jacobi;
   double Contraction;
 };
 

@@ -11,6 +11,7 @@
 #ifndef globalcube_SweepOperator_h
 #define globalcube_SweepOperator_h
 
+#include <cmath>
 #include <cstddef>
 #include <functional>
 #include <memory>
@@ -59,7 +60,35 @@ struct SweepTally
 {
   double MaxUpdate = 0.0;  ///< largest relative change of a face value
   double VoxelSteps = 0.0; ///< voxels composited along all rays
+  /// Over the receivers and channels, the voxel volume times |G - G of the operator's sweep
+  /// before| (IncidentChange) and times G (Incident): their ratio is the relative change of G the
+  /// sweep made, which reads as light, where MaxUpdate is dominated by the darkest faces.
+  double IncidentChange = 0.0;
+  double Incident = 0.0;
+
+  /// Adds a receiver's @p count values of G, @p after this sweep and @p before it.
+  void AddIncident(const float* before, const float* after, std::size_t count, double volume)
+  {
+    for (std::size_t n = 0; n < count; ++n)
+    {
+      this->IncidentChange += volume * std::fabs(static_cast<double>(after[n]) - before[n]);
+      this->Incident += volume * after[n];
+    }
+  }
+  /// IncidentChange over Incident (0 where there is no light).
+  double GetRelativeIncidentChange() const
+  {
+    return this->Incident > 0.0 ? this->IncidentChange / this->Incident : 0.0;
+  }
 };
+
+/// The relative change of G (SweepTally) from @p before to @p after, per value of one grid.
+inline double RelativeIncidentChange(const std::vector<float>& before, const std::vector<float>& after)
+{
+  SweepTally tally;
+  tally.AddIncident(before.data(), after.data(), after.size(), 1.0);
+  return tally.GetRelativeIncidentChange();
+}
 
 /// What every operator is built from: the medium and the tables of the discretisation, and the
 /// correction that makes its gather conservative (the gathers see the faces times

@@ -43,6 +43,7 @@ void vtkGlobalCubeSummary::SetFromResult(const globalcube::SolverResult& result)
   this->Converged = result.Converged;
   this->Residual = result.Residual;
   this->ErrorEstimate = result.ErrorEstimate;
+  this->GatherChange = result.GatherChange;
   this->Seconds = result.Seconds;
   this->EmittedPower = result.EmittedPower;
   this->AbsorbedPower = result.AbsorbedPower;
@@ -94,6 +95,7 @@ void vtkGlobalCubeSummary::AddToFieldData(vtkFieldData* data) const
   AddNumbers(data, "Converged", { this->Converged ? 1.0 : 0.0 });
   AddNumbers(data, "Residual", { this->Residual });
   AddNumbers(data, "ErrorEstimate", { this->ErrorEstimate });
+  AddNumbers(data, "GatherChange", { this->GatherChange });
   AddNumbers(data, "Seconds", { this->Seconds });
   AddNumbers(data, "TotalEmittedPower", this->EmittedPower);
   AddNumbers(data, "TotalAbsorbedPower", this->AbsorbedPower);
@@ -146,6 +148,10 @@ void vtkGlobalCubeSummary::FillConvergenceTable(
   maxUpdate->SetName("MaxUpdate");
   vtkNew<vtkDoubleArray> errorEstimate;
   errorEstimate->SetName("ErrorEstimate");
+  vtkNew<vtkDoubleArray> change;
+  change->SetName("Change");
+  vtkNew<vtkStringArray> kind;
+  kind->SetName("Kind");
   for (const globalcube::RelaxationStep& row : steps)
   {
     level->InsertNextValue(row.Level);
@@ -156,9 +162,11 @@ void vtkGlobalCubeSummary::FillConvergenceTable(
     seconds->InsertNextValue(row.Seconds);
     maxUpdate->InsertNextValue(row.MaxUpdate);
     errorEstimate->InsertNextValue(row.ErrorEstimate);
+    change->InsertNextValue(row.Change);
+    kind->InsertNextValue(globalcube::RelaxationStep::GetKindName(row.Type));
   }
   for (vtkAbstractArray* column : std::initializer_list<vtkAbstractArray*>{
-         level, step, elements, rays, voxelSteps, seconds, maxUpdate, errorEstimate })
+         level, step, elements, rays, voxelSteps, seconds, maxUpdate, errorEstimate, change, kind })
   {
     table->AddColumn(column);
   }

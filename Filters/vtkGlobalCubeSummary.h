@@ -28,7 +28,11 @@ struct vtkGlobalCubeSummary
   int Iterations = 0;
   bool Converged = false;
   double Residual = 0.0;
-  double ErrorEstimate = 1.0; ///< bound on the faces' remaining relative error (the last step's)
+  /// The relative error of G the relaxation leaves (RelaxationStep::ErrorEstimate, the last step's).
+  double ErrorEstimate = 1.0;
+  /// The relative change of G made by the gathers of every voxel that end a run
+  /// (SolverResult::GatherChange).
+  double GatherChange = 0.0;
   double Seconds = 0.0;
   std::vector<double> EmittedPower;
   std::vector<double> AbsorbedPower;

@@ -728,6 +728,28 @@ private:
         tally.VoxelSteps += maxima[4 * row + 1]; // every channel walks the same rays
       }
     }
+    this->TallyIncident(tally);
+  }
+
+  /// The change of G over every voxel (each is gathered), from the read-back outputs: a few bytes
+  /// per voxel against the sweep's R x R rays per face.
+  void TallyIncident(globalcube::SweepTally& tally)
+  {
+    std::vector<float> values;
+    Download(this->Outputs, values);
+    const std::size_t voxels = this->Context.TheMedium.GetNumberOfVoxels();
+    const double volume = this->Context.TheMedium.GetVoxelVolume();
+    this->SweptIncident.resize(voxels * this->Channels, 0.0f);
+    for (std::size_t n = 0; n < voxels; ++n)
+    {
+      for (int c = 0; c < this->Channels; ++c)
+      {
+        float& before = this->SweptIncident[n * this->Channels + c];
+        const float g = values[4 * this->Texel(n, c) + 1];
+        tally.AddIncident(&before, &g, 1, volume);
+        before = g;
+      }
+    }
   }
 
   vtkOpenGLRenderWindow* Window;
@@ -759,6 +781,8 @@ private:
   FaceTextures Coupling;
   FaceTextures MeanWeight;
   vtkSmartPointer<vtkTextureObject> Outputs;
+  /// G of the last sweep, per voxel and channel, for the next sweep's change (TallyIncident).
+  std::vector<float> SweptIncident;
   vtkSmartPointer<vtkTextureObject> Tally;
   vtkSmartPointer<vtkTextureObject> Octants;
   std::array<vtkSmartPointer<vtkTextureObject>, 4> SigmaFunctions;

@@ -287,3 +287,41 @@ TEST(HierarchicalSolver, OraclesRefineTheSofaBoundariesAndTheLitRegions)
     }
   }
 }
+
+TEST(HierarchicalSolver, TheFinalGathersSayWhatTheyChangedAndHowFarTheFlatSolveRemains)
+{
+  // The main job's settings: what the final gathers change is the share of G the hierarchy's
+  // coarse leaves had wrong; the error estimate after them is the distance left to the flat
+  // solve's fixed point, in G.
+  for (const char* scene : { "lounge", "haze-block" })
+  {
+    const Medium medium = ToMedium(SceneLibrary::Make(scene, 16));
+    SolverSettings settings;
+    settings.FrameBufferSize = 8;
+    settings.HierarchyLevels = 2;
+    settings.RadiosityThreshold = 0.1;
+    const SolverResult result = SolveHierarchy(medium, settings);
+    settings.HierarchyLevels = 0;
+    settings.ConvergenceTolerance = 1e-6;
+    SolverResult flat;
+    ASSERT_TRUE(FlatSolver(medium, settings).Solve(flat, {}, test::TestBackend()));
+    double distance = 0.0;
+    double total = 0.0;
+    for (std::size_t n = 0; n < flat.IncidentRadiation.size(); ++n)
+    {
+      distance += std::fabs(result.IncidentRadiation[n] - flat.IncidentRadiation[n]);
+      total += flat.IncidentRadiation[n];
+    }
+    distance /= total;
+    const RelaxationStep& last = result.Steps.back();
+    std::cout << scene << ": the final gathers changed G by " << result.GatherChange
+              << ", the last by " << last.Change << "; estimated error " << result.ErrorEstimate
+              << ", distance to the flat solve " << distance << "\n";
+    ASSERT_TRUE(result.Converged);
+    EXPECT_EQ(last.Type, RelaxationStep::Kind::Gather);
+    EXPECT_GT(result.GatherChange, last.Change);
+    EXPECT_EQ(result.ErrorEstimate, last.ErrorEstimate);
+    EXPECT_GE(result.ErrorEstimate, 0.8 * distance) << scene;
+    EXPECT_LE(result.ErrorEstimate, 10.0 * distance) << scene;
+  }
+}

@@ -190,6 +190,46 @@ TEST(Invariants, KrylovAccelerationReachesTheJacobiAnswerInFewerSweeps)
   }
 }
 
+TEST(Invariants, TheErrorEstimateIsTheRemainingErrorOfGInItsOrder)
+{
+  // Albedo 0.9, a few mean free paths across: Jacobi converges slowly enough to stop it early.
+  const Medium medium =
+    ToMedium(SceneLibrary::Make("scattering-cube", 12, { { "beta", 4.0 }, { "albedo", 0.9 } }));
+  SolverSettings settings;
+  settings.FrameBufferSize = 4;
+  settings.Acceleration = SolverSettings::AccelerationType::Jacobi;
+  settings.ConvergenceTolerance = 1e-6;
+  settings.MaximumIterations = 5000;
+  SolverResult converged;
+  ASSERT_TRUE(FlatSolver(medium, settings)
+                .Solve(converged, FlatSolver::ProgressCallback(), test::TestBackend()));
+  ASSERT_TRUE(converged.Converged);
+  double total = 0.0;
+  for (float g : converged.IncidentRadiation)
+  {
+    total += g;
+  }
+  for (int sweeps : { 4, 8, 16 })
+  {
+    settings.MaximumIterations = sweeps;
+    SolverResult stopped;
+    ASSERT_TRUE(FlatSolver(medium, settings)
+                  .Solve(stopped, FlatSolver::ProgressCallback(), test::TestBackend()));
+    EXPECT_FALSE(stopped.Converged);
+    double error = 0.0;
+    for (std::size_t n = 0; n < stopped.IncidentRadiation.size(); ++n)
+    {
+      error += std::fabs(stopped.IncidentRadiation[n] - converged.IncidentRadiation[n]);
+    }
+    error /= total;
+    std::cout << sweeps << " sweeps: error of G " << error << ", estimated "
+              << stopped.ErrorEstimate << "\n";
+    // An estimate a user can read as "about x% in G": not below the error, nor far above it.
+    EXPECT_GE(stopped.ErrorEstimate, 0.8 * error) << sweeps;
+    EXPECT_LE(stopped.ErrorEstimate, 10.0 * error) << sweeps;
+  }
+}
+
 namespace
 {
 /// What every high-albedo run must show: converged, finite, non-negative, nothing created.
