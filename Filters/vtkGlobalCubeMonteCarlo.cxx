@@ -84,6 +84,7 @@ int vtkGlobalCubeMonteCarlo::RequestData(
     array->InsertNextTuple(total.Values.data());
     output->GetFieldData()->AddArray(array);
   }
+  KeepRequestedPiece(output, outputVector);
   return 1;
 }
 

@@ -336,6 +336,7 @@ int vtkGlobalCubeRadiosity::RequestData(
       return 0;
     case RunOutcome::Aborted:
       output->ShallowCopy(this->Previous->Image);
+      KeepRequestedPiece(output, outputVector);
       hierarchy->ShallowCopy(this->Previous->Hierarchy);
       convergence->ShallowCopy(this->Previous->Convergence);
       return 1;
@@ -350,6 +351,7 @@ int vtkGlobalCubeRadiosity::RequestData(
   this->Previous->Image->ShallowCopy(output);
   this->Previous->Hierarchy->ShallowCopy(hierarchy);
   this->Previous->Convergence->ShallowCopy(convergence);
+  KeepRequestedPiece(output, outputVector);
   return 1;
 }
 

@@ -37,6 +37,9 @@ int vtkGlobalCubeVolumeAlgorithm::RequestInformation(
     {
       outInfo->Set(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(),
         inInfo->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT()), 6);
+      // A piece request (a parallel pipeline) becomes the extent of that piece, which the output
+      // is cropped to (KeepRequestedPiece); the input is always the whole volume.
+      outInfo->Set(vtkAlgorithm::CAN_PRODUCE_SUB_EXTENT(), 1);
     }
     else
     {
@@ -49,11 +52,26 @@ int vtkGlobalCubeVolumeAlgorithm::RequestInformation(
 int vtkGlobalCubeVolumeAlgorithm::RequestUpdateExtent(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector*)
 {
-  // Every voxel sees the whole volume: always ask for all of it.
+  // Every voxel sees the whole volume: always ask for all of it, in every process of a parallel
+  // pipeline (a piece request would make a reader split the volume by itself).
   vtkInformation* inInfo = inputVector[0]->GetInformationObject(0);
   inInfo->Set(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT(),
     inInfo->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT()), 6);
+  inInfo->Set(vtkStreamingDemandDrivenPipeline::UPDATE_PIECE_NUMBER(), 0);
+  inInfo->Set(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_PIECES(), 1);
+  inInfo->Set(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_GHOST_LEVELS(), 0);
   return 1;
+}
+
+void vtkGlobalCubeVolumeAlgorithm::KeepRequestedPiece(
+  vtkImageData* output, vtkInformationVector* outputVector)
+{
+  vtkInformation* outInfo = outputVector->GetInformationObject(0);
+  if (output->GetNumberOfPoints() > 0 &&
+    outInfo->Has(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT()))
+  {
+    output->Crop(outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT()));
+  }
 }
 
 std::string vtkGlobalCubeVolumeAlgorithm::RangeProblem(

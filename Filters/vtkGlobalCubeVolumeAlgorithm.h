@@ -21,6 +21,7 @@ namespace globalcube
 {
 class Medium;
 }
+class vtkImageData;
 struct vtkGlobalCubeInputLayout;
 
 class VTKGLOBALCUBEFILTERS_EXPORT vtkGlobalCubeVolumeAlgorithm : public vtkImageAlgorithm
@@ -83,6 +84,12 @@ protected:
   /// false.
   bool ReadMedium(vtkInformationVector** inputVector, globalcube::Medium& medium,
     vtkGlobalCubeInputLayout& layout);
+
+  /**
+   * Crops @p output, computed for the whole volume, to the extent asked of port 0 (in a parallel
+   * pipeline, this process's piece), so that the pieces of several processes do not overlap.
+   */
+  static void KeepRequestedPiece(vtkImageData* output, vtkInformationVector* outputVector);
 
   double OpacityUnitDistance = 0.0;
   double Albedo = 0.5;

@@ -1,0 +1,90 @@
+"""The filter under ParaView's MPI (pvbatch on N ranks): every rank's output is its own piece of the
+volume, computed with the light of the whole volume, so that the pieces written by a parallel
+writer are the serial answer. The input comes from piece-aware readers: an XML image (.vti) and
+the same volume written as a .pvti in three pieces.
+
+    mpirun -np N pvbatch TestParallelPieces.py PLUGIN.so WORK_DIR SCENE SIZE LEVELS
+"""
+import os
+import sys
+from xml.etree import ElementTree
+
+import paraview.simple as pv
+from vtkmodules.util.numpy_support import vtk_to_numpy
+from vtkmodules.vtkIOParallelXML import vtkXMLPImageDataWriter
+from vtkmodules.vtkIOXML import (vtkXMLImageDataReader, vtkXMLImageDataWriter,
+                                 vtkXMLPImageDataReader)
+from vtkmodules.vtkParallelCore import vtkDummyController, vtkMultiProcessController
+
+from globalcube import vtkGlobalCubeRadiosity, vtkGlobalCubeScene
+
+plugin, work, scene_name, size, levels = sys.argv[1:6]
+size, levels = int(size), int(levels)
+pv.LoadPlugin(plugin)
+ranks = vtkMultiProcessController.GetGlobalController().GetNumberOfProcesses()
+work = os.path.join(work, "%s-%d-ranks" % (scene_name, ranks))
+os.makedirs(work, exist_ok=True)
+SETTINGS = {"FrameBufferSize": 4, "HierarchyLevels": levels}
+
+scene = vtkGlobalCubeScene()
+scene.SetSceneName(scene_name)
+scene.SetSize(size)
+scene.Update()
+whole = os.path.join(work, "scene.vti")
+writer = vtkXMLImageDataWriter()
+writer.SetFileName(whole)
+writer.SetInputData(scene.GetOutput())
+writer.Write()
+pieces = os.path.join(work, "scene.pvti")
+writer = vtkXMLPImageDataWriter()
+writer.SetController(vtkDummyController())  # written here alone, not by every rank
+writer.SetFileName(pieces)
+writer.SetInputData(scene.GetOutput())
+writer.SetNumberOfPieces(3)
+writer.SetEndPiece(2)
+writer.Write()
+
+# The serial answer: the VTK-level filter in this one process.
+serial = vtkGlobalCubeRadiosity()
+serial.SetInputData(scene.GetOutput())
+for name, value in SETTINGS.items():
+    getattr(serial, "Set" + name)(value)
+serial.Update()
+expected = serial.GetOutput()
+
+
+def array(image, name):
+    return vtk_to_numpy(image.GetPointData().GetArray(name)).astype(float)
+
+
+for reader in (pv.OpenDataFile(whole), pv.OpenDataFile(pieces)):
+    radiosity = pv.GlobalCubeRadiosity(Input=reader, **SETTINGS)
+    result = os.path.join(work, "result-%s.pvti" % reader.GetXMLName())
+    pv.SaveData(result, proxy=radiosity)
+    files = [os.path.join(os.path.dirname(result), piece.get("Source"))
+             for piece in ElementTree.parse(result).iter("Piece")]
+    assert len(files) == ranks, (files, ranks)
+    whole_extent = expected.GetExtent()
+    for file in files:
+        piece = vtkXMLImageDataReader()
+        piece.SetFileName(file)
+        piece.Update()
+        # Each rank wrote its own piece only, with the whole run's summary.
+        assert ranks == 1 or piece.GetOutput().GetExtent() != whole_extent, file
+        for name in ("TotalEmittedPower", "TotalAbsorbedPower", "TotalEscapedPower", "Iterations"):
+            piece_value = piece.GetOutput().GetFieldData().GetArray(name).GetTuple(0)
+            serial_value = expected.GetFieldData().GetArray(name).GetTuple(0)
+            assert piece_value == serial_value, (name, file, piece_value, serial_value)
+    written = vtkXMLPImageDataReader()
+    written.SetFileName(result)
+    written.Update()
+    got = written.GetOutput()
+    assert got.GetExtent() == whole_extent, (got.GetExtent(), whole_extent)
+    for name in ("Radiosity", "IncidentRadiation", "AbsorbedPower", "RadiosityFaces"):
+        a, b = array(got, name), array(expected, name)
+        difference = abs(a - b).max() / abs(b).max()
+        print("%s, %d ranks, %s: largest difference %.2e" % (reader.GetXMLName(), ranks, name,
+                                                             difference))
+        assert difference <= 1e-6, (name, difference)
+    pv.Delete(radiosity)
+print("parallel pieces OK")
