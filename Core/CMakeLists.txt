@@ -6,6 +6,7 @@ set(classes
   CubeTables
   DirectLight
   DirectLightSweep
+  DistributedSweep
   DiffusionPreconditioner
   Effects
   ElementTree
@@ -22,6 +23,7 @@ set(classes
   SceneLibrary
   TransportBalance)
 set(headers
+  Distribution.h
   Settings.h
   SweepOperator.h)
 set(private_headers

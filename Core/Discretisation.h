@@ -17,6 +17,8 @@
 #include "CubeTables.h"
 #include "DirectLight.h"
 #include "DirectLightSweep.h"
+#include "DistributedSweep.h"
+#include "Distribution.h"
 #include "Effects.h"
 #include "Medium.h"
 #include "PhaseTables.h"
@@ -54,7 +56,8 @@ struct Discretisation
    * backward pass reports to @p progress; false when that aborted it. A backend that cannot run
    * this grid throws std::runtime_error.
    */
-  bool MakeOperator(const SweepOperatorFactory& backend, const BalanceProgress& progress)
+  bool MakeOperator(const SweepOperatorFactory& backend, const BalanceProgress& progress,
+    const Distribution* processes = nullptr)
   {
     // The backward pass and the direct pass share the progress by their estimated work.
     const double balanceShare =
@@ -77,6 +80,11 @@ struct Discretisation
         return false;
       }
       this->Operator = MakeDirectLightSweep(std::move(this->Operator), *this->Direct, this->Balance);
+    }
+    if (processes && processes->GetNumberOfProcesses() > 1)
+    {
+      this->Operator = MakeDistributedSweep(std::move(this->Operator), *processes,
+        this->TheMedium.GetNumberOfVoxels(), this->TheMedium.GetNumberOfChannels());
     }
     return true;
   }

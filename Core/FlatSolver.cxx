@@ -128,7 +128,8 @@ public:
     const std::size_t relaxed = subset ? scattering.size() : voxels;
     const std::size_t passed = !subset ? 0 : (gathered.empty() ? voxels : gathered.size());
     this->PlanRun(relaxed, passed);
-    if (!this->Grid.MakeOperator(this->Factory, this->Plan.ReportStep(this->Setup, 0.0)))
+    if (!this->Grid.MakeOperator(
+          this->Factory, this->Plan.ReportStep(this->Setup, 0.0), this->Settings.Processes))
     {
       return false;
     }

@@ -21,6 +21,7 @@
 
 namespace globalcube
 {
+class Distribution;
 
 struct SolverSettings
 {
@@ -74,6 +75,8 @@ struct SolverSettings
     bool IsotropicPhase = true;
   };
   EffectShortcuts Shortcuts;
+  /// The processes the sweeps are divided among (DistributedSweep.h); null: this one alone.
+  const Distribution* Processes = nullptr;
   /// Where only scattering voxels relax: also gather G in empty voxels (sigma_t = 0) at the end.
   /// Off, their IncidentRadiation is not computed (0; SolverResult::IncidentRadiationComputed).
   bool IncidentRadiationEverywhere = true;

@@ -328,7 +328,8 @@ public:
     this->PlanRun();
     for (int m = top; m >= 0; --m)
     {
-      if (!this->Levels[m]->MakeOperator(this->Factory, this->Plan.ReportStep(this->Setup[m], 0.0)))
+      if (!this->Levels[m]->MakeOperator(
+            this->Factory, this->Plan.ReportStep(this->Setup[m], 0.0), this->Settings.Processes))
       {
         return false;
       }

@@ -7,6 +7,7 @@ set(classes
   vtkGlobalCubeSweepBackend
   vtkGlobalCubeVolumeAlgorithm)
 set(private_classes
+  vtkGlobalCubeControllerDistribution
   vtkGlobalCubeInputConversion
   vtkGlobalCubeSummary)
 

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkGlobalCubeRadiosity.h"
 
+#include "vtkGlobalCubeControllerDistribution.h"
 #include "vtkGlobalCubeInputConversion.h"
 #include "vtkGlobalCubeSummary.h"
 
@@ -20,6 +21,7 @@
 #include <vtkInformationVector.h>
 #include <vtkIntArray.h>
 #include <vtkMultiBlockDataSet.h>
+#include <vtkMultiProcessController.h>
 #include <vtkObjectFactory.h>
 #include <vtkPointData.h>
 #include <vtkSmartPointer.h>
@@ -31,6 +33,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <memory>
 #include <sstream>
 #include <stdexcept>
 
@@ -186,9 +189,15 @@ vtkGlobalCubeRadiosity::vtkGlobalCubeRadiosity()
   : Previous(new PreviousOutputs)
 {
   this->SetNumberOfOutputPorts(3);
+  this->SetController(vtkMultiProcessController::GetGlobalController());
 }
 
-vtkGlobalCubeRadiosity::~vtkGlobalCubeRadiosity() = default;
+vtkGlobalCubeRadiosity::~vtkGlobalCubeRadiosity()
+{
+  this->SetController(nullptr);
+}
+
+vtkCxxSetObjectMacro(vtkGlobalCubeRadiosity, Controller, vtkMultiProcessController);
 
 void vtkGlobalCubeRadiosity::SetLevelFrameBufferSize(int level, int size)
 {
@@ -323,7 +332,13 @@ int vtkGlobalCubeRadiosity::RequestData(
   {
     return 0;
   }
-  const globalcube::SolverSettings settings = this->MakeSettings(medium);
+  globalcube::SolverSettings settings = this->MakeSettings(medium);
+  std::unique_ptr<vtkGlobalCubeControllerDistribution> processes;
+  if (this->Controller && this->Controller->GetNumberOfProcesses() > 1)
+  {
+    processes = std::make_unique<vtkGlobalCubeControllerDistribution>(this->Controller);
+    settings.Processes = processes.get();
+  }
   BackendChoice backend;
   if (!this->CheckRunFits(medium, settings) || !this->ChooseBackend(medium, settings, backend))
   {
@@ -495,6 +510,7 @@ vtkGlobalCubeSummary vtkGlobalCubeRadiosity::MakeSummary(const globalcube::Solve
   summary.Accuracy = globalcube::GetChoiceToken(static_cast<globalcube::Accuracy>(this->Accuracy));
   summary.FrameBufferSize = settings.FrameBufferSize;
   summary.ConvergenceTolerance = settings.ConvergenceTolerance;
+  summary.Processes = settings.Processes ? settings.Processes->GetNumberOfProcesses() : 1;
   summary.SetFromResult(result);
   return summary;
 }
@@ -554,4 +570,5 @@ void vtkGlobalCubeRadiosity::PrintSelf(ostream& os, vtkIndent indent)
   }
   os << "\n";
   os << indent << "IncidentRadiationEverywhere: " << this->IncidentRadiationEverywhere << "\n";
+  os << indent << "Controller: " << this->Controller << "\n";
 }

@@ -86,6 +86,7 @@ void vtkGlobalCubeSummary::AddToFieldData(vtkFieldData* data) const
   AddString(data, "Accuracy", this->Accuracy);
   AddNumbers(data, "FrameBufferSize", { static_cast<double>(this->FrameBufferSize) });
   AddNumbers(data, "ConvergenceTolerance", { this->ConvergenceTolerance });
+  AddNumbers(data, "Processes", { static_cast<double>(this->Processes) });
   if (!this->LeavesPerLevel.empty())
   {
     AddNumbers(data, "HierarchyLevels", { static_cast<double>(this->LeavesPerLevel.size()) - 1.0 });

@@ -24,6 +24,8 @@ struct vtkGlobalCubeSummary
   std::string Effects;
   std::string Accuracy; ///< the preset's name ("custom": the properties as set)
   int FrameBufferSize = 0;
+  /// The processes the sweeps were divided among (DistributedSweep.h).
+  int Processes = 1;
   double ConvergenceTolerance = 0.0;
   int Iterations = 0;
   bool Converged = false;

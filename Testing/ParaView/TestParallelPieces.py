@@ -44,8 +44,9 @@ writer.SetNumberOfPieces(3)
 writer.SetEndPiece(2)
 writer.Write()
 
-# The serial answer: the VTK-level filter in this one process.
+# The serial answer: the VTK-level filter in this one process (the script runs on rank 0).
 serial = vtkGlobalCubeRadiosity()
+serial.SetController(vtkDummyController())  # run here alone, not by every rank
 serial.SetInputData(scene.GetOutput())
 for name, value in SETTINGS.items():
     getattr(serial, "Set" + name)(value)
@@ -71,8 +72,10 @@ for reader in (pv.OpenDataFile(whole), pv.OpenDataFile(pieces)):
         piece.Update()
         # Each rank wrote its own piece only, with the whole run's summary.
         assert ranks == 1 or piece.GetOutput().GetExtent() != whole_extent, file
+        summary = piece.GetOutput().GetFieldData()
+        assert summary.GetArray("Processes").GetValue(0) == ranks, file  # the work was divided
         for name in ("TotalEmittedPower", "TotalAbsorbedPower", "TotalEscapedPower", "Iterations"):
-            piece_value = piece.GetOutput().GetFieldData().GetArray(name).GetTuple(0)
+            piece_value = summary.GetArray(name).GetTuple(0)
             serial_value = expected.GetFieldData().GetArray(name).GetTuple(0)
             assert piece_value == serial_value, (name, file, piece_value, serial_value)
     written = vtkXMLPImageDataReader()

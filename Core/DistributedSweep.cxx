@@ -1,0 +1,137 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "DistributedSweep.h"
+
+#include "CubeTables.h"
+#include "Distribution.h"
+
+#include <algorithm>
+#include <numeric>
+
+namespace globalcube
+{
+namespace
+{
+class DistributedSweep : public SweepOperator
+{
+public:
+  DistributedSweep(std::unique_ptr<SweepOperator> whole, const Distribution& processes,
+    std::size_t voxels, int channels)
+    : Whole(std::move(whole))
+    , Processes(processes)
+    , Voxels(voxels)
+    , Channels(static_cast<std::size_t>(channels))
+  {
+    this->SetReceivers({});
+  }
+
+  void LoadFaces(const std::vector<float>& faces) override
+  {
+    this->Loaded = faces;
+    this->Whole->LoadFaces(faces);
+  }
+  void SetReceivers(const std::vector<std::size_t>& receivers) override
+  {
+    this->Receivers = receivers;
+    if (this->Receivers.empty())
+    {
+      this->Receivers.resize(this->Voxels);
+      std::iota(this->Receivers.begin(), this->Receivers.end(), std::size_t(0));
+    }
+    const std::size_t count = this->Receivers.size();
+    const std::size_t processes = static_cast<std::size_t>(this->Processes.GetNumberOfProcesses());
+    const std::size_t process = static_cast<std::size_t>(this->Processes.GetProcess());
+    const auto begin = this->Receivers.begin() + count * process / processes;
+    const auto end = this->Receivers.begin() + count * (process + 1) / processes;
+    this->Own.assign(begin, end);
+    if (!this->Own.empty())
+    {
+      this->Whole->SetReceivers(this->Own);
+    }
+  }
+  bool GathersEveryVoxel() const override { return this->Whole->GathersEveryVoxel(); }
+
+  bool Sweep(const std::function<bool(double)>& progress, SweepTally& tally) override
+  {
+    tally = SweepTally();
+    // A process with no receivers (more processes than receivers) only takes part in the
+    // exchange; an abort on any process stops all of them after this sweep.
+    const bool swept = this->Own.empty() || this->Whole->Sweep(progress, tally);
+    std::vector<double> sums = { swept ? 0.0 : 1.0, tally.VoxelSteps, tally.IncidentChange,
+      tally.Incident };
+    this->Processes.AllReduceSum(sums);
+    std::vector<double> largest = { tally.MaxUpdate };
+    this->Processes.AllReduceMaximum(largest);
+    if (sums[0] > 0.0)
+    {
+      return false;
+    }
+    tally.VoxelSteps = sums[1];
+    tally.IncidentChange = sums[2];
+    tally.Incident = sums[3];
+    tally.MaxUpdate = largest[0];
+    std::vector<float> faces;
+    this->Whole->StoreFaces(faces);
+    this->Swept = this->Loaded;
+    this->Exchange(faces, FaceCount * this->Channels, this->Swept);
+    return true;
+  }
+  void ChainFaces() override { this->LoadFaces(this->Swept); }
+  void StoreFaces(std::vector<float>& faces) override { faces = this->Swept; }
+  void StoreOutputs(SweepOutputs& outputs) override
+  {
+    this->Whole->StoreOutputs(outputs);
+    outputs.Faces = this->Swept;
+    for (std::vector<float>* values :
+      { &outputs.Radiosity, &outputs.IncidentRadiation, &outputs.AbsorbedPowerDensity })
+    {
+      this->Exchange(std::vector<float>(*values), this->Channels, *values);
+    }
+    for (std::vector<double>* values : { &outputs.Emitted, &outputs.Absorbed, &outputs.Escaped })
+    {
+      this->Exchange(std::vector<double>(*values), this->Channels, *values);
+    }
+  }
+  std::string GetDeviceDescription() const override
+  {
+    return this->Whole->GetDeviceDescription() + " on each of " +
+      std::to_string(this->Processes.GetNumberOfProcesses()) + " processes";
+  }
+
+private:
+  /// The @p width values per voxel of this process's receivers in @p mine, and every process's
+  /// into @p all.
+  template <typename Value>
+  void Exchange(const std::vector<Value>& mine, std::size_t width, std::vector<Value>& all) const
+  {
+    std::vector<Value> packed(this->Own.size() * width);
+    for (std::size_t r = 0; r < this->Own.size(); ++r)
+    {
+      std::copy_n(mine.begin() + this->Own[r] * width, width, packed.begin() + r * width);
+    }
+    std::vector<Value> gathered;
+    this->Processes.AllGather(packed, gathered);
+    // The processes' receivers, concatenated in process order, are the receivers in order.
+    for (std::size_t r = 0; r < this->Receivers.size(); ++r)
+    {
+      std::copy_n(gathered.begin() + r * width, width, all.begin() + this->Receivers[r] * width);
+    }
+  }
+
+  std::unique_ptr<SweepOperator> Whole;
+  const Distribution& Processes;
+  const std::size_t Voxels;
+  const std::size_t Channels;
+  std::vector<std::size_t> Receivers; ///< of all processes, ascending
+  std::vector<std::size_t> Own;       ///< this process's share of them
+  std::vector<float> Loaded;
+  std::vector<float> Swept;
+};
+} // namespace
+
+std::unique_ptr<SweepOperator> MakeDistributedSweep(std::unique_ptr<SweepOperator> whole,
+  const Distribution& processes, std::size_t voxels, int channels)
+{
+  return std::make_unique<DistributedSweep>(std::move(whole), processes, voxels, channels);
+}
+
+} // namespace globalcube
