@@ -82,14 +82,37 @@ struct vtkGlobalCubeRadiosity::BackendChoice
 /// Shallow copies of the last complete outputs, restored when a run is aborted.
 struct vtkGlobalCubeRadiosity::PreviousOutputs
 {
-  vtkNew<vtkImageData> Image;
+  vtkNew<vtkImageData> Image; ///< of the whole volume
   vtkNew<vtkMultiBlockDataSet> Hierarchy;
   vtkNew<vtkTable> Convergence;
+  /// What the last finished run solved: its medium, and the filter's modification time.
+  std::unique_ptr<globalcube::Medium> Solved;
+  vtkMTimeType FilterTime = 0;
 };
 
 namespace
 {
 const char* const FaceNames[globalcube::FaceCount] = { "-X", "+X", "-Y", "+Y", "-Z", "+Z" };
+
+bool SameMedium(const globalcube::Medium& a, const globalcube::Medium& b)
+{
+  return a.GetExtent() == b.GetExtent() && a.GetSpacing() == b.GetSpacing() &&
+    a.GetNumberOfChannels() == b.GetNumberOfChannels() && a.Extinction == b.Extinction &&
+    a.Albedo == b.Albedo && a.Emission == b.Emission && a.Anisotropy == b.Anisotropy;
+}
+
+/// Whether @p output, made from an input, has the points of @p input.
+bool SameGeometry(vtkImageData* output, vtkImageData* input)
+{
+  int a[6];
+  int b[6];
+  output->GetExtent(a);
+  input->GetExtent(b);
+  double origin[2][3];
+  output->GetOrigin(origin[0]);
+  input->GetOrigin(origin[1]);
+  return std::equal(a, a + 6, b) && std::equal(origin[0], origin[0] + 3, origin[1]);
+}
 const char* const ChannelNames[3] = { "R", "G", "B" };
 
 /// "@p name @p value must be Auto (0), OpenGL (1) or CPU (2)" unless @p value is a choice of
@@ -332,6 +355,17 @@ int vtkGlobalCubeRadiosity::RequestData(
   {
     return 0;
   }
+  if (this->Previous->FilterTime == this->GetMTime() && this->Previous->Solved &&
+    SameMedium(*this->Previous->Solved, medium) && SameGeometry(this->Previous->Image, input))
+  {
+    // The last run's answer, for the piece asked for now: a parallel pipeline executes its
+    // sources again for each output port, with the same data.
+    output->ShallowCopy(this->Previous->Image);
+    KeepRequestedPiece(output, outputVector);
+    hierarchy->ShallowCopy(this->Previous->Hierarchy);
+    convergence->ShallowCopy(this->Previous->Convergence);
+    return 1;
+  }
   globalcube::SolverSettings settings = this->MakeSettings(medium);
   std::unique_ptr<vtkGlobalCubeControllerDistribution> processes;
   if (this->Controller && this->Controller->GetNumberOfProcesses() > 1)
@@ -366,6 +400,8 @@ int vtkGlobalCubeRadiosity::RequestData(
   this->Previous->Image->ShallowCopy(output);
   this->Previous->Hierarchy->ShallowCopy(hierarchy);
   this->Previous->Convergence->ShallowCopy(convergence);
+  this->Previous->Solved = std::make_unique<globalcube::Medium>(std::move(medium));
+  this->Previous->FilterTime = this->GetMTime();
   KeepRequestedPiece(output, outputVector);
   return 1;
 }
