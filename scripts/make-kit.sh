@@ -22,7 +22,7 @@
 # The add-on holds globalcube-kit/mesa/: libEGL_mesa.so.0, dri/swrast_dri.so (llvmpipe), the
 # libraries only they need (libLLVM-15 and what it loads) and the glvnd vendor file
 # egl_vendor.d/50_mesa.json. It is an archive of its own because with it the kit is over 60 MiB
-# (libLLVM-15, libz3 and ICU's data alone are 170 MB unpacked).
+# (libLLVM-15 and what it loads; sizes: docs/benchmarks.md).
 # The kit may be at most 60 MiB; a larger one is an error (the script prints its size).
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
