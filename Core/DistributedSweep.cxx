@@ -84,11 +84,11 @@ public:
     for (std::vector<float>* values :
       { &outputs.Radiosity, &outputs.IncidentRadiation, &outputs.AbsorbedPowerDensity })
     {
-      this->Exchange(std::vector<float>(*values), this->Channels, *values);
+      this->Exchange(*values, this->Channels, *values);
     }
     for (std::vector<double>* values : { &outputs.Emitted, &outputs.Absorbed, &outputs.Escaped })
     {
-      this->Exchange(std::vector<double>(*values), this->Channels, *values);
+      this->Exchange(*values, this->Channels, *values);
     }
   }
   std::string GetDeviceDescription() const override
@@ -99,7 +99,7 @@ public:
 
 private:
   /// The @p width values per voxel of this process's receivers in @p mine, and every process's
-  /// into @p all.
+  /// into @p all (which may be @p mine: this process's values are packed before any is written).
   template <typename Value>
   void Exchange(const std::vector<Value>& mine, std::size_t width, std::vector<Value>& all) const
   {

@@ -273,7 +273,10 @@ private:
     }
     // G of the relaxed voxels, for what the pass changes.
     SweepOutputs outputs;
-    sweep.StoreOutputs(outputs);
+    if (!scattering.empty())
+    {
+      sweep.StoreOutputs(outputs);
+    }
     const std::vector<float> relaxed = std::move(outputs.IncidentRadiation);
     sweep.SetReceivers(gathered);
     sweep.LoadFaces(faces);

@@ -206,18 +206,16 @@ public:
     faces = this->Tree.PackLeaves(
       [this](int m) -> const std::vector<float>& { return this->Levels[m]->Outputs.Faces; });
   }
-  /// The new faces of the leaves, packed; their other outputs go into the tree (TakeOutputs).
-  void StoreOutputs(SweepOutputs& outputs) override
-  {
-    this->StoreFaces(outputs.Faces);
-    this->TakeOutputs();
-  }
+  /// The new faces of the leaves, packed; their other outputs are in the tree (every sweep puts
+  /// them there, TakeOutputs).
+  void StoreOutputs(SweepOutputs& outputs) override { this->StoreFaces(outputs.Faces); }
   /// The device of the top level's sweeps (every level runs on the same backend).
   std::string GetDeviceDescription() const override
   {
     return this->Levels.back()->GetOperator().GetDeviceDescription();
   }
 
+private:
   /// The leaves' radiosity, G and absorbed power from their last sweep, into the tree.
   void TakeOutputs()
   {
@@ -233,7 +231,6 @@ public:
     }
   }
 
-private:
   /// The change of the leaves' G in their levels' last sweep over the G the tree holds.
   void TallyIncident(SweepTally& tally) const
   {
@@ -442,7 +439,6 @@ private:
     }
     this->UsedGmres = this->UsedGmres || relaxation.UsedGmres();
     this->Contraction = relaxation.GetContraction();
-    this->Sweep.TakeOutputs();
     this->Sweep.ChainFaces();
     std::vector<RelaxationStep>& relaxed = relaxation.GetSteps();
     steps += static_cast<int>(relaxed.size());
