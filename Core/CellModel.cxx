@@ -5,7 +5,6 @@
 
 #include <vtkSMPTools.h>
 
-#include <algorithm>
 #include <cmath>
 #include <vector>
 
@@ -56,9 +55,10 @@ struct CellModel::SigmaFunctions
   double Sigma = -1.0;
   std::vector<double> MeanWeight;
   std::vector<double> PowerWeight;
+  std::vector<double> HalfChordTransmittance;
   double UniformEscape = 1.0;
   double MeanDenominator = 0.0;
-  double OwnShare = 0.0;
+  double CentreOwnShare = 0.0;
   std::array<double, FaceCount> FaceDenominator{};
   std::array<double, FaceCount> FacePower{};
   double EmittingPower = 0.0;
@@ -84,11 +84,12 @@ const CellModel::SigmaFunctions& CellModel::FunctionsOf(double sigma) const
     cache.Sigma = sigma;
     cache.MeanWeight.resize(pixels);
     cache.PowerWeight.resize(pixels);
+    cache.HalfChordTransmittance.resize(pixels);
     cache.FaceDenominator.fill(0.0);
     cache.FacePower.fill(0.0);
     double escapeSum = 0.0;
     cache.MeanDenominator = 0.0;
-    cache.OwnShare = 0.0;
+    cache.CentreOwnShare = 0.0;
     for (int k = 0; k < pixels; ++k)
     {
       const CubePixel& pixel = this->Tables.GetPixel(k);
@@ -97,10 +98,8 @@ const CellModel::SigmaFunctions& CellModel::FunctionsOf(double sigma) const
       cache.MeanWeight[k] = pixel.SolidAngle * (opaque ? pixel.ProjectedArea : volume * ratio);
       cache.PowerWeight[k] =
         pixel.SolidAngle * (opaque ? pixel.ProjectedArea : sigma * volume * ratio);
-      // The voxel's own light, averaged over it: its uniform sources collide in it with
-      // 1 - P_u, summed per pixel (not as 4 pi - 4 pi P_u, which cancels in single precision;
-      // ratio <= 1 up to its rounding).
-      cache.OwnShare += pixel.SolidAngle * (opaque ? 1.0 : std::max(0.0, 1.0 - ratio));
+      cache.HalfChordTransmittance[k] = std::exp(-sigma * this->Tables.GetReceiverExit(k));
+      cache.CentreOwnShare += pixel.SolidAngle * (1.0 - cache.HalfChordTransmittance[k]);
       cache.MeanDenominator += cache.MeanWeight[k];
       for (int a = 0; a < 3; ++a)
       {
@@ -151,9 +150,9 @@ void CellModel::Update(const CellMaterial& material, const Gather& gather, CellU
 
   double meanNumerator = 0.0;
   double collided = 0.0;
-  // G averaged over the voxel: each pixel's beam L_k (the centre ray's) averaged over the voxel's
-  // chords along the pixel (MeanWeight is solid angle x V x that mean), and the voxel's own light.
-  double beamMean = 0.0;
+  // G at the receiver's centre: what arrives through the half chord of the receiver itself, which
+  // shows its own (mean) radiance, plus the gathered light attenuated along that half chord.
+  double centreIncident = 0.0;
   std::array<double, FaceCount> faceNumerator{};
   std::array<double, FaceCount> scatteredNumerator{};
   for (int k = 0; k < pixels; ++k)
@@ -161,7 +160,7 @@ void CellModel::Update(const CellMaterial& material, const Gather& gather, CellU
     const CubePixel& pixel = this->Tables.GetPixel(k);
     const double meanWeight = cache.MeanWeight[k];
     const double radiance = gather.Radiance ? gather.Radiance[k * stride] : 0.0;
-    beamMean += meanWeight * radiance;
+    centreIncident += pixel.SolidAngle * cache.HalfChordTransmittance[k] * radiance;
     double entering = 0.0;
     for (int a = 0; a < 3; ++a)
     {
@@ -225,8 +224,7 @@ void CellModel::Update(const CellMaterial& material, const Gather& gather, CellU
   meanRadiance /= emittingArea;
 
   result.MeanRadiance = meanRadiance;
-  // (An opaque voxel shows its surface's radiance in every direction.)
-  result.IncidentRadiation = (opaque ? 0.0 : beamMean / volume) + cache.OwnShare * meanRadiance;
+  result.IncidentRadiation = centreIncident + cache.CentreOwnShare * meanRadiance;
   result.EmittedPower =
     opaque ? emitted * cache.EmittingPower : 4.0 * M_PI * sigma * material.Emission * volume;
   result.CollidedPower = collided;

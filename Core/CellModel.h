@@ -46,7 +46,7 @@ struct CellUpdate
 {
   std::array<double, FaceCount> Faces; ///< new outgoing radiance per face
   double MeanRadiance;      ///< the faces averaged over the voxel's emitting area ("Radiosity")
-  double IncidentRadiation; ///< G averaged over the voxel
+  double IncidentRadiation; ///< G at the voxel's centre (where the global cube is)
   double EmittedPower;      ///< born in the voxel (opaque voxels: net surface emission Q e E)
   double CollidedPower;     ///< incident power that collides in the voxel
   double LeavingPower;      ///< power that leaves the voxel through its faces

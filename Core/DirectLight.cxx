@@ -244,7 +244,7 @@ public:
     , TheMedium(light.Emitting)
     , Channels(light.Emitting.GetNumberOfChannels())
     , Collected(collected)
-    , MeanShift(std::array<double, 3>{})
+    , CentreShift(std::array<double, 3>{})
     , Rays(0.0)
   {
   }
@@ -502,8 +502,7 @@ private:
         intensity[c] = face < 0 ? node.Isotropic[c]
                                 : node.FaceIntensity[face][c] * std::fabs(direction[face / 2]);
       }
-      this->Arrive(receiver, n, { at, &node.Lower, &node.Upper }, direction, distance2, intensity,
-        path, touched);
+      this->Arrive(receiver, n, direction, distance2, intensity, path, touched);
     };
     double isotropic = 0.0;
     for (int c = 0; c < this->Channels; ++c)
@@ -590,8 +589,7 @@ private:
         {
           value *= std::fabs(direction[axis]);
         }
-        this->Arrive(receiver, n, { at, &emitter.Index, &emitter.Index }, direction, distance2,
-          intensity, path, touched);
+        this->Arrive(receiver, n, direction, distance2, intensity, path, touched);
       }
     }
     if (!translucent)
@@ -631,8 +629,7 @@ private:
       path.Depth[c] += path.LastExtinction[c] * std::max(0.0, centreExit - meanExit);
       intensity[c] = emitter.Radiance[c] * CellModel::CollisionCrossSection(sigma, emitting);
     }
-    this->Arrive(receiver, n, { centre, &emitter.Index, &emitter.Index }, direction, distance2,
-      intensity, path, touched);
+    this->Arrive(receiver, n, direction, distance2, intensity, path, touched);
   }
 
   /// The unit vector and squared distance from the receiver's centre to @p at; counts the ray.
@@ -657,26 +654,17 @@ private:
     return true;
   }
 
-  /// Where aimed light comes from: the point it is sent from and the voxel box it ends at
-  /// (Transmit's @p lower, @p upper).
-  struct Target
-  {
-    const Point& At;
-    const std::array<int, 3>* Lower;
-    const std::array<int, 3>* Upper;
-  };
-
   /// The light of node @p n arriving along @p direction: into the pixel that looks at it, and into
   /// the faces that pixel's light enters (its own ray, vacuum, or past the neighbour's half chord).
-  void Arrive(const Receiver& receiver, int n, const Target& from, const Point& direction,
-    double distance2, const std::array<double, 3>& intensity, const Transmission& path,
-    std::vector<int>& touched)
+  void Arrive(const Receiver& receiver, int n, const Point& direction, double distance2,
+    const std::array<double, 3>& intensity, const Transmission& path, std::vector<int>& touched)
   {
     const CubeTables& tables = this->Light.Tables;
     const int k = PixelAlong(tables, direction);
     const CubePixel& pixel = tables.GetPixel(k);
     const double unit = UnitOf(this->TheMedium);
     const double unit2 = unit * unit;
+    const double centreExit = CentreExit(this->TheMedium, direction);
     for (int c = 0; c < this->Channels; ++c)
     {
       // Irradiance-like: the intensity towards the receiver over the squared distance.
@@ -692,85 +680,17 @@ private:
         slot[a] = radiance * this->SlotTransmittance(receiver, k, a, c);
       }
       this->Deposit(receiver, k, c, radiance, slot, n, touched);
-    }
-    if (!this->Collected)
-    {
-      this->ShiftMean(receiver, n, from, pixel, intensity, path);
-    }
-  }
-
-  /**
-   * G of the aimed light averaged over the receiver: the cell model averages the pixel's beam
-   * over the voxel's chords along the pixel as if the beam were the same across the voxel; the
-   * light of a near or partly shadowed source is not. The exact mean over 2^3 Gauss-Legendre
-   * points of the receiver (each with its own path to the source and its own depth inside the
-   * receiver) replaces it in G (the faces and the energy keep the cell model's).
-   */
-  void ShiftMean(const Receiver& receiver, int n, const Target& from, const CubePixel& pixel,
-    const std::array<double, 3>& intensity, const Transmission& path)
-  {
-    const Medium& medium = this->TheMedium;
-    const std::array<double, 3> h = ShapeOf(medium);
-    const double unit = UnitOf(medium);
-    const Transmission centre = Transmit(medium, receiver.Centre, from.At, from.Lower, from.Upper);
-    const double node = 0.5 / std::sqrt(3.0);
-    std::array<double, 3> exact{};
-    for (int point = 0; point < 8; ++point)
-    {
-      Point x{};
-      Point d{};
-      double r2 = 0.0;
-      for (int a = 0; a < 3; ++a)
+      if (!this->Collected)
       {
-        x[a] = receiver.Centre[a] + ((point >> a) & 1 ? node : -node) * h[a];
-        d[a] = from.At[a] - x[a];
-        r2 += d[a] * d[a];
+        // G at the centre: the cell model passes the pixel's light through the receiver's half
+        // chord along the pixel; this light comes along the exact direction.
+        const double sigma = receiver.Extinction[c];
+        const double exact = std::isinf(sigma) ? 0.0 : std::exp(-sigma * centreExit);
+        const double alongPixel =
+          std::isinf(sigma) ? 0.0 : std::exp(-sigma * tables.GetReceiverExit(k));
+        this->CentreShift.Local()[c] +=
+          this->Light.NodeScale[n][c] * arriving * (exact - alongPixel);
       }
-      const double r = std::sqrt(r2);
-      // The distance from x to the receiver's boundary towards the source.
-      double inside = INFINITY;
-      for (int a = 0; a < 3; ++a)
-      {
-        if (d[a] != 0.0)
-        {
-          const double wall = (receiver.Index[a] + (d[a] > 0.0 ? 1 : 0)) * h[a];
-          inside = std::min(inside, (wall - x[a]) / (d[a] / r));
-        }
-      }
-      const Transmission own = Transmit(medium, x, from.At, from.Lower, from.Upper);
-      if (own.Blocked)
-      {
-        continue;
-      }
-      for (int c = 0; c < this->Channels; ++c)
-      {
-        const double depth = path.Depth[c] + own.Depth[c] - centre.Depth[c] +
-          receiver.Extinction[c] * inside * unit;
-        exact[c] += intensity[c] * std::exp(-depth) / (8.0 * r2 * unit * unit);
-      }
-    }
-    const double distance2 = [&]
-    {
-      double sum = 0.0;
-      for (int a = 0; a < 3; ++a)
-      {
-        sum += (from.At[a] - receiver.Centre[a]) * (from.At[a] - receiver.Centre[a]);
-      }
-      return sum;
-    }();
-    for (int c = 0; c < this->Channels; ++c)
-    {
-      const double sigma = receiver.Extinction[c];
-      if (std::isinf(sigma))
-      {
-        continue; // an opaque receiver's G is its surface's
-      }
-      const double arriving = intensity[c] * std::exp(-path.Depth[c]) / (distance2 * unit * unit);
-      const double beam = sigma > 0.0
-        ? CellModel::CollisionCrossSection(sigma, pixel) /
-          (sigma * pixel.ProjectedArea * pixel.MeanChord)
-        : 1.0;
-      this->MeanShift.Local()[c] += this->Light.NodeScale[n][c] * (exact[c] - beam * arriving);
     }
   }
 
@@ -1001,11 +921,11 @@ private:
       }
       this->Light.Radiosity[n] = static_cast<float>(direct.MeanRadiance + own.MeanRadiance);
       this->Light.IncidentRadiation[n] = static_cast<float>(std::max(
-        0.0, direct.IncidentRadiation + own.IncidentRadiation + this->MeanShift.Local()[c]));
+        0.0, direct.IncidentRadiation + own.IncidentRadiation + this->CentreShift.Local()[c]));
       this->Light.AbsorbedPower[n] = direct.AbsorbedPower + own.AbsorbedPower;
       this->Light.EmittedPower[n] = own.EmittedPower;
     }
-    this->MeanShift.Local() = {};
+    this->CentreShift.Local() = {};
     for (int entry : touched)
     {
       radiance[entry] = 0.0f;
@@ -1036,9 +956,8 @@ private:
   vtkSMPThreadLocal<std::vector<float>> Radiance;
   vtkSMPThreadLocal<std::vector<float>> FaceRadiance;
   vtkSMPThreadLocal<std::vector<int>> Touched;
-  /// Per channel, what the receiver's mean G gains from the exact mean of the aimed light
-  /// (ShiftMean).
-  vtkSMPThreadLocal<std::array<double, 3>> MeanShift;
+  /// Per channel, what G at the receiver's centre gains from the exact half chords (Arrive).
+  vtkSMPThreadLocal<std::array<double, 3>> CentreShift;
   vtkSMPThreadLocal<double> Rays;
 };
 

@@ -69,6 +69,7 @@ struct Pixel
   ivec2 Position;
   float SolidAngle;
   float ProjectedArea;
+  float HalfChord;
   float Ratio;
   float MeanWeight;
   float PowerWeight;
@@ -84,6 +85,7 @@ Pixel ReadPixel(int k, float sigma, bool opaque)
   vec4 lengths = PixelTable(p.Position, 1);
   p.SolidAngle = direction.w;
   p.ProjectedArea = lengths.x;
+  p.HalfChord = lengths.z;
   p.Ratio = ChordAbsorptionRatio(
     sigma, PixelTable(p.Position, 2).xyz, PixelTable(p.Position, 3).xyz, lengths.y);
   p.MeanWeight = p.SolidAngle * (opaque ? lengths.x : voxelVolume * p.Ratio);

@@ -85,12 +85,12 @@ void main()
   Faces facePower = Faces(texelFetch(sigmaTexture2, texel, 0), powers1.xy);
   float meanDenominator = weights1.z;
   float uniformEscape = weights1.w;
-  float ownShare = powers1.z;
+  float centreOwnShare = powers1.z;
 
   // The gather: collision-weighted means of the incident light, per face and overall.
   float meanNumerator = 0.0;
   float collided = 0.0;
-  float beamMean = 0.0;
+  float centreIncident = 0.0;
   float steps = 0.0;
   Faces faceNumerator = NoFaces();
   Faces scatteredNumerator = NoFaces();
@@ -107,7 +107,7 @@ void main()
       (1.0 - uniformEscape) *
         vec3(texelFetch(faceAtlas0, atlas, 0)[channel], texelFetch(faceAtlas1, atlas, 0)[channel],
           texelFetch(faceAtlas2, atlas, 0)[channel]);
-    beamMean += p.MeanWeight * radiance;
+    centreIncident += p.SolidAngle * ExpNegative(sigma * p.HalfChord) * radiance;
     float entering = dot(p.Share, faceRadiance);
     vec3 weighted = p.MeanWeight * p.Share * faceRadiance;
     Add(faceNumerator, OnFace(p.Receiving.x, weighted.x));
@@ -158,9 +158,7 @@ void main()
 
   gl_FragData[0] = faces.Low;
   gl_FragData[1] = vec4(faces.High, sigma, 0.0);
-  // G averaged over the voxel (CellModel.cxx).
-  float incident = (opaque ? 0.0 : beamMean / voxelVolume) + ownShare * meanRadiance;
-  gl_FragData[2] = vec4(meanRadiance, incident,
+  gl_FragData[2] = vec4(meanRadiance, centreIncident + centreOwnShare * meanRadiance,
     emittedPower, emittedPower + collided - leaving);
   gl_FragData[3] = vec4(update, steps, 0.0, 0.0);
 }

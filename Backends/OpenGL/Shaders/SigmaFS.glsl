@@ -3,7 +3,7 @@
 // depend on its extinction alone (CellModel's SigmaFunctions: the per-face collision weights and
 // powers, their total, P_u and the receiver's own share of G), so that each sweep's reduction
 // loops over the pixels once. Outputs: 0: face weights 0..3, 1: face weights 4, 5, their total,
-// P_u, 2: face powers 0..3, 3: face powers 4, 5, the voxel's own share of its mean G.
+// P_u, 2: face powers 0..3, 3: face powers 4, 5, the centre's own share.
 
 uniform sampler3D materialTexture;
 uniform int layer;
@@ -16,8 +16,8 @@ void main()
   float sigma = texelFetch(materialTexture, ivec3(ivec2(gl_FragCoord.xy), layer), 0).x;
   bool opaque = isinf(sigma);
   float escapeSum = 0.0;
-  float ownShare = 0.0;
   float meanDenominator = 0.0;
+  float centreOwnShare = 0.0;
   Faces faceDenominator = NoFaces();
   Faces facePower = NoFaces();
   int pixels = tileWidth * tileHeight;
@@ -25,7 +25,7 @@ void main()
   {
     Pixel p = ReadPixel(k, sigma, opaque);
     escapeSum += p.SolidAngle * p.Ratio;
-    ownShare += p.SolidAngle * (opaque ? 1.0 : max(0.0, 1.0 - p.Ratio));
+    centreOwnShare += p.SolidAngle * OneMinusExpNegative(sigma * p.HalfChord);
     meanDenominator += p.MeanWeight;
     Add(faceDenominator, OnFace(p.Receiving.x, p.MeanWeight * p.Share.x));
     Add(faceDenominator, OnFace(p.Receiving.y, p.MeanWeight * p.Share.y));
@@ -37,6 +37,5 @@ void main()
   gl_FragData[0] = faceDenominator.Low;
   gl_FragData[1] = vec4(faceDenominator.High, meanDenominator, escapeSum / FourPi);
   gl_FragData[2] = facePower.Low;
-  // (CellModel.cxx: 4 pi (1 - P_u), summed per pixel; 4 pi on an opaque voxel.)
-  gl_FragData[3] = vec4(facePower.High, ownShare, 0.0);
+  gl_FragData[3] = vec4(facePower.High, centreOwnShare, 0.0);
 }
