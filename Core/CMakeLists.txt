@@ -21,7 +21,8 @@ set(classes
   RefinementOracles
   Relaxation
   SceneLibrary
-  TransportBalance)
+  TransportBalance
+  VoxelMeans)
 set(headers
   Distribution.h
   Settings.h

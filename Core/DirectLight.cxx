@@ -245,6 +245,8 @@ public:
     , Channels(light.Emitting.GetNumberOfChannels())
     , Collected(collected)
     , CentreShift(std::array<double, 3>{})
+    , AimedMeanShift(std::array<double, 3>{})
+    , AimedSecond(std::array<std::array<double, 3>, 3>{})
     , Rays(0.0)
   {
   }
@@ -502,7 +504,8 @@ private:
         intensity[c] = face < 0 ? node.Isotropic[c]
                                 : node.FaceIntensity[face][c] * std::fabs(direction[face / 2]);
       }
-      this->Arrive(receiver, n, direction, distance2, intensity, path, touched);
+      this->Arrive(receiver, n, { at, &node.Lower, &node.Upper }, direction, distance2, intensity,
+        path, touched);
     };
     double isotropic = 0.0;
     for (int c = 0; c < this->Channels; ++c)
@@ -589,7 +592,8 @@ private:
         {
           value *= std::fabs(direction[axis]);
         }
-        this->Arrive(receiver, n, direction, distance2, intensity, path, touched);
+        this->Arrive(receiver, n, { at, &emitter.Index, &emitter.Index }, direction, distance2,
+          intensity, path, touched);
       }
     }
     if (!translucent)
@@ -629,7 +633,8 @@ private:
       path.Depth[c] += path.LastExtinction[c] * std::max(0.0, centreExit - meanExit);
       intensity[c] = emitter.Radiance[c] * CellModel::CollisionCrossSection(sigma, emitting);
     }
-    this->Arrive(receiver, n, direction, distance2, intensity, path, touched);
+    this->Arrive(receiver, n, { centre, &emitter.Index, &emitter.Index }, direction, distance2,
+      intensity, path, touched);
   }
 
   /// The unit vector and squared distance from the receiver's centre to @p at; counts the ray.
@@ -654,10 +659,20 @@ private:
     return true;
   }
 
+  /// Where aimed light comes from: the point it is sent from and the voxel box it ends at
+  /// (Transmit's @p lower, @p upper).
+  struct Target
+  {
+    const Point& At;
+    const std::array<int, 3>* Lower;
+    const std::array<int, 3>* Upper;
+  };
+
   /// The light of node @p n arriving along @p direction: into the pixel that looks at it, and into
   /// the faces that pixel's light enters (its own ray, vacuum, or past the neighbour's half chord).
-  void Arrive(const Receiver& receiver, int n, const Point& direction, double distance2,
-    const std::array<double, 3>& intensity, const Transmission& path, std::vector<int>& touched)
+  void Arrive(const Receiver& receiver, int n, const Target& from, const Point& direction,
+    double distance2, const std::array<double, 3>& intensity, const Transmission& path,
+    std::vector<int>& touched)
   {
     const CubeTables& tables = this->Light.Tables;
     const int k = PixelAlong(tables, direction);
@@ -690,6 +705,122 @@ private:
           std::isinf(sigma) ? 0.0 : std::exp(-sigma * tables.GetReceiverExit(k));
         this->CentreShift.Local()[c] +=
           this->Light.NodeScale[n][c] * arriving * (exact - alongPixel);
+      }
+    }
+    if (!this->Collected)
+    {
+      this->AddAimedMean(receiver, n, from, intensity, path);
+    }
+  }
+
+  /**
+   * What the voxel mean of G (VoxelMeans.h) needs of the aimed light, which is known exactly: its
+   * mean over the receiver, over 2^3 Gauss-Legendre points each with its own path to the source
+   * and its own depth inside the receiver, less its value at the centre; and its second
+   * differences along the axes, from its values at the six neighbours' centres, which the centred
+   * differences of G take in and this exact mean replaces. The light of a partly shadowed source,
+   * or behind a change of extinction, is not smooth across the receiver.
+   */
+  void AddAimedMean(const Receiver& receiver, int n, const Target& from,
+    const std::array<double, 3>& intensity, const Transmission& path)
+  {
+    const Medium& medium = this->TheMedium;
+    const std::array<int, 3>& extent = medium.GetExtent();
+    const std::array<double, 3> h = ShapeOf(medium);
+    const double unit = UnitOf(medium);
+    const Transmission centre = Transmit(medium, receiver.Centre, from.At, from.Lower, from.Upper);
+    // The aimed light at x in voxel @p index: the receiver's path to the source, changed by the
+    // part from x, plus the depth inside x's voxel; NaN in the channels where that voxel is
+    // opaque.
+    const auto valueAt = [&](const Point& x, const std::array<int, 3>& index,
+                           std::array<double, 3>& value)
+    {
+      const std::size_t voxel = medium.Index(index[0], index[1], index[2]);
+      Point d{};
+      double r2 = 0.0;
+      for (int a = 0; a < 3; ++a)
+      {
+        d[a] = from.At[a] - x[a];
+        r2 += d[a] * d[a];
+      }
+      const double r = std::sqrt(r2);
+      double inside = INFINITY;
+      for (int a = 0; a < 3; ++a)
+      {
+        if (d[a] != 0.0)
+        {
+          const double wall = (index[a] + (d[a] > 0.0 ? 1 : 0)) * h[a];
+          inside = std::min(inside, (wall - x[a]) / (d[a] / r));
+        }
+      }
+      const bool atCentre = index == receiver.Index && x == receiver.Centre;
+      const Transmission own =
+        atCentre ? centre : Transmit(medium, x, from.At, from.Lower, from.Upper);
+      value = {};
+      for (int c = 0; c < this->Channels; ++c)
+      {
+        const double sigma = medium.Extinction[voxel * this->Channels + c];
+        if (std::isinf(sigma))
+        {
+          value[c] = NAN;
+        }
+        else if (!own.Blocked)
+        {
+          const double depth =
+            path.Depth[c] + own.Depth[c] - centre.Depth[c] + sigma * inside * unit;
+          value[c] = intensity[c] * std::exp(-depth) / (r2 * unit * unit);
+        }
+      }
+    };
+    std::array<double, 3> atCentre{};
+    valueAt(receiver.Centre, receiver.Index, atCentre);
+    const double node = 0.5 / std::sqrt(3.0);
+    std::array<double, 3> mean{};
+    for (int point = 0; point < 8; ++point)
+    {
+      Point x{};
+      for (int a = 0; a < 3; ++a)
+      {
+        x[a] = receiver.Centre[a] + ((point >> a) & 1 ? node : -node) * h[a];
+      }
+      std::array<double, 3> value{};
+      valueAt(x, receiver.Index, value);
+      for (int c = 0; c < this->Channels; ++c)
+      {
+        mean[c] += value[c] / 8.0;
+      }
+    }
+    std::array<std::array<double, 3>, 3>& second = this->AimedSecond.Local();
+    for (int a = 0; a < 3; ++a)
+    {
+      if (receiver.Index[a] == 0 || receiver.Index[a] == extent[a] - 1)
+      {
+        continue;
+      }
+      std::array<std::array<double, 3>, 2> side{};
+      for (int s = 0; s < 2; ++s)
+      {
+        std::array<int, 3> index = receiver.Index;
+        index[a] += s == 0 ? -1 : 1;
+        Point x = receiver.Centre;
+        x[a] += (s == 0 ? -1.0 : 1.0) * h[a];
+        valueAt(x, index, side[s]);
+      }
+      for (int c = 0; c < this->Channels; ++c)
+      {
+        // (NaN: VoxelMeans takes no second difference across a surface, nor in an opaque voxel.)
+        const double difference = side[0][c] - 2.0 * atCentre[c] + side[1][c];
+        if (!std::isnan(difference))
+        {
+          second[c][a] += this->Light.NodeScale[n][c] * difference;
+        }
+      }
+    }
+    for (int c = 0; c < this->Channels; ++c)
+    {
+      if (!std::isnan(atCentre[c])) // an opaque receiver's G is its surface's
+      {
+        this->AimedMeanShift.Local()[c] += this->Light.NodeScale[n][c] * (mean[c] - atCentre[c]);
       }
     }
   }
@@ -922,10 +1053,18 @@ private:
       this->Light.Radiosity[n] = static_cast<float>(direct.MeanRadiance + own.MeanRadiance);
       this->Light.IncidentRadiation[n] = static_cast<float>(std::max(
         0.0, direct.IncidentRadiation + own.IncidentRadiation + this->CentreShift.Local()[c]));
+      this->Light.AimedMeanShift[n] = static_cast<float>(this->AimedMeanShift.Local()[c]);
+      for (int a = 0; a < 3; ++a)
+      {
+        this->Light.AimedSecondDifferences[3 * n + a] =
+          static_cast<float>(this->AimedSecond.Local()[c][a]);
+      }
       this->Light.AbsorbedPower[n] = direct.AbsorbedPower + own.AbsorbedPower;
       this->Light.EmittedPower[n] = own.EmittedPower;
     }
     this->CentreShift.Local() = {};
+    this->AimedMeanShift.Local() = {};
+    this->AimedSecond.Local() = {};
     for (int entry : touched)
     {
       radiance[entry] = 0.0f;
@@ -958,6 +1097,10 @@ private:
   vtkSMPThreadLocal<std::vector<int>> Touched;
   /// Per channel, what G at the receiver's centre gains from the exact half chords (Arrive).
   vtkSMPThreadLocal<std::array<double, 3>> CentreShift;
+  /// Per channel, the aimed light's mean over the receiver less its centre value, and per
+  /// channel and axis its second difference (AddAimedMean).
+  vtkSMPThreadLocal<std::array<double, 3>> AimedMeanShift;
+  vtkSMPThreadLocal<std::array<std::array<double, 3>, 3>> AimedSecond;
   vtkSMPThreadLocal<double> Rays;
 };
 
@@ -978,7 +1121,7 @@ DirectLight::DirectLight(
 std::size_t DirectLight::EstimateMemory(const Medium& medium)
 {
   const std::size_t values = medium.GetNumberOfVoxels() * medium.GetNumberOfChannels();
-  return values * (2 * FaceCount * sizeof(float) + 2 * sizeof(float) + 3 * sizeof(double)) +
+  return values * (2 * FaceCount * sizeof(float) + 6 * sizeof(float) + 3 * sizeof(double)) +
     medium.GetNumberOfVoxels() / 8;
 }
 
@@ -1310,6 +1453,8 @@ bool DirectLight::Compute(const Progress& progress)
   this->EmitterFaces.assign(values * FaceCount, 0.0f);
   this->Radiosity.assign(values, 0.0f);
   this->IncidentRadiation.assign(values, 0.0f);
+  this->AimedMeanShift.assign(values, 0.0f);
+  this->AimedSecondDifferences.assign(3 * values, 0.0f);
   this->AbsorbedPower.assign(values, 0.0);
   this->EmittedPower.assign(values, 0.0);
   this->EscapedPower.assign(values, 0.0);

@@ -87,6 +87,18 @@ public:
    * gather with faces b (TransportBalance::EscapedPower), per voxel and channel.
    */
   void AddTo(SweepOutputs& outputs, const std::vector<double>& escapedSource) const;
+  /**
+   * What the voxel means of G (VoxelMeans.h) need of the light of the rays aimed at emitters and
+   * clusters (not the near field's, not the emitters' own), whose form is known: per voxel and
+   * channel, its exact mean over the voxel (over 2^3 Gauss-Legendre points) less its G at the
+   * centre; per voxel, channel and axis ((voxel * channels + channel) * 3 + axis) its second
+   * difference from the neighbours' centres, 0 where a neighbour is outside the grid or opaque.
+   */
+  const std::vector<float>& GetAimedMeanShift() const { return this->AimedMeanShift; }
+  const std::vector<float>& GetAimedSecondDifferences() const
+  {
+    return this->AimedSecondDifferences;
+  }
   /// Adds to @p tally's Incident the direct light's G (times the voxel volume) at @p receivers
   /// (empty: every voxel), which no sweep changes.
   void AddIncident(const std::vector<std::size_t>& receivers, SweepTally& tally) const;
@@ -170,6 +182,8 @@ private:
   std::vector<float> EmitterFaces;
   std::vector<float> Radiosity;
   std::vector<float> IncidentRadiation;
+  std::vector<float> AimedMeanShift;
+  std::vector<float> AimedSecondDifferences;
   std::vector<double> AbsorbedPower;
   std::vector<double> EmittedPower;
   std::vector<double> EscapedPower;

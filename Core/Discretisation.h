@@ -24,9 +24,12 @@
 #include "PhaseTables.h"
 #include "SweepOperator.h"
 #include "TransportBalance.h"
+#include "VoxelMeans.h"
 
 #include <algorithm>
+#include <cstdint>
 #include <memory>
+#include <vector>
 
 namespace globalcube
 {
@@ -119,6 +122,18 @@ struct Discretisation
         faces[n] += own[n];
       }
     }
+  }
+  /// @p incident, the sweeps' G at the voxels' centres, as voxel means (VoxelMeans.h): with the
+  /// direct light, the aimed light's part by its exact means (DirectLight::GetAimedMeanShift).
+  void ToVoxelMeans(const std::vector<std::uint8_t>& computed, std::vector<float>& incident) const
+  {
+    if (this->Direct)
+    {
+      CentresToVoxelMeans(this->Emitting, computed, incident, this->Direct->GetAimedMeanShift(),
+        this->Direct->GetAimedSecondDifferences());
+      return;
+    }
+    CentresToVoxelMeans(this->Emitting, computed, incident);
   }
   /// The direct light, once MakeOperator made it (null without).
   const DirectLight* GetDirectLight() const { return this->Direct.get(); }

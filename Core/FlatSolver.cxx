@@ -148,6 +148,7 @@ public:
     SweepOutputs outputs;
     sweep.StoreOutputs(outputs);
     result.TakeOutputs(std::move(outputs), medium.GetNumberOfChannels());
+    this->Grid.ToVoxelMeans(result.IncidentRadiationComputed, result.IncidentRadiation);
     this->Grid.AddEmitterFaces(result.Faces);
     result.Direct = DescribeDirectPass(this->Grid.GetDirectLight());
     result.SmallestTransportCorrection = this->Grid.GetBalance().SmallestCorrection;

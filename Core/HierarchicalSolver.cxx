@@ -497,6 +497,7 @@ private:
   void Finish(SolverResult& result, SweepOutputs& gathered, bool converged)
   {
     result.TakeOutputs(std::move(gathered), this->Tree.GetNumberOfChannels());
+    this->Levels[0]->ToVoxelMeans(result.IncidentRadiationComputed, result.IncidentRadiation);
     this->Levels[0]->AddEmitterFaces(result.Faces);
     result.Direct = DescribeDirectPass(this->Levels[0]->GetDirectLight());
     result.Device = this->Sweep.GetDeviceDescription();

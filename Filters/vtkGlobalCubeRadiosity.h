@@ -17,8 +17,9 @@
  * global cube). See docs/method.md for the model and its derivation.
  *
  * Output port 0 is the input with the arrays `Radiosity` (mean outgoing radiance S),
- * `RadiosityFaces` (S per face -X, +X, -Y, +Y, -Z, +Z), `IncidentRadiation` (G, the active
- * scalars) and `AbsorbedPower` (per unit volume), and the run's summary in its field data. Output port 1 is the
+ * `RadiosityFaces` (S per face -X, +X, -Y, +Y, -Z, +Z), `IncidentRadiation` (G averaged over
+ * the voxel, the active scalars) and `AbsorbedPower` (per unit volume), and the run's summary in
+ * its field data. Output port 1 is the
  * element hierarchy (a vtkMultiBlockDataSet, one image block "Level m" per level with cell arrays
  * `IsLeaf`, `RefinedBy` (0 none, 1 static, 2 dynamic, 3 both oracles) and `Radiosity`), port 2 the
  * convergence log (a vtkTable, one row per relaxation step: its kind, level, elements, rays,

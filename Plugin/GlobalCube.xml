@@ -10,7 +10,7 @@
         per-face radiances are relaxed until the energy balances. Input: image data with a Source
         (emitted radiance) and an Opacity array, optionally Albedo and Anisotropy (Henyey-Greenstein
         g), point or cell data, 1 or 3 components. Outputs: the image with Radiosity,
-        RadiosityFaces, IncidentRadiation and AbsorbedPower (and the run summary in its field
+        RadiosityFaces, IncidentRadiation (G averaged over each voxel) and AbsorbedPower (and the run summary in its field
         data), the element hierarchy, and the convergence log.
       </Documentation>
       <OutputPort name="Radiosity" index="0" />

@@ -4,7 +4,7 @@ set(_gc_physics_tests
   TestReferenceSolutions
   TestInvariants)
 foreach (_gc_test IN LISTS _gc_physics_tests ITEMS TestHierarchicalSolver TestHardCases
-    TestRandomizedCases TestRadiosityProgress TestSmallSources)
+    TestRandomizedCases TestRadiosityProgress TestSmallSources TestMonteCarloAgreement)
   _gc_add_gtest(${_gc_test} LIBRARIES GlobalCube::Core GlobalCube::Filters VTK::CommonCore
     VTK::CommonDataModel VTK::CommonExecutionModel)
   vtk_module_autoinit(TARGETS ${_gc_test} MODULES GlobalCube::Filters GlobalCube::BackendOpenGL)
@@ -28,6 +28,10 @@ _gc_discover_tests(TestHierarchicalSolver SUFFIX .OpenGL TIMEOUT 900 LABEL openg
 # Small bright sources (the direct light) on both backends.
 _gc_discover_tests(TestSmallSources TIMEOUT 900 LABEL physics)
 _gc_discover_tests(TestSmallSources SUFFIX .OpenGL TIMEOUT 900 LABEL opengl HEADLESS
+  ENVIRONMENT GLOBALCUBE_TEST_BACKEND=opengl)
+# The global cube against the Monte Carlo walk of the same medium, on both backends.
+_gc_discover_tests(TestMonteCarloAgreement TIMEOUT 900 LABEL physics)
+_gc_discover_tests(TestMonteCarloAgreement SUFFIX .OpenGL TIMEOUT 900 LABEL opengl HEADLESS
   ENVIRONMENT GLOBALCUBE_TEST_BACKEND=opengl)
 # The hard cases again on the OpenGL backend (software renderer).
 _gc_discover_tests(TestHardCases SUFFIX .OpenGL TIMEOUT 900 LABEL opengl HEADLESS

@@ -6,6 +6,10 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
+#include <map>
+#include <string>
+#include <vector>
 #include <iostream>
 #include <ostream>
 
@@ -110,6 +114,30 @@ double ShellAverage(const Medium& medium, const std::vector<float>& G, double r)
   EXPECT_GT(count, 0);
   return sum / count;
 }
+
+/**
+ * 4 pi r^2 phi of row @p row of the point source's reference, averaged over a voxel of edge
+ * @p h at the source and one at the receiver, as the scene's one-voxel source and the voxel means
+ * of IncidentRadiation are. To second order each average adds h^2 / 24 lap(phi); lap(phi) / phi
+ * follows from the first two derivatives of ln(4 pi r^2 phi), taken from the parabola through
+ * the row and its two neighbours.
+ */
+double VoxelAveragedReference(const std::vector<std::map<std::string, double>>& reference,
+  std::size_t row, const std::string& column, double h)
+{
+  const double r[3] = { reference[row - 1].at("r_mfp"), reference[row].at("r_mfp"),
+    reference[row + 1].at("r_mfp") };
+  const double f[3] = { std::log(reference[row - 1].at(column)),
+    std::log(reference[row].at(column)), std::log(reference[row + 1].at(column)) };
+  const double lower = (f[1] - f[0]) / (r[1] - r[0]), upper = (f[2] - f[1]) / (r[2] - r[1]);
+  const double second = 2.0 * (upper - lower) / (r[2] - r[0]);
+  const double first = lower + 0.5 * second * (r[1] - r[0]);
+  // ln phi = ln(4 pi r^2 phi) - 2 ln r - ln 4 pi; lap(phi) / phi = phi''/phi + (2 / r) phi'/phi.
+  const double slope = first - 2.0 / r[1];
+  const double curvature = slope * slope + second + 2.0 / (r[1] * r[1]);
+  const double laplacian = curvature + 2.0 / r[1] * slope;
+  return reference[row].at(column) * (1.0 + h * h / 12.0 * laplacian);
+}
 } // namespace
 
 /// One point-source run: scattering ratio c, box width and voxels, and the radii compared there.
@@ -137,6 +165,8 @@ TEST_P(PointSource, FourPiRSquaredPhiWithinFivePercent)
   // smaller, and each radius is compared in a box where it lies at least 2 mean free paths inside.
   // The fine box (voxels 0.24 mfp: r = 1 is 4 source widths) serves r <= 3, a coarser, wider one
   // r = 5. The shell average over voxel centres within half a voxel of r removes the ray effect.
+  // The reference is a point source's point values; the scene's source and the outputs are
+  // voxels (VoxelAveragedReference).
   const PointSourceCase& param = GetParam();
   const auto reference = test::ReadReference("point_source.csv");
   const Medium medium = ToMedium(
@@ -145,19 +175,20 @@ TEST_P(PointSource, FourPiRSquaredPhiWithinFivePercent)
   ASSERT_TRUE(result.Converged);
   const std::string column = param.C == 0.5 ? "c0.5" : "c0.9";
   int compared = 0;
-  for (const auto& row : reference)
+  for (std::size_t row = 1; row + 1 < reference.size(); ++row)
   {
-    const double r = row.at("r_mfp");
+    const double r = reference[row].at("r_mfp");
     if (std::find(param.Radii.begin(), param.Radii.end(), r) == param.Radii.end())
     {
       continue;
     }
     const double measured = ShellAverage(medium, result.IncidentRadiation, r);
+    const double expected =
+      VoxelAveragedReference(reference, row, column, medium.GetSpacing()[0]);
     std::cout << "point source c " << param.C << " r " << r << ": 4 pi r^2 phi " << measured
-              << ", reference " << row.at(column) << ", relative difference "
-              << measured / row.at(column) - 1.0 << "\n";
-    EXPECT_NEAR(measured, row.at(column), 0.05 * row.at(column))
-      << "c = " << param.C << ", r = " << r;
+              << ", reference " << reference[row].at(column) << " (over the voxels " << expected
+              << "), relative difference " << measured / expected - 1.0 << "\n";
+    EXPECT_NEAR(measured, expected, 0.05 * expected) << "c = " << param.C << ", r = " << r;
     ++compared;
   }
   EXPECT_EQ(compared, static_cast<int>(param.Radii.size()));

@@ -72,36 +72,41 @@ double SlabDepth(const Medium& medium, const std::array<double, 3>& a, const std
 }
 
 /**
- * The exact uncollided G at the centre of voxel (i, j, k): every source voxel's volume emission
- * sigma e, integrated over 4^3 points of it, times exp(-tau) along the straight line over the
- * squared distance.
+ * The exact uncollided G averaged over voxel (i, j, k), as IncidentRadiation is: over 2^3
+ * Gauss-Legendre points of the voxel, every source voxel's volume emission sigma e, integrated
+ * over 4^3 points of it, times exp(-tau) along the straight line over the squared distance.
  */
 double ExactG(const Medium& medium, int i, int j, int k)
 {
   const std::array<int, 3>& n = medium.GetExtent();
-  const std::array<double, 3> p = { i + 0.5, j + 0.5, k + 0.5 };
   constexpr int m = 4;
+  const double gauss[2] = { 0.5 - 0.5 / std::sqrt(3.0), 0.5 + 0.5 / std::sqrt(3.0) };
   double g = 0.0;
-  for (std::size_t q = 0; q < medium.GetNumberOfVoxels(); ++q)
+  for (int point = 0; point < 8; ++point)
   {
-    if (medium.Emission[q] == 0.0f)
+    const std::array<double, 3> p = { i + gauss[point & 1], j + gauss[(point >> 1) & 1],
+      k + gauss[(point >> 2) & 1] };
+    for (std::size_t q = 0; q < medium.GetNumberOfVoxels(); ++q)
     {
-      continue;
-    }
-    const int qi = static_cast<int>(q % n[0]), qj = static_cast<int>((q / n[0]) % n[1]),
-              qk = static_cast<int>(q / (n[0] * n[1]));
-    const double density = medium.Extinction[q] * medium.Emission[q] / (m * m * m);
-    for (int c = 0; c < m; ++c)
-    {
-      for (int b = 0; b < m; ++b)
+      if (medium.Emission[q] == 0.0f)
       {
-        for (int a = 0; a < m; ++a)
+        continue;
+      }
+      const int qi = static_cast<int>(q % n[0]), qj = static_cast<int>((q / n[0]) % n[1]),
+                qk = static_cast<int>(q / (n[0] * n[1]));
+      const double density = medium.Extinction[q] * medium.Emission[q] / (8 * m * m * m);
+      for (int c = 0; c < m; ++c)
+      {
+        for (int b = 0; b < m; ++b)
         {
-          const std::array<double, 3> x = { qi + (a + 0.5) / m, qj + (b + 0.5) / m,
-            qk + (c + 0.5) / m };
-          const double r2 = (x[0] - p[0]) * (x[0] - p[0]) + (x[1] - p[1]) * (x[1] - p[1]) +
-            (x[2] - p[2]) * (x[2] - p[2]);
-          g += density * std::exp(-SlabDepth(medium, x, p)) / r2;
+          for (int a = 0; a < m; ++a)
+          {
+            const std::array<double, 3> x = { qi + (a + 0.5) / m, qj + (b + 0.5) / m,
+              qk + (c + 0.5) / m };
+            const double r2 = (x[0] - p[0]) * (x[0] - p[0]) + (x[1] - p[1]) * (x[1] - p[1]) +
+              (x[2] - p[2]) * (x[2] - p[2]);
+            g += density * std::exp(-SlabDepth(medium, x, p)) / r2;
+          }
         }
       }
     }

@@ -1,0 +1,112 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// The global cube against the Monte Carlo walk of the same voxel medium (docs/accuracy.md,
+// "Against the voxel medium"): the model's error in G falls as the grid is refined, and on
+// haze-block as R grows from 4 to 8; at 24^3 haze-block is within 2%.
+#include "HierarchicalSolver.h"
+#include "Medium.h"
+#include "MonteCarlo.h"
+#include "SceneLibrary.h"
+#include "TestHelpers.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <map>
+#include <string>
+
+using namespace globalcube;
+
+namespace
+{
+/// The Monte Carlo truth of a scene: G per voxel and its standard error (fixed seed).
+struct Truth
+{
+  Medium TheMedium;
+  MonteCarloResult Walk;
+};
+
+Truth WalkScene(const std::string& scene, int size, long long histories)
+{
+  Truth truth{ ToMedium(SceneLibrary::Make(scene, size)), {} };
+  MonteCarloSettings settings;
+  settings.Histories = histories;
+  settings.Seed = 11;
+  EXPECT_TRUE(MonteCarlo(truth.TheMedium, settings).Solve(truth.Walk));
+  return truth;
+}
+
+/// The global cube's defaults but for R, the direct light and a tolerance below the model's error.
+SolverResult SolveAt(
+  const Medium& medium, int frameBufferSize, DirectLighting direct = DirectLighting::Auto)
+{
+  SolverSettings settings;
+  settings.FrameBufferSize = frameBufferSize;
+  settings.DirectLight = direct;
+  settings.ConvergenceTolerance = 1e-5;
+  SolverResult result;
+  EXPECT_TRUE(HierarchicalSolver(medium, settings)
+                .Solve(result, FlatSolver::ProgressCallback(), test::TestBackend()));
+  return result;
+}
+
+/**
+ * The RMS difference of G over the translucent voxels, relative to the RMS of the truth there,
+ * with the walk's own statistical error (the RMS of its standard errors) subtracted in quadrature.
+ * Opaque voxels are left out: the walk's G inside them is the light of their skin, the global
+ * cube's the light at their surface.
+ */
+double ModelError(const Truth& truth, const SolverResult& result, const char* what)
+{
+  double difference = 0.0;
+  double reference = 0.0;
+  double noise = 0.0;
+  for (std::size_t v = 0; v < truth.TheMedium.GetNumberOfVoxels(); ++v)
+  {
+    if (std::isinf(truth.TheMedium.Extinction[v]))
+    {
+      continue;
+    }
+    const double g = truth.Walk.IncidentRadiation[v];
+    difference += (result.IncidentRadiation[v] - g) * (result.IncidentRadiation[v] - g);
+    reference += g * g;
+    noise += truth.Walk.StandardError[v] * truth.Walk.StandardError[v];
+  }
+  const double raw = std::sqrt(difference / reference);
+  const double statistical = std::sqrt(noise / reference);
+  const double model = std::sqrt(std::max(0.0, raw * raw - statistical * statistical));
+  std::printf("%-28s RMS %.4f (walk's own %.4f): model %.4f\n", what, raw, statistical, model);
+  return model;
+}
+} // namespace
+
+TEST(MonteCarloAgreement, HazeBlockErrorFallsWithTheGridAndWithR)
+{
+  const Truth coarse = WalkScene("haze-block", 8, 4000000);
+  const Truth fine = WalkScene("haze-block", 16, 10000000);
+  const Truth finer = WalkScene("haze-block", 24, 20000000);
+  const double coarseR4 = ModelError(coarse, SolveAt(coarse.TheMedium, 4), "haze-block 8^3 R 4");
+  const double coarseR8 = ModelError(coarse, SolveAt(coarse.TheMedium, 8), "haze-block 8^3 R 8");
+  const double fineR8 = ModelError(fine, SolveAt(fine.TheMedium, 8), "haze-block 16^3 R 8");
+  const double finerR8 = ModelError(finer, SolveAt(finer.TheMedium, 8), "haze-block 24^3 R 8");
+  EXPECT_LT(coarseR8, coarseR4);
+  EXPECT_LT(fineR8, coarseR8);
+  EXPECT_LT(finerR8, fineR8);
+  // The values docs/accuracy.md reports (the walks have fixed seeds).
+  EXPECT_LT(fineR8, 0.022);
+  EXPECT_LT(finerR8, 0.02);
+}
+
+TEST(MonteCarloAgreement, WallErrorFallsWithTheGrid)
+{
+  // The global cube alone: on the wall the direct pass scales its emitters' light to conserve it
+  // (DirectLightCorrection), a bias of its own that docs/accuracy.md measures.
+  const Truth coarse = WalkScene("wall", 8, 4000000);
+  const Truth fine = WalkScene("wall", 16, 10000000);
+  const double coarseR8 = ModelError(
+    coarse, SolveAt(coarse.TheMedium, 8, DirectLighting::Off), "wall 8^3 R 8, no direct pass");
+  const double fineR8 = ModelError(
+    fine, SolveAt(fine.TheMedium, 8, DirectLighting::Off), "wall 16^3 R 8, no direct pass");
+  EXPECT_LT(fineR8, coarseR8);
+  EXPECT_LT(fineR8, 0.025);
+}
