@@ -504,8 +504,8 @@ private:
         intensity[c] = face < 0 ? node.Isotropic[c]
                                 : node.FaceIntensity[face][c] * std::fabs(direction[face / 2]);
       }
-      this->Arrive(receiver, n, { at, &node.Lower, &node.Upper }, direction, distance2, intensity,
-        path, touched);
+      this->Arrive(receiver, n, { at, &node.Lower, &node.Upper, path }, direction, distance2,
+        intensity, path, touched);
     };
     double isotropic = 0.0;
     for (int c = 0; c < this->Channels; ++c)
@@ -592,8 +592,8 @@ private:
         {
           value *= std::fabs(direction[axis]);
         }
-        this->Arrive(receiver, n, { at, &emitter.Index, &emitter.Index }, direction, distance2,
-          intensity, path, touched);
+        this->Arrive(receiver, n, { at, &emitter.Index, &emitter.Index, path }, direction,
+          distance2, intensity, path, touched);
       }
     }
     if (!translucent)
@@ -606,12 +606,13 @@ private:
     {
       return;
     }
-    Transmission path =
+    const Transmission straight =
       Transmit(this->TheMedium, receiver.Centre, centre, &emitter.Index, &emitter.Index);
-    if (path.Blocked)
+    if (straight.Blocked)
     {
       return;
     }
+    Transmission path = straight;
     const CubeTables& tables = this->Light.Tables;
     const CubePixel& emitting =
       tables.GetPixel(PixelAlong(tables, { -direction[0], -direction[1], -direction[2] }));
@@ -633,8 +634,8 @@ private:
       path.Depth[c] += path.LastExtinction[c] * std::max(0.0, centreExit - meanExit);
       intensity[c] = emitter.Radiance[c] * CellModel::CollisionCrossSection(sigma, emitting);
     }
-    this->Arrive(receiver, n, { centre, &emitter.Index, &emitter.Index }, direction, distance2,
-      intensity, path, touched);
+    this->Arrive(receiver, n, { centre, &emitter.Index, &emitter.Index, straight }, direction,
+      distance2, intensity, path, touched);
   }
 
   /// The unit vector and squared distance from the receiver's centre to @p at; counts the ray.
@@ -659,13 +660,15 @@ private:
     return true;
   }
 
-  /// Where aimed light comes from: the point it is sent from and the voxel box it ends at
-  /// (Transmit's @p lower, @p upper).
+  /// Where aimed light comes from: the point it is sent from, the voxel box it ends at
+  /// (Transmit's @p lower, @p upper), and Transmit's path to it from the receiver's centre (before
+  /// any depth the source adds of its own).
   struct Target
   {
     const Point& At;
     const std::array<int, 3>* Lower;
     const std::array<int, 3>* Upper;
+    const Transmission& Path;
   };
 
   /// The light of node @p n arriving along @p direction: into the pixel that looks at it, and into
@@ -728,7 +731,7 @@ private:
     const std::array<int, 3>& extent = medium.GetExtent();
     const std::array<double, 3> h = ShapeOf(medium);
     const double unit = UnitOf(medium);
-    const Transmission centre = Transmit(medium, receiver.Centre, from.At, from.Lower, from.Upper);
+    const Transmission& centre = from.Path;
     // The aimed light at x in voxel @p index: the receiver's path to the source, changed by the
     // part from x, plus the depth inside x's voxel; NaN in the channels where that voxel is
     // opaque.
