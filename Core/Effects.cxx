@@ -78,7 +78,15 @@ std::vector<std::size_t> ScatteringVoxels(const Medium& medium)
 
 std::vector<std::size_t> NonEmptyVoxels(const Medium& medium)
 {
-  return VoxelsWhere(medium, [&](std::size_t n) { return medium.Extinction[n] > 0.0f; });
+  std::vector<std::size_t> voxels;
+  for (std::size_t v = 0; v < medium.GetNumberOfVoxels(); ++v)
+  {
+    if (!medium.IsEmpty(v))
+    {
+      voxels.push_back(v);
+    }
+  }
+  return voxels;
 }
 
 bool RelaxScatteringOnly(const SolverSettings& settings, std::size_t scattering, std::size_t voxels)

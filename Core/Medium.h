@@ -49,6 +49,19 @@ public:
   /// The largest Source: the outputs are single precision, and G sums many times the Source.
   static constexpr double MaximumSource = 1e30;
 
+  /// Whether @p voxel is empty: sigma_t = 0 in every channel (nothing there absorbs or scatters).
+  bool IsEmpty(std::size_t voxel) const
+  {
+    for (int c = 0; c < this->Channels; ++c)
+    {
+      if (this->Extinction[voxel * this->Channels + c] > 0.0f)
+      {
+        return false;
+      }
+    }
+    return true;
+  }
+
   /// Extinction from an opacity alpha over @p unitDistance: sigma_t = -ln(1 - alpha) / d.
   static float ExtinctionFromOpacity(double alpha, double unitDistance);
 

@@ -73,10 +73,10 @@ private:
   /// Translucent in channel @p c, not empty, and with a computed G.
   bool Usable(std::size_t voxel, int c) const
   {
-    const int channels = this->TheMedium.GetNumberOfChannels();
-    const float* extinction = &this->TheMedium.Extinction[voxel * channels];
-    return (this->Computed.empty() || this->Computed[voxel]) && std::isfinite(extinction[c]) &&
-      std::any_of(extinction, extinction + channels, [](float sigma) { return sigma > 0.0f; });
+    return (this->Computed.empty() || this->Computed[voxel]) &&
+      std::isfinite(
+        this->TheMedium.Extinction[voxel * this->TheMedium.GetNumberOfChannels() + c]) &&
+      !this->TheMedium.IsEmpty(voxel);
   }
 
   const Medium& TheMedium;
