@@ -288,4 +288,53 @@ bool MonteCarlo::Solve(MonteCarloResult& result, const ProgressCallback& progres
   return true;
 }
 
+double WalkDistance::GetEstimateError() const
+{
+  return std::sqrt(std::max(0.0, this->Raw * this->Raw - this->WalkError * this->WalkError));
+}
+
+namespace
+{
+template <typename Value>
+WalkDistance Measure(
+  const Medium& medium, const MonteCarloResult& walk, const std::vector<Value>& estimate)
+{
+  const std::size_t channels = static_cast<std::size_t>(medium.GetNumberOfChannels());
+  double difference = 0.0;
+  double reference = 0.0;
+  double noise = 0.0;
+  for (std::size_t n = 0; n < medium.GetNumberOfVoxels() * channels; ++n)
+  {
+    if (std::isinf(medium.Extinction[n]))
+    {
+      continue;
+    }
+    const double g = walk.IncidentRadiation[n];
+    const double d = static_cast<double>(estimate[n]) - g;
+    difference += d * d;
+    reference += g * g;
+    noise += walk.StandardError[n] * walk.StandardError[n];
+  }
+  WalkDistance distance;
+  if (reference > 0.0)
+  {
+    distance.Raw = std::sqrt(difference / reference);
+    distance.WalkError = std::sqrt(noise / reference);
+  }
+  return distance;
+}
+} // namespace
+
+WalkDistance MeasureAgainstWalk(
+  const Medium& medium, const MonteCarloResult& walk, const std::vector<float>& estimate)
+{
+  return Measure(medium, walk, estimate);
+}
+
+WalkDistance MeasureAgainstWalk(
+  const Medium& medium, const MonteCarloResult& walk, const std::vector<double>& estimate)
+{
+  return Measure(medium, walk, estimate);
+}
+
 } // namespace globalcube

@@ -56,6 +56,27 @@ private:
   MonteCarloSettings Settings;
 };
 
+/**
+ * How far an estimate of G is from a walk of the same medium, over the entries (voxels and
+ * channels) of the voxels that are not opaque, relative to the walk's RMS there. Opaque voxels
+ * are left out: the walk's G inside them is the light of their skin, the global cube's the light
+ * at their surface.
+ */
+struct WalkDistance
+{
+  double Raw = 0.0;       ///< the RMS difference
+  double WalkError = 0.0; ///< the walk's own statistical error: the RMS of its standard errors
+  /// Raw with the walk's error taken out in quadrature (0 where Raw is below it): the error of
+  /// the estimate itself, as far as the walk can tell.
+  double GetEstimateError() const;
+};
+
+/// The distance of @p estimate (G per voxel and channel) from @p walk, a walk of @p medium.
+WalkDistance MeasureAgainstWalk(
+  const Medium& medium, const MonteCarloResult& walk, const std::vector<float>& estimate);
+WalkDistance MeasureAgainstWalk(
+  const Medium& medium, const MonteCarloResult& walk, const std::vector<double>& estimate);
+
 } // namespace globalcube
 
 #endif

@@ -220,6 +220,24 @@ def effects(name):
                      "G difference"], rows)
 
 
+def monte_carlo(name):
+    """`bench montecarlo`: a row per scene and method; the walk's time to the row's error."""
+    rows = []
+    for r in read(name):
+        if r["method"] == "truth":
+            method = f"truth walk ({significant(3)(r['histories'])} histories)"
+            error = f"(its own {shown(percent)(r['truth_error'])})"
+        else:
+            method = r["method"] + (f" (R {r['framebuffer']}, {r['hierarchy_levels']} levels)"
+                                    if r["framebuffer"] else " to the target")
+            error = shown(percent)(r["rms_error_g"])
+        rows.append([scene_label(r), method, shown(seconds_to_100)(r["seconds"]), error,
+                     significant(3)(r["walk_histories"]), shown(seconds_to_100)(r["walk_seconds_at_error"]),
+                     shown(ratio)(r["speedup"])])
+    return markdown(["scene", "method", "seconds", "RMS G vs truth", "walk histories", "walk seconds",
+                     "walk s / cube s"], rows, [":--", ":--"] + ["--:"] * 5)
+
+
 # --- docs/accuracy.md -------------------------------------------------------------------------
 
 
@@ -328,6 +346,7 @@ KINDS = {
     "table1": table1,
     "albedo": albedo,
     "effects": effects,
+    "monte-carlo": monte_carlo,
     "accuracy-scene": accuracy_scene,
     "accuracy-presets": accuracy_presets,
     "accuracy-monte-carlo": accuracy_monte_carlo,

@@ -516,23 +516,21 @@ private:
     MonteCarlo(scene.TheMedium, settings).Solve(estimate);
     row.CpuSeconds = ProcessCpuSeconds() - cpu;
     row.Seconds = estimate.Seconds;
+    const WalkDistance distance =
+      MeasureAgainstWalk(scene.TheMedium, estimate, this->Reference.IncidentRadiation);
+    row.RmsG = distance.Raw;
+    row.StandardErrorG = distance.WalkError;
     std::vector<float> cube;
     std::vector<float> walk;
-    double noise = 0.0;
-    double norm = 0.0;
     for (std::size_t n = 0; n < estimate.IncidentRadiation.size(); ++n)
     {
       if (std::isfinite(scene.TheMedium.Extinction[n]))
       {
         cube.push_back(this->Reference.IncidentRadiation[n]);
         walk.push_back(static_cast<float>(estimate.IncidentRadiation[n]));
-        noise += estimate.StandardError[n] * estimate.StandardError[n];
-        norm += estimate.IncidentRadiation[n] * estimate.IncidentRadiation[n];
       }
     }
-    row.RmsG = RelativeError(cube, walk);
     row.MaxG = MaximumRelativeError(cube, walk, MaximumErrorFloor);
-    row.StandardErrorG = norm > 0.0 ? std::sqrt(noise / norm) : 0.0;
   }
 
   /**

@@ -14,6 +14,7 @@ add_executable(globalcube-bench
   EffectsStudy.cxx
   HierarchyStudies.cxx
   Measures.cxx
+  MonteCarloStudy.cxx
   RayMarchLimit.cxx
   Study.cxx
   StudyOptions.cxx

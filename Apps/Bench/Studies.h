@@ -9,7 +9,9 @@
  * - `albedo` (AlbedoStudy.cxx): the acceleration at high albedo;
  * - `accuracy` (AccuracyStudy.cxx): every setting that trades accuracy for time, against a
  *   reference;
- * - `effects` (EffectsStudy.cxx): each shortcut of the effects analysis against the full model.
+ * - `effects` (EffectsStudy.cxx): each shortcut of the effects analysis against the full model;
+ * - `montecarlo` (MonteCarloStudy.cxx): the global cube against the Monte Carlo walk, in error
+ *   and time.
  */
 #ifndef globalcube_bench_Studies_h
 #define globalcube_bench_Studies_h
@@ -26,6 +28,7 @@ void AddHierarchyStudies(CLI::App& program);
 void AddAlbedoStudy(CLI::App& program);
 void AddAccuracyStudy(CLI::App& program);
 void AddEffectsStudy(CLI::App& program);
+void AddMonteCarloStudy(CLI::App& program);
 
 } // namespace bench
 } // namespace globalcube

@@ -25,5 +25,6 @@ int main(int argc, char* argv[])
   bench::AddAlbedoStudy(program);
   bench::AddAccuracyStudy(program);
   bench::AddEffectsStudy(program);
+  bench::AddMonteCarloStudy(program);
   return cli::RunCommandLine(program, argc, argv);
 }

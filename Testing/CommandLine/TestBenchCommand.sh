@@ -45,6 +45,15 @@ awk -F, '$23 == 1 { front++ } $4 == "R 2" { r2 = $19 } $4 == "R 4" { r4 = $19 } 
   fail "bench accuracy: no Pareto front, G's error does not fall with R, no Monte Carlo error, or the direct light not as asked"
 # The effects study: a row per shortcut.
 study effects 6 'shortcut,scene,seconds,full_model_seconds' --size 4 --framebuffer 2
+# The Monte Carlo study: per scene the truth, a row per preset and the walk to the target; the
+# preset's error has a matching walk, and the walk to the target comes within --match of it.
+study montecarlo 7 'scene,size,method,framebuffer,hierarchy_levels,histories,seconds,cpu_seconds,rms_error_g,truth_error,walk_histories,walk_seconds,walk_rms_error_g,walk_seconds_at_error,speedup$' \
+  --scenes haze-block,scattering-cube:albedo=0.9 --sizes 6 --presets draft --truth-histories 2000 --target 0.05 --match 0.2
+[ "$(grep -c ',truth,' montecarlo.plain)" -eq 2 ] || fail "bench montecarlo: not a truth row per scene"
+awk -F, '$3 == "draft" && ($9 > 0 && $11 > 0 && $13 / $9 > 0.8 && $13 / $9 < 1.2) { draft++ }
+  $3 == "monte-carlo" && ($9 == 0.05 && $13 > 0.04 && $13 < 0.06) { walk++ }
+  END { exit !(draft == 2 && walk == 2) }' montecarlo.plain ||
+  fail "bench montecarlo: a preset without a matching walk, or no walk to the target"
 
 # Bad options.
 expect_error "albedo 1 in the study" "--albedos: must be in [0, 1), not '1'" "$bench" albedo --size 4 --albedos 1 --csv out.csv
@@ -52,6 +61,8 @@ expect_error "unknown method" "--methods: must be auto, jacobi, krylov or diffus
 expect_error "unknown group" "--groups: must be framebuffer, tolerance, acceleration, hierarchy, backend, directlight or preset, not 'speed'" "$bench" accuracy --scenes haze-block:6 --groups speed
 expect_error "bad scene list" "--scenes: must be NAME:N[:M] with whole numbers >= 1, not 'haze-block:x'" "$bench" accuracy --scenes haze-block:x
 expect_error "unknown scene" "unknown scene 'nope'" "$bench" accuracy --scenes nope:4 --csv out.csv
+expect_error "bad scene parameter" "--scenes: 'wall:haze' must be NAME[:PARAMETER=VALUE...], not 'haze'" "$bench" montecarlo --scenes wall:haze --csv out.csv
+expect_error "unknown scene parameter" "--scenes: " "$bench" montecarlo --scenes wall:beta=2 --csv out.csv
 expect_error "bad size" "--sizes: must be between 1 and 1024, not '0'" "$bench" flat --sizes 4,0 --csv out.csv
 expect_error "unknown option" "unknown option '--scenes'" "$bench" effects --scenes lounge:4
 expect_error "unknown study" "unknown command 'nope'" "$bench" nope

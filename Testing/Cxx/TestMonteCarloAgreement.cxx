@@ -50,33 +50,15 @@ SolverResult SolveAt(
   return result;
 }
 
-/**
- * The RMS difference of G over the translucent voxels, relative to the RMS of the truth there,
- * with the walk's own statistical error (the RMS of its standard errors) subtracted in quadrature.
- * Opaque voxels are left out: the walk's G inside them is the light of their skin, the global
- * cube's the light at their surface.
- */
+/// The model's error against the walk (MeasureAgainstWalk: translucent voxels, the walk's own
+/// statistical error subtracted in quadrature), printed with its parts.
 double ModelError(const Truth& truth, const SolverResult& result, const char* what)
 {
-  double difference = 0.0;
-  double reference = 0.0;
-  double noise = 0.0;
-  for (std::size_t v = 0; v < truth.TheMedium.GetNumberOfVoxels(); ++v)
-  {
-    if (std::isinf(truth.TheMedium.Extinction[v]))
-    {
-      continue;
-    }
-    const double g = truth.Walk.IncidentRadiation[v];
-    difference += (result.IncidentRadiation[v] - g) * (result.IncidentRadiation[v] - g);
-    reference += g * g;
-    noise += truth.Walk.StandardError[v] * truth.Walk.StandardError[v];
-  }
-  const double raw = std::sqrt(difference / reference);
-  const double statistical = std::sqrt(noise / reference);
-  const double model = std::sqrt(std::max(0.0, raw * raw - statistical * statistical));
-  std::printf("%-28s RMS %.4f (walk's own %.4f): model %.4f\n", what, raw, statistical, model);
-  return model;
+  const WalkDistance distance =
+    MeasureAgainstWalk(truth.TheMedium, truth.Walk, result.IncidentRadiation);
+  std::printf("%-28s RMS %.4f (walk's own %.4f): model %.4f\n", what, distance.Raw,
+    distance.WalkError, distance.GetEstimateError());
+  return distance.GetEstimateError();
 }
 } // namespace
 

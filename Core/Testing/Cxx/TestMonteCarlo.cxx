@@ -1,11 +1,14 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // The Monte Carlo reference solver on its own: against an exact solution, energy bookkeeping,
-// determinism.
+// determinism, and how the distance of an estimate from a walk is measured.
 #include "MonteCarlo.h"
 #include "SceneLibrary.h"
 #include "CoreTestHelpers.h"
 
 #include <gtest/gtest.h>
+
+#include <cmath>
+#include <vector>
 
 using namespace globalcube;
 
@@ -62,4 +65,28 @@ TEST(MonteCarlo, SameSeedSameAnswerForAnyThreadCount)
   EXPECT_EQ(one.IncidentRadiation, two.IncidentRadiation);
   const MonteCarloResult other = RunMonteCarlo(medium, 50000, 2, 8);
   EXPECT_NE(one.IncidentRadiation, other.IncidentRadiation);
+}
+
+TEST(MonteCarlo, DistanceFromAWalkLeavesOutOpaqueVoxelsAndTheWalksOwnError)
+{
+  // haze-block's opaque block holds voxels whose walk G is its skin's light.
+  const Medium medium = ToMedium(SceneLibrary::Make("haze-block", 8));
+  const MonteCarloResult walk = RunMonteCarlo(medium, 400000, 0, 3);
+  std::vector<double> scaled = walk.IncidentRadiation;
+  for (std::size_t v = 0; v < scaled.size(); ++v)
+  {
+    scaled[v] *= std::isinf(medium.Extinction[v]) ? 100.0 : 1.1;
+  }
+  const WalkDistance same = MeasureAgainstWalk(medium, walk, walk.IncidentRadiation);
+  EXPECT_EQ(same.Raw, 0.0);
+  EXPECT_GT(same.WalkError, 0.0);
+  EXPECT_EQ(same.GetEstimateError(), 0.0);
+  EXPECT_NEAR(MeasureAgainstWalk(medium, walk, scaled).Raw, 0.1, 1e-12);
+
+  // Another walk of as many histories is as far from the first as their errors together: its own
+  // error, once the first's is taken out, is its own standard error.
+  const MonteCarloResult other = RunMonteCarlo(medium, 400000, 0, 4);
+  const WalkDistance distance = MeasureAgainstWalk(medium, walk, other.IncidentRadiation);
+  const double ownError = MeasureAgainstWalk(medium, other, other.IncidentRadiation).WalkError;
+  EXPECT_NEAR(distance.GetEstimateError(), ownError, 0.25 * ownError);
 }
