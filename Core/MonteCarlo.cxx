@@ -13,6 +13,10 @@ namespace globalcube
 {
 namespace
 {
+/// The depth, in diffusion lengths, below which an opaque voxel's light is not walked: what gets
+/// out from there is below e^-23 of it (e^-40 where the walk is diffusive).
+constexpr double OpaqueSkinDiffusionLengths = 40.0;
+
 /// Uniform in (0, 1]: never 0, so -log is finite.
 double Uniform(std::mt19937_64& rng)
 {
@@ -78,34 +82,68 @@ public:
   {
     const std::size_t voxels = medium.GetNumberOfVoxels();
     const int channels = medium.GetNumberOfChannels();
+    const std::array<double, 3>& h = medium.GetSpacing();
     this->Cumulative.resize(voxels);
+    this->Skins.assign(voxels, Skin());
     double total = 0.0;
     for (std::size_t v = 0; v < voxels; ++v)
     {
       const std::size_t n = v * channels + channel;
-      total += 4.0 * M_PI * this->Extinction(v) * medium.Emission[n] * medium.GetVoxelVolume();
+      const double sigma = this->Extinction(v);
+      const double density = 4.0 * M_PI * sigma * medium.Emission[n];
+      double sampled = medium.GetVoxelVolume();
+      if (std::isinf(medium.Extinction[n]) && density > 0.0)
+      {
+        // Light born deeper than this in an opaque voxel does not get out: a walk of albedo a
+        // spreads over the diffusion length 1 / (sigma sqrt(3 (1 - a))).
+        const double albedo = medium.Albedo[n];
+        const double diffusion = sigma * std::sqrt(3.0 * (1.0 - albedo));
+        const double skin = albedo < 1.0 ? OpaqueSkinDiffusionLengths / diffusion : INFINITY;
+        double core = 1.0;
+        for (int a = 0; a < 3; ++a)
+        {
+          core *= std::max(0.0, h[a] - 2.0 * skin);
+        }
+        if (core > 0.0)
+        {
+          // The core's light is absorbed where it is born, after 1 / (1 - a) flights of 1 / sigma
+          // on average: its absorption and track length are added, not walked.
+          this->Skins[v] = { skin, std::min(sigma, diffusion) };
+          this->CorePower += density * core;
+          this->CoreTracks.push_back({ v, density * core / (sigma * (1.0 - albedo)) });
+          sampled -= core;
+        }
+      }
+      total += density * sampled;
       this->Cumulative[v] = total;
     }
-    this->TotalPower = total;
+    this->SampledPower = total;
   }
 
-  double GetTotalPower() const { return this->TotalPower; }
+  /// What the channel emits: the power walked and the opaque cores' power.
+  double GetTotalPower() const { return this->SampledPower + this->CorePower; }
 
   void Run(long long histories, std::uint64_t seed, BatchTally& tally) const
   {
     std::mt19937_64 rng(seed);
     tally.TrackLength.assign(this->TheMedium.GetNumberOfVoxels(), 0.0);
-    if (this->TotalPower <= 0.0)
+    tally.Absorbed = this->CorePower;
+    for (const CoreTrack& core : this->CoreTracks)
+    {
+      tally.TrackLength[core.Voxel] += core.Length;
+    }
+    if (this->SampledPower <= 0.0)
     {
       return;
     }
-    const double weight = this->TotalPower / static_cast<double>(histories);
+    const double share = this->SampledPower / static_cast<double>(histories);
     const std::array<int, 3>& extent = this->TheMedium.GetExtent();
     const std::array<double, 3>& h = this->TheMedium.GetSpacing();
     for (long long history = 0; history < histories; ++history)
     {
-      // Birth: a voxel chosen by emitted power, a uniform point in it, an isotropic direction.
-      const double pick = Uniform(rng) * this->TotalPower;
+      // Birth: a voxel chosen by emitted power, a uniform point in it (in the skin of an opaque
+      // voxel with a core), an isotropic direction.
+      const double pick = Uniform(rng) * this->SampledPower;
       std::size_t v = static_cast<std::size_t>(
         std::lower_bound(this->Cumulative.begin(), this->Cumulative.end(), pick) -
         this->Cumulative.begin());
@@ -113,10 +151,20 @@ public:
       std::array<int, 3> cell = { static_cast<int>(v % extent[0]),
         static_cast<int>((v / extent[0]) % extent[1]),
         static_cast<int>(v / (static_cast<std::size_t>(extent[0]) * extent[1])) };
+      double weight = share;
       std::array<double, 3> x;
-      for (int a = 0; a < 3; ++a)
+      if (this->Skins[v].Depth > 0.0)
       {
-        x[a] = (cell[a] + Uniform(rng)) * h[a];
+        double skinWeight = 1.0;
+        x = SkinPoint(cell, h, this->Skins[v], rng, skinWeight);
+        weight *= skinWeight;
+      }
+      else
+      {
+        for (int a = 0; a < 3; ++a)
+        {
+          x[a] = (cell[a] + Uniform(rng)) * h[a];
+        }
       }
       std::array<double, 3> d = IsotropicDirection(rng);
       for (;;)
@@ -188,6 +236,52 @@ public:
   }
 
 private:
+  /// Where an opaque voxel's light is born: the layer of depth Depth under its faces, at a depth
+  /// drawn with density Decay e^(-Decay u) (how the chance to get out falls), by weight.
+  struct Skin
+  {
+    double Depth = 0.0; ///< 0: the voxel has no core, its light is born uniformly
+    double Decay = 0.0;
+  };
+
+  /**
+   * A point of @p skin under the faces of voxel @p cell and its weight: a face picked by area, a
+   * depth under it drawn from the decay, a uniform point across it. The slabs under the faces
+   * overlap along the edges, so the weight is the uniform density of the layer over the mixture's
+   * density at the point (its mean is 1).
+   */
+  static std::array<double, 3> SkinPoint(const std::array<int, 3>& cell,
+    const std::array<double, 3>& h, const Skin& skin, std::mt19937_64& rng, double& weight)
+  {
+    const std::array<double, 3> area = { h[1] * h[2], h[0] * h[2], h[0] * h[1] };
+    const double areas = 2.0 * (area[0] + area[1] + area[2]);
+    const double kept = -std::expm1(-skin.Decay * skin.Depth);
+    const auto density = [&skin, kept](double depth)
+    { return skin.Decay * std::exp(-skin.Decay * depth) / kept; };
+    const double pick = Uniform(rng) * 0.5 * areas;
+    const int axis = pick <= area[0] ? 0 : pick <= area[0] + area[1] ? 1 : 2;
+    std::array<double, 3> local;
+    for (int a = 0; a < 3; ++a)
+    {
+      local[a] = Uniform(rng) * h[a];
+    }
+    const double depth = -std::log1p(-Uniform(rng) * kept) / skin.Decay;
+    local[axis] = Uniform(rng) < 0.5 ? depth : h[axis] - depth;
+    double mixture = 0.0;
+    for (int a = 0; a < 3; ++a)
+    {
+      mixture += (local[a] <= skin.Depth ? density(local[a]) : 0.0) +
+        (local[a] >= h[a] - skin.Depth ? density(h[a] - local[a]) : 0.0);
+    }
+    double core = 1.0;
+    for (int a = 0; a < 3; ++a)
+    {
+      core *= h[a] - 2.0 * skin.Depth;
+    }
+    weight = areas / (mixture * (h[0] * h[1] * h[2] - core));
+    return { cell[0] * h[0] + local[0], cell[1] * h[1] + local[1], cell[2] * h[2] + local[2] };
+  }
+
   double Extinction(std::size_t voxel) const
   {
     const float sigma =
@@ -199,7 +293,15 @@ private:
   int Channel;
   double OpaqueExtinction;
   std::vector<double> Cumulative;
-  double TotalPower = 0.0;
+  std::vector<Skin> Skins; ///< per voxel
+  struct CoreTrack
+  {
+    std::size_t Voxel;
+    double Length; ///< the core's power times the mean track length of its light
+  };
+  std::vector<CoreTrack> CoreTracks;
+  double SampledPower = 0.0;
+  double CorePower = 0.0;
 };
 } // namespace
 
