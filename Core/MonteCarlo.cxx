@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "MonteCarlo.h"
 
+#include "Distribution.h"
+
 #include <vtkSMPTools.h>
 
 #include <algorithm>
@@ -330,59 +332,86 @@ bool MonteCarlo::Solve(MonteCarloResult& result, const ProgressCallback& progres
   computed.EmittedPower.assign(channels, 0.0);
   computed.AbsorbedPower.assign(channels, 0.0);
   computed.EscapedPower.assign(channels, 0.0);
-  int batchesDone = 0;
+  // This process's batches: every GetNumberOfProcesses()-th from its own index. All processes
+  // run as many rounds (some the last one empty), so that they meet in every reduction.
+  const Distribution* const processes = this->Settings.Processes;
+  const int count = processes ? processes->GetNumberOfProcesses() : 1;
+  std::vector<int> own;
+  for (int b = processes ? processes->GetProcess() : 0; b < batches; b += count)
+  {
+    own.push_back(b);
+  }
+  const int mostOwn = (batches + count - 1) / count;
   for (int c = 0; c < channels; ++c)
   {
     const Walker walker(this->TheMedium, c, opaqueExtinction);
     std::vector<BatchTally> tallies(batches);
-    // Every batch has its own seed and tally: the result does not depend on the thread count.
-    // Batches run a few at a time, so that progress is reported and an abort is honoured.
+    // Every batch has its own seed and tally: the result does not depend on the thread count,
+    // nor on the number of processes. Batches run a few at a time, so that progress is reported
+    // and an abort (on any process) is honoured.
     constexpr int batchesPerRound = 4;
     const vtkSMPTools::Config threads(this->Settings.NumberOfThreads, "STDThread", false);
-    for (int first = 0; first < batches; first += batchesPerRound)
+    for (int first = 0; first < mostOwn; first += batchesPerRound)
     {
-      const int last = std::min(batches, first + batchesPerRound);
+      const int end = std::min(mostOwn, first + batchesPerRound);
+      const int last = std::min(static_cast<int>(own.size()), end);
       vtkSMPTools::LocalScope(threads,
         [&]()
         {
-          vtkSMPTools::For(first, last, 1,
-            [&](vtkIdType begin, vtkIdType end)
+          vtkSMPTools::For(std::min(first, last), last, 1,
+            [&](vtkIdType begin, vtkIdType stop)
             {
-              for (vtkIdType b = begin; b < end; ++b)
+              for (vtkIdType n = begin; n < stop; ++n)
               {
+                const int b = own[static_cast<std::size_t>(n)];
                 const std::uint64_t seed = this->Settings.Seed * 0x9E3779B97F4A7C15ULL +
                   static_cast<std::uint64_t>(c * batches + b);
                 walker.Run(perBatch, seed, tallies[b]);
               }
             });
         });
-      batchesDone += last - first;
-      if (progress && !progress(static_cast<double>(batchesDone) / (batches * channels)))
+      bool going = !progress ||
+        progress(static_cast<double>(c * mostOwn + end) / (static_cast<double>(channels) * mostOwn));
+      if (processes)
+      {
+        std::vector<double> stopped = { going ? 0.0 : 1.0 };
+        processes->AllReduceSum(stopped);
+        going = stopped[0] == 0.0;
+      }
+      if (!going)
       {
         return false;
       }
     }
     computed.EmittedPower[c] = walker.GetTotalPower();
-    for (std::size_t v = 0; v < voxels; ++v)
+    // Per voxel the sum of the batches' G and of its squares, then what is absorbed and escapes,
+    // over this process's batches and then over all processes.
+    std::vector<double> sums(2 * voxels + 2, 0.0);
+    for (int b : own)
     {
-      double sum = 0.0;
-      double sumSquares = 0.0;
-      for (const BatchTally& tally : tallies)
+      const BatchTally& tally = tallies[b];
+      for (std::size_t v = 0; v < voxels; ++v)
       {
         const double g = tally.TrackLength[v] / volume;
-        sum += g;
-        sumSquares += g * g;
+        sums[v] += g;
+        sums[voxels + v] += g * g;
       }
-      const double mean = sum / batches;
-      const double variance = std::max(0.0, sumSquares / batches - mean * mean);
+      sums[2 * voxels] += tally.Absorbed;
+      sums[2 * voxels + 1] += tally.Escaped;
+    }
+    if (processes)
+    {
+      processes->AllReduceSum(sums);
+    }
+    for (std::size_t v = 0; v < voxels; ++v)
+    {
+      const double mean = sums[v] / batches;
+      const double variance = std::max(0.0, sums[voxels + v] / batches - mean * mean);
       computed.IncidentRadiation[v * channels + c] = mean;
       computed.StandardError[v * channels + c] = std::sqrt(variance / (batches - 1));
     }
-    for (const BatchTally& tally : tallies)
-    {
-      computed.AbsorbedPower[c] += tally.Absorbed / batches;
-      computed.EscapedPower[c] += tally.Escaped / batches;
-    }
+    computed.AbsorbedPower[c] = sums[2 * voxels] / batches;
+    computed.EscapedPower[c] = sums[2 * voxels + 1] / batches;
   }
   computed.Seconds =
     std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

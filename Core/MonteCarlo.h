@@ -18,6 +18,7 @@
 
 namespace globalcube
 {
+class Distribution;
 
 struct MonteCarloSettings
 {
@@ -27,6 +28,10 @@ struct MonteCarloSettings
   /// Exactly opaque voxels (sigma_t = infinity) are walked with this optical thickness per voxel.
   double OpaqueOpticalThickness = 1e4;
   int NumberOfThreads = 0;
+  /// The processes the batches are divided among (each runs every N-th, the tallies are summed
+  /// over all; the answer is the same on every process and for any number of them, to
+  /// round-off); null: this one alone.
+  const Distribution* Processes = nullptr;
 };
 
 struct MonteCarloResult

@@ -1,9 +1,12 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkGlobalCubeMonteCarlo.h"
 
+#include "vtkGlobalCubeControllerDistribution.h"
 #include "vtkGlobalCubeInputConversion.h"
 
 #include "MonteCarlo.h"
+
+#include <memory>
 
 #include <vtkDoubleArray.h>
 #include <vtkFieldData.h>
@@ -47,6 +50,8 @@ int vtkGlobalCubeMonteCarlo::RequestData(
   settings.Seed = this->Seed;
   settings.Batches = this->Batches;
   settings.NumberOfThreads = this->NumberOfThreads;
+  const std::unique_ptr<vtkGlobalCubeControllerDistribution> processes = this->MakeDistribution();
+  settings.Processes = processes.get();
   globalcube::MonteCarloResult result;
   const globalcube::MonteCarlo solver(medium, settings);
   if (!solver.Solve(result,
@@ -75,7 +80,8 @@ int vtkGlobalCubeMonteCarlo::RequestData(
     const std::vector<double>& Values;
   } totals[] = { { "TotalEmittedPower", result.EmittedPower },
     { "TotalAbsorbedPower", result.AbsorbedPower }, { "TotalEscapedPower", result.EscapedPower },
-    { "Seconds", { result.Seconds } } };
+    { "Seconds", { result.Seconds } },
+    { "Processes", { processes ? static_cast<double>(processes->GetNumberOfProcesses()) : 1.0 } } };
   for (const auto& total : totals)
   {
     vtkNew<vtkDoubleArray> array;

@@ -8,7 +8,11 @@
  * track-length estimator, independently of the global cube. Output: the input with
  * `IncidentRadiation` (G) and `IncidentRadiationError` (one standard error, from the spread of
  * independent batches), and the emitted, absorbed and escaped powers in the field data.
- * Results depend only on Seed, Histories and Batches, not on the number of threads.
+ * Results depend only on Seed, Histories and Batches, not on the number of threads, nor (to
+ * round-off) on the number of processes of the Controller the batches are divided among: each
+ * process runs every N-th batch and the tallies are summed over all of them, so that every
+ * process holds the whole estimate (and the field data's Processes says among how many it was
+ * divided).
  */
 #ifndef vtkGlobalCubeMonteCarlo_h
 #define vtkGlobalCubeMonteCarlo_h

@@ -212,15 +212,9 @@ vtkGlobalCubeRadiosity::vtkGlobalCubeRadiosity()
   : Previous(new PreviousOutputs)
 {
   this->SetNumberOfOutputPorts(3);
-  this->SetController(vtkMultiProcessController::GetGlobalController());
 }
 
-vtkGlobalCubeRadiosity::~vtkGlobalCubeRadiosity()
-{
-  this->SetController(nullptr);
-}
-
-vtkCxxSetObjectMacro(vtkGlobalCubeRadiosity, Controller, vtkMultiProcessController);
+vtkGlobalCubeRadiosity::~vtkGlobalCubeRadiosity() = default;
 
 void vtkGlobalCubeRadiosity::SetLevelFrameBufferSize(int level, int size)
 {
@@ -367,12 +361,8 @@ int vtkGlobalCubeRadiosity::RequestData(
     return 1;
   }
   globalcube::SolverSettings settings = this->MakeSettings(medium);
-  std::unique_ptr<vtkGlobalCubeControllerDistribution> processes;
-  if (this->Controller && this->Controller->GetNumberOfProcesses() > 1)
-  {
-    processes = std::make_unique<vtkGlobalCubeControllerDistribution>(this->Controller);
-    settings.Processes = processes.get();
-  }
+  const std::unique_ptr<vtkGlobalCubeControllerDistribution> processes = this->MakeDistribution();
+  settings.Processes = processes.get();
   BackendChoice backend;
   if (!this->CheckRunFits(medium, settings) || !this->ChooseBackend(medium, settings, backend))
   {
@@ -606,5 +596,4 @@ void vtkGlobalCubeRadiosity::PrintSelf(ostream& os, vtkIndent indent)
   }
   os << "\n";
   os << indent << "IncidentRadiationEverywhere: " << this->IncidentRadiationEverywhere << "\n";
-  os << indent << "Controller: " << this->Controller << "\n";
 }

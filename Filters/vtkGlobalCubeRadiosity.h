@@ -45,7 +45,6 @@
 #include <vector>            // For the per-level frame-buffer sizes
 
 class vtkMultiBlockDataSet;
-class vtkMultiProcessController;
 class vtkTable;
 class vtkGlobalCubeSweepBackend;
 struct vtkGlobalCubeSummary;
@@ -287,16 +286,6 @@ public:
   vtkBooleanMacro(IncidentRadiationEverywhere, vtkTypeBool);
   ///@}
 
-  ///@{
-  /**
-   * The processes the solve is divided among: each gathers a share of the receivers, and all
-   * exchange their new light after every sweep, so that each holds the whole answer and outputs
-   * its own piece of it. Default: the global controller (MPI ranks under pvbatch and pvserver;
-   * none, or one process, elsewhere: the solve runs here alone).
-   */
-  virtual void SetController(vtkMultiProcessController*);
-  vtkGetObjectMacro(Controller, vtkMultiProcessController);
-  ///@}
 
   /// The element hierarchy (output port 1).
   vtkMultiBlockDataSet* GetHierarchyOutput();
@@ -341,7 +330,6 @@ protected:
   int FinalGathers = globalcube::defaults::FinalGathers;
   int Accuracy = CUSTOM;
   vtkTypeBool IncidentRadiationEverywhere = 1;
-  vtkMultiProcessController* Controller = nullptr;
 
 private:
   vtkGlobalCubeRadiosity(const vtkGlobalCubeRadiosity&) = delete;

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkGlobalCubeVolumeAlgorithm.h"
 
+#include "vtkGlobalCubeControllerDistribution.h"
 #include "vtkGlobalCubeInputConversion.h"
 
 #include <vtkDataArray.h>
@@ -8,6 +9,7 @@
 #include <vtkImageData.h>
 #include <vtkInformation.h>
 #include <vtkInformationVector.h>
+#include <vtkMultiProcessController.h>
 #include <vtkStreamingDemandDrivenPipeline.h>
 
 #include <cmath>
@@ -21,9 +23,25 @@ vtkGlobalCubeVolumeAlgorithm::vtkGlobalCubeVolumeAlgorithm()
     this->SetInputArrayToProcess(
       idx, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS_THEN_CELLS, names[idx]);
   }
+  this->SetController(vtkMultiProcessController::GetGlobalController());
 }
 
-vtkGlobalCubeVolumeAlgorithm::~vtkGlobalCubeVolumeAlgorithm() = default;
+vtkGlobalCubeVolumeAlgorithm::~vtkGlobalCubeVolumeAlgorithm()
+{
+  this->SetController(nullptr);
+}
+
+vtkCxxSetObjectMacro(vtkGlobalCubeVolumeAlgorithm, Controller, vtkMultiProcessController);
+
+std::unique_ptr<vtkGlobalCubeControllerDistribution>
+vtkGlobalCubeVolumeAlgorithm::MakeDistribution() const
+{
+  if (this->Controller && this->Controller->GetNumberOfProcesses() > 1)
+  {
+    return std::make_unique<vtkGlobalCubeControllerDistribution>(this->Controller);
+  }
+  return nullptr;
+}
 
 int vtkGlobalCubeVolumeAlgorithm::RequestInformation(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
@@ -163,4 +181,5 @@ void vtkGlobalCubeVolumeAlgorithm::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "OpacityUnitDistance: " << this->OpacityUnitDistance << "\n";
   os << indent << "Albedo: " << this->Albedo << "\n";
   os << indent << "NumberOfThreads: " << this->NumberOfThreads << "\n";
+  os << indent << "Controller: " << this->Controller << "\n";
 }

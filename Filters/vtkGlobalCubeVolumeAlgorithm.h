@@ -15,13 +15,16 @@
 #include "vtkGlobalCubeFiltersModule.h" // For export macro
 #include "vtkImageAlgorithm.h"
 
+#include <memory> // For std::unique_ptr
 #include <string>
 
 namespace globalcube
 {
 class Medium;
 }
+class vtkGlobalCubeControllerDistribution;
 class vtkImageData;
+class vtkMultiProcessController;
 struct vtkGlobalCubeInputLayout;
 
 class VTKGLOBALCUBEFILTERS_EXPORT vtkGlobalCubeVolumeAlgorithm : public vtkImageAlgorithm
@@ -54,6 +57,17 @@ public:
    */
   vtkSetMacro(NumberOfThreads, int);
   vtkGetMacro(NumberOfThreads, int);
+  ///@}
+
+  ///@{
+  /**
+   * The processes the work is divided among (the radiosity's receivers, the Monte Carlo's
+   * batches), each of which holds the whole answer and outputs its own piece of it. Default: the
+   * global controller (MPI ranks under pvbatch and pvserver; none, or one process, elsewhere: the
+   * work runs here alone).
+   */
+  virtual void SetController(vtkMultiProcessController*);
+  vtkGetObjectMacro(Controller, vtkMultiProcessController);
   ///@}
 
 protected:
@@ -91,9 +105,13 @@ protected:
    */
   static void KeepRequestedPiece(vtkImageData* output, vtkInformationVector* outputVector);
 
+  /// The processes of the Controller as the core's Distribution; null where there is one.
+  std::unique_ptr<vtkGlobalCubeControllerDistribution> MakeDistribution() const;
+
   double OpacityUnitDistance = 0.0;
   double Albedo = 0.5;
   int NumberOfThreads = 0;
+  vtkMultiProcessController* Controller = nullptr;
 
 private:
   vtkGlobalCubeVolumeAlgorithm(const vtkGlobalCubeVolumeAlgorithm&) = delete;

@@ -84,3 +84,20 @@ foreach(_gc_case "1;lounge;16;2" "2;lounge;16;2" "3;haze-block;16;0")
     ENVIRONMENT "PYTHONPATH=${GLOBALCUBE_PYTHON_PACKAGE_DIR};OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1"
     ENVIRONMENT_MODIFICATION "DISPLAY=unset:")
 endforeach()
+# The Monte Carlo reference divided among the ranks of a script every rank runs (pvbatch
+# --symmetric): every rank's estimate is the serial one.
+foreach(_gc_case "2;lounge;12" "3;haze-block;8")
+  list(GET _gc_case 0 _gc_ranks)
+  list(GET _gc_case 1 _gc_scene)
+  list(GET _gc_case 2 _gc_size)
+  set(_gc_name "ParaView.ParallelMonteCarloEqualsTheSerialWalk.${_gc_ranks}Ranks")
+  add_test(NAME "${_gc_name}"
+    COMMAND "${GLOBALCUBE_MPIRUN}" -np ${_gc_ranks} --oversubscribe "${GLOBALCUBE_PVBATCH}"
+      --symmetric "${CMAKE_CURRENT_SOURCE_DIR}/TestParallelMonteCarlo.py" ${_gc_scene} ${_gc_size}
+      200000)
+  set_tests_properties("${_gc_name}" PROPERTIES
+    TIMEOUT 300 LABELS "paraview;mpi" PASS_REGULAR_EXPRESSION "parallel Monte Carlo OK"
+    FAIL_REGULAR_EXPRESSION "Traceback|ERROR:"
+    ENVIRONMENT "PYTHONPATH=${GLOBALCUBE_PYTHON_PACKAGE_DIR};OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1"
+    ENVIRONMENT_MODIFICATION "DISPLAY=unset:")
+endforeach()
