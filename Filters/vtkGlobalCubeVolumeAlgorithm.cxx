@@ -9,11 +9,40 @@
 #include <vtkImageData.h>
 #include <vtkInformation.h>
 #include <vtkInformationVector.h>
+#include <vtkCommunicator.h>
 #include <vtkMultiProcessController.h>
 #include <vtkStreamingDemandDrivenPipeline.h>
 
 #include <cmath>
 #include <sstream>
+#include <vector>
+
+namespace
+{
+/// FNV-1a of the medium's grid and arrays: equal on processes that read the same volume.
+unsigned long long Fingerprint(const globalcube::Medium& medium)
+{
+  unsigned long long hash = 14695981039346656037ULL;
+  const auto add = [&hash](const void* data, std::size_t bytes)
+  {
+    const unsigned char* byte = static_cast<const unsigned char*>(data);
+    for (std::size_t n = 0; n < bytes; ++n)
+    {
+      hash = (hash ^ byte[n]) * 1099511628211ULL;
+    }
+  };
+  const int channels = medium.GetNumberOfChannels();
+  add(medium.GetExtent().data(), sizeof(int) * 3);
+  add(medium.GetSpacing().data(), sizeof(double) * 3);
+  add(&channels, sizeof(channels));
+  for (const std::vector<float>* values :
+    { &medium.Extinction, &medium.Albedo, &medium.Emission, &medium.Anisotropy })
+  {
+    add(values->data(), sizeof(float) * values->size());
+  }
+  return hash;
+}
+} // namespace
 
 vtkGlobalCubeVolumeAlgorithm::vtkGlobalCubeVolumeAlgorithm()
 {
@@ -154,25 +183,67 @@ vtkDataArray* vtkGlobalCubeVolumeAlgorithm::GetVoxelArray(
 bool vtkGlobalCubeVolumeAlgorithm::ReadMedium(
   vtkInformationVector** inputVector, globalcube::Medium& medium, vtkGlobalCubeInputLayout& layout)
 {
-  const std::string invalid = this->CheckProperties();
-  if (!invalid.empty())
+  std::string problem = this->CheckProperties();
+  if (problem.empty())
   {
-    vtkErrorMacro(<< invalid);
-    return false;
+    vtkGlobalCubeInputArrays arrays;
+    arrays.Source = this->GetVoxelArray(0, inputVector, arrays.SourceAssociation);
+    arrays.Opacity = this->GetVoxelArray(1, inputVector, arrays.OpacityAssociation);
+    arrays.Albedo = this->GetVoxelArray(2, inputVector, arrays.AlbedoAssociation);
+    arrays.Anisotropy = this->GetVoxelArray(3, inputVector, arrays.AnisotropyAssociation);
+    problem = vtkGlobalCubeConvertInput(vtkImageData::GetData(inputVector[0]), arrays,
+      this->Albedo, this->OpacityUnitDistance, medium, layout);
   }
-  vtkGlobalCubeInputArrays arrays;
-  arrays.Source = this->GetVoxelArray(0, inputVector, arrays.SourceAssociation);
-  arrays.Opacity = this->GetVoxelArray(1, inputVector, arrays.OpacityAssociation);
-  arrays.Albedo = this->GetVoxelArray(2, inputVector, arrays.AlbedoAssociation);
-  arrays.Anisotropy = this->GetVoxelArray(3, inputVector, arrays.AnisotropyAssociation);
-  const std::string problem = vtkGlobalCubeConvertInput(vtkImageData::GetData(inputVector[0]),
-    arrays, this->Albedo, this->OpacityUnitDistance, medium, layout);
+  problem = this->AgreeOnInput(problem, medium);
   if (!problem.empty())
   {
     vtkErrorMacro(<< problem);
     return false;
   }
   return true;
+}
+
+std::string vtkGlobalCubeVolumeAlgorithm::AgreeOnInput(
+  const std::string& problem, const globalcube::Medium& medium) const
+{
+  const std::unique_ptr<vtkGlobalCubeControllerDistribution> processes = this->MakeDistribution();
+  if (!processes)
+  {
+    return problem;
+  }
+  // Every process's problem, so that all report the first process's.
+  const int count = processes->GetNumberOfProcesses();
+  vtkIdType length = static_cast<vtkIdType>(problem.size());
+  std::vector<vtkIdType> lengths(static_cast<std::size_t>(count));
+  this->Controller->AllGather(&length, lengths.data(), 1);
+  std::vector<vtkIdType> offsets(lengths.size(), 0);
+  for (std::size_t n = 1; n < lengths.size(); ++n)
+  {
+    offsets[n] = offsets[n - 1] + lengths[n - 1];
+  }
+  std::vector<char> problems(static_cast<std::size_t>(offsets.back() + lengths.back()) + 1);
+  this->Controller->AllGatherV(
+    problem.data(), problems.data(), length, lengths.data(), offsets.data());
+  for (int n = 0; n < count; ++n)
+  {
+    if (lengths[n] > 0)
+    {
+      return "process " + std::to_string(n) + " of " + std::to_string(count) + ": " +
+        std::string(problems.data() + offsets[n], static_cast<std::size_t>(lengths[n]));
+    }
+  }
+  // The processes divide the work on one medium: it must be the same on all of them.
+  const unsigned long long mine = Fingerprint(medium);
+  unsigned long long lowest = 0;
+  unsigned long long highest = 0;
+  this->Controller->AllReduce(&mine, &lowest, 1, vtkCommunicator::MIN_OP);
+  this->Controller->AllReduce(&mine, &highest, 1, vtkCommunicator::MAX_OP);
+  if (lowest != highest)
+  {
+    return "the " + std::to_string(count) +
+      " processes have different inputs: each must have the whole volume, the same on all";
+  }
+  return std::string();
 }
 
 void vtkGlobalCubeVolumeAlgorithm::PrintSelf(ostream& os, vtkIndent indent)

@@ -94,8 +94,12 @@ protected:
    */
   vtkDataArray* GetVoxelArray(int idx, vtkInformationVector** inputVector, int& association);
 
-  /// Check the properties, read and check the medium; on bad input report the error and return
-  /// false.
+  /**
+   * Check the properties, read and check the medium; on bad input report the error and return
+   * false. Divided among processes (Controller), every process must call it: a problem on any of
+   * them is reported on all (with the process it was found on), and so are inputs that differ
+   * between them, so that none goes on alone into the divided work.
+   */
   bool ReadMedium(vtkInformationVector** inputVector, globalcube::Medium& medium,
     vtkGlobalCubeInputLayout& layout);
 
@@ -105,6 +109,9 @@ protected:
    */
   static void KeepRequestedPiece(vtkImageData* output, vtkInformationVector* outputVector);
 
+  /// @p problem, or the first process's where the work is divided and another has one, or the
+  /// processes' inputs differing; empty where all is well. Collective.
+  std::string AgreeOnInput(const std::string& problem, const globalcube::Medium& medium) const;
   /// The processes of the Controller as the core's Distribution; null where there is one.
   std::unique_ptr<vtkGlobalCubeControllerDistribution> MakeDistribution() const;
 

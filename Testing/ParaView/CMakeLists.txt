@@ -101,3 +101,15 @@ foreach(_gc_case "2;lounge;12" "3;haze-block;8")
     ENVIRONMENT "PYTHONPATH=${GLOBALCUBE_PYTHON_PACKAGE_DIR};OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1"
     ENVIRONMENT_MODIFICATION "DISPLAY=unset:")
 endforeach()
+# Bad input on one rank only: one clear error on every rank, no output, no hang.
+foreach(_gc_ranks 2 3)
+  set(_gc_name "ParaView.ParallelBadInputOnOneRankIsOneErrorOnEvery.${_gc_ranks}Ranks")
+  add_test(NAME "${_gc_name}"
+    COMMAND "${GLOBALCUBE_MPIRUN}" -np ${_gc_ranks} --oversubscribe "${GLOBALCUBE_PVBATCH}"
+      --symmetric "${CMAKE_CURRENT_SOURCE_DIR}/TestParallelBadInput.py")
+  set_tests_properties("${_gc_name}" PROPERTIES
+    TIMEOUT 120 LABELS "paraview;mpi" PASS_REGULAR_EXPRESSION "rank 0: parallel bad input OK"
+    FAIL_REGULAR_EXPRESSION "FAIL:|Traceback"
+    ENVIRONMENT "PYTHONPATH=${GLOBALCUBE_PYTHON_PACKAGE_DIR}:${CMAKE_SOURCE_DIR}/Testing/Python;OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1"
+    ENVIRONMENT_MODIFICATION "DISPLAY=unset:")
+endforeach()
