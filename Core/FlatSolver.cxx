@@ -183,6 +183,10 @@ private:
     const double sweeps =
       relaxed > 0 ? Relaxation::ExpectRelaxationSweeps(this->Settings, this->Contraction) : 0.0;
     this->Setup = this->Plan.AddPhase(1.0, this->Grid.EstimateSetupWork());
+    if (this->Settings.Processes)
+    {
+      this->Plan.DeferAborts(this->Setup);
+    }
     this->Relaxing = this->Plan.AddPhase(sweeps, 0.0);
     this->Pass = this->Plan.AddPhase(passed > 0 ? 1.0 : 0.0, 0.0);
     this->SetSweepWork(relaxed, passed);

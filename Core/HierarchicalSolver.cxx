@@ -388,6 +388,10 @@ private:
     for (const std::unique_ptr<LevelDiscretisation>& level : this->Levels)
     {
       this->Setup.push_back(this->Plan.AddPhase(1.0, level->EstimateSetupWork()));
+      if (this->Settings.Processes)
+      {
+        this->Plan.DeferAborts(this->Setup.back());
+      }
     }
     for (const std::unique_ptr<LevelDiscretisation>& level : this->Levels)
     {

@@ -15,7 +15,7 @@ ProgressPlan::ProgressPlan(Callback report)
 ProgressPlan::Phase ProgressPlan::AddPhase(double steps, double stepCost)
 {
   const double fraction = this->GetFraction();
-  this->Phases.push_back({ std::max(0.0, steps), std::max(0.0, stepCost), 0.0 });
+  this->Phases.push_back({ std::max(0.0, steps), std::max(0.0, stepCost), 0.0, false });
   this->Rebase(fraction);
   return this->Phases.size() - 1;
 }
@@ -39,7 +39,13 @@ bool ProgressPlan::Report(Phase phase, double stepsDone)
 {
   PhaseWork& work = this->Phases[phase];
   work.StepsDone = std::max(work.StepsDone, std::min(stepsDone, work.Steps));
-  return !this->Reporter || this->Reporter(this->GetFraction());
+  const bool going = !this->Reporter || this->Reporter(this->GetFraction());
+  if (work.DeferAborts)
+  {
+    this->AbortDeferred = this->AbortDeferred || !going;
+    return true;
+  }
+  return going && !this->AbortDeferred;
 }
 
 ProgressPlan::Callback ProgressPlan::ReportStep(Phase phase, double step)

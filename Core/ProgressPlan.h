@@ -48,6 +48,13 @@ public:
    * when the run is to abort.
    */
   bool Report(Phase phase, double stepsDone);
+  /**
+   * Reports of @p phase never abort: an abort asked for during it makes the next report of
+   * another phase abort. The setup of a run divided among processes defers its aborts, so that
+   * every process finishes it and meets the others in the first sweep, whose exchange carries
+   * the abort to all of them.
+   */
+  void DeferAborts(Phase phase) { this->Phases[phase].DeferAborts = true; }
   /// What a sweep or pass reports its fraction done to, as step @p step (from 0) of @p phase.
   Callback ReportStep(Phase phase, double step);
 
@@ -62,6 +69,7 @@ private:
     double Steps;
     double StepCost;
     double StepsDone;
+    bool DeferAborts;
   };
 
   double GetWorkLeft() const;
@@ -73,6 +81,7 @@ private:
   std::vector<PhaseWork> Phases;
   double FractionAtRebase = 0.0;
   double WorkLeftAtRebase = 0.0;
+  bool AbortDeferred = false;
 };
 
 } // namespace globalcube

@@ -113,3 +113,15 @@ foreach(_gc_ranks 2 3)
     ENVIRONMENT "PYTHONPATH=${GLOBALCUBE_PYTHON_PACKAGE_DIR}:${CMAKE_SOURCE_DIR}/Testing/Python;OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1"
     ENVIRONMENT_MODIFICATION "DISPLAY=unset:")
 endforeach()
+# An abort on rank 0 alone stops every rank, without a hang.
+foreach(_gc_ranks 2 3)
+  set(_gc_name "ParaView.ParallelAbortOnRankZeroStopsEvery.${_gc_ranks}Ranks")
+  add_test(NAME "${_gc_name}"
+    COMMAND "${GLOBALCUBE_MPIRUN}" -np ${_gc_ranks} --oversubscribe "${GLOBALCUBE_PVBATCH}"
+      --symmetric "${CMAKE_CURRENT_SOURCE_DIR}/TestParallelAbort.py")
+  set_tests_properties("${_gc_name}" PROPERTIES
+    TIMEOUT 180 LABELS "paraview;mpi" PASS_REGULAR_EXPRESSION "rank 0: parallel abort OK"
+    FAIL_REGULAR_EXPRESSION "FAIL:|Traceback"
+    ENVIRONMENT "PYTHONPATH=${GLOBALCUBE_PYTHON_PACKAGE_DIR}:${CMAKE_SOURCE_DIR}/Testing/Python;OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1"
+    ENVIRONMENT_MODIFICATION "DISPLAY=unset:")
+endforeach()

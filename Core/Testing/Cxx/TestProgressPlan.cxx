@@ -79,6 +79,22 @@ TEST(ProgressPlan, TheCallbackAbortsTheRun)
   EXPECT_EQ(calls, 2);
 }
 
+TEST(ProgressPlan, ADeferredPhaseAbortsTheNextReportOfAnother)
+{
+  bool abort = false;
+  ProgressPlan plan([&](double) { return !abort; });
+  const ProgressPlan::Phase setup = plan.AddPhase(1.0, 1.0);
+  const ProgressPlan::Phase sweeps = plan.AddPhase(2.0, 1.0);
+  plan.DeferAborts(setup);
+  EXPECT_TRUE(plan.Report(setup, 0.5));
+  abort = true; // asked once, during the setup
+  EXPECT_TRUE(plan.Report(setup, 0.75));
+  abort = false;
+  EXPECT_TRUE(plan.Report(setup, 1.0));
+  EXPECT_FALSE(plan.Report(sweeps, 0.5));
+  EXPECT_FALSE(plan.Report(sweeps, 1.0));
+}
+
 namespace
 {
 /// The fractions a solve reported, and whether it finished.
