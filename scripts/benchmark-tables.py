@@ -231,9 +231,12 @@ def monte_carlo(name):
             method = r["method"] + (f" (R {r['framebuffer']}, {r['hierarchy_levels']} levels)"
                                     if r["framebuffer"] else " to the target")
             error = shown(percent)(r["rms_error_g"])
-        rows.append([scene_label(r), method, shown(seconds_to_100)(r["seconds"]), error,
+        # A walk to the target that no walk matched has no time (it needs more histories than
+        # the truth has).
+        unmatched = r["method"] == "monte-carlo" and r["walk_histories"] == ""
+        rows.append([scene_label(r), method, "" if unmatched else shown(seconds_to_100)(r["seconds"]), error,
                      significant(3)(r["walk_histories"]), shown(seconds_to_100)(r["walk_seconds_at_error"]),
-                     shown(ratio)(r["speedup"])])
+                     shown(lambda x: f"{x:.2g}x")(r["speedup"])])
     return markdown(["scene", "method", "seconds", "RMS G vs truth", "walk histories", "walk seconds",
                      "walk s / cube s"], rows, [":--", ":--"] + ["--:"] * 5)
 

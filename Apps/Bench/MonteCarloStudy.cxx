@@ -9,7 +9,8 @@
  *   (what Backend Auto runs on the software renderer): its wall and CPU seconds, its RMS error of
  *   G against the truth with the truth's error taken out (MeasureAgainstWalk), and the walk's time
  *   to the same error with the ratio of the two;
- * - a monte-carlo row: the walk's time to --target, against the fastest preset within it.
+ * - a monte-carlo row: the walk's time to --target, against the fastest preset within it (no
+ *   time where the target needs more histories than the truth has).
  * The walk's time to an error: a walk's error falls as 1/sqrt(histories) and its time grows with
  * them, so walks of histories scaled by the square of the error ratio run until one is within
  * --match of the error; its time, scaled the same way to exactly that error, is the walk's time.
@@ -258,7 +259,13 @@ public:
       { "hierarchy_levels", cube([](const Row& row) { return vtkVariant(row.HierarchyLevels); }) },
       { "histories",
         [](const Row& row) { return row.Histories > 0 ? vtkVariant(row.Histories) : vtkVariant(); } },
-      { "seconds", [](const Row& row) { return vtkVariant(row.Seconds); } },
+      { "seconds",
+        [](const Row& row)
+        {
+          // The walk to the target has no time where no walk matched it.
+          return row.Method == MonteCarloMethod && !row.Matching ? vtkVariant()
+                                                                 : vtkVariant(row.Seconds);
+        } },
       { "cpu_seconds",
         [](const Row& row) { return row.CpuSeconds > 0.0 ? vtkVariant(row.CpuSeconds) : vtkVariant(); } },
       { "rms_error_g", [](const Row& row) { return vtkVariant(row.Error); } },
