@@ -110,7 +110,9 @@ public:
         {
           // The core's light is absorbed where it is born, after 1 / (1 - a) flights of 1 / sigma
           // on average: its absorption and track length are added, not walked.
-          this->Skins[v] = { skin, std::min(sigma, diffusion) };
+          const double decay = std::min(sigma, diffusion);
+          this->Skins[v] = { skin, decay, -std::expm1(-decay * skin),
+            medium.GetVoxelVolume() - core };
           this->CorePower += density * core;
           this->CoreTracks.push_back({ v, density * core / (sigma * (1.0 - albedo)) });
           sampled -= core;
@@ -244,6 +246,8 @@ private:
   {
     double Depth = 0.0; ///< 0: the voxel has no core, its light is born uniformly
     double Decay = 0.0;
+    double Kept = 0.0;   ///< the share of the decay's density within Depth
+    double Volume = 0.0; ///< the layer's volume, the voxel's less its core's
   };
 
   /**
@@ -257,9 +261,8 @@ private:
   {
     const std::array<double, 3> area = { h[1] * h[2], h[0] * h[2], h[0] * h[1] };
     const double areas = 2.0 * (area[0] + area[1] + area[2]);
-    const double kept = -std::expm1(-skin.Decay * skin.Depth);
-    const auto density = [&skin, kept](double depth)
-    { return skin.Decay * std::exp(-skin.Decay * depth) / kept; };
+    const auto density = [&skin](double depth)
+    { return skin.Decay * std::exp(-skin.Decay * depth) / skin.Kept; };
     const double pick = Uniform(rng) * 0.5 * areas;
     const int axis = pick <= area[0] ? 0 : pick <= area[0] + area[1] ? 1 : 2;
     std::array<double, 3> local;
@@ -267,7 +270,7 @@ private:
     {
       local[a] = Uniform(rng) * h[a];
     }
-    const double depth = -std::log1p(-Uniform(rng) * kept) / skin.Decay;
+    const double depth = -std::log1p(-Uniform(rng) * skin.Kept) / skin.Decay;
     local[axis] = Uniform(rng) < 0.5 ? depth : h[axis] - depth;
     double mixture = 0.0;
     for (int a = 0; a < 3; ++a)
@@ -275,12 +278,7 @@ private:
       mixture += (local[a] <= skin.Depth ? density(local[a]) : 0.0) +
         (local[a] >= h[a] - skin.Depth ? density(h[a] - local[a]) : 0.0);
     }
-    double core = 1.0;
-    for (int a = 0; a < 3; ++a)
-    {
-      core *= h[a] - 2.0 * skin.Depth;
-    }
-    weight = areas / (mixture * (h[0] * h[1] * h[2] - core));
+    weight = areas / (mixture * skin.Volume);
     return { cell[0] * h[0] + local[0], cell[1] * h[1] + local[1], cell[2] * h[2] + local[2] };
   }
 

@@ -4,12 +4,12 @@
 #include "vtkGlobalCubeControllerDistribution.h"
 #include "vtkGlobalCubeInputConversion.h"
 
+#include <vtkCommunicator.h>
 #include <vtkDataArray.h>
 #include <vtkFieldData.h>
 #include <vtkImageData.h>
 #include <vtkInformation.h>
 #include <vtkInformationVector.h>
-#include <vtkCommunicator.h>
 #include <vtkMultiProcessController.h>
 #include <vtkStreamingDemandDrivenPipeline.h>
 
@@ -206,13 +206,12 @@ bool vtkGlobalCubeVolumeAlgorithm::ReadMedium(
 std::string vtkGlobalCubeVolumeAlgorithm::AgreeOnInput(
   const std::string& problem, const globalcube::Medium& medium) const
 {
-  const std::unique_ptr<vtkGlobalCubeControllerDistribution> processes = this->MakeDistribution();
-  if (!processes)
+  if (!this->Controller || this->Controller->GetNumberOfProcesses() < 2)
   {
     return problem;
   }
   // Every process's problem, so that all report the first process's.
-  const int count = processes->GetNumberOfProcesses();
+  const int count = this->Controller->GetNumberOfProcesses();
   vtkIdType length = static_cast<vtkIdType>(problem.size());
   std::vector<vtkIdType> lengths(static_cast<std::size_t>(count));
   this->Controller->AllGather(&length, lengths.data(), 1);

@@ -182,13 +182,15 @@ public:
     MonteCarloRow truth = this->NewRow(setting, TruthMethod);
     const auto start = std::chrono::steady_clock::now();
     const double cpu = ProcessCpuSeconds();
-    this->Truth = this->RunWalk(this->Options.TruthHistoriesPerVoxel * voxels, TruthSeed);
+    this->TruthHistories = this->Options.TruthHistoriesPerVoxel * voxels;
+    this->Truth = this->RunWalk(this->TruthHistories, TruthSeed);
     truth.CpuSeconds = ProcessCpuSeconds() - cpu;
-    truth.Histories = this->Options.TruthHistoriesPerVoxel * voxels;
     truth.Seconds = SecondsSince(start);
-    truth.Error = MeasureAgainstWalk(this->TheMedium, this->Truth, this->Truth.IncidentRadiation)
-                    .WalkError;
-    truth.TruthError = truth.Error;
+    this->TruthError =
+      MeasureAgainstWalk(this->TheMedium, this->Truth, this->Truth.IncidentRadiation).WalkError;
+    truth.Histories = this->TruthHistories;
+    truth.Error = this->TruthError;
+    truth.TruthError = this->TruthError;
     rows.push_back(truth);
     const std::size_t first = rows.size();
 
@@ -348,7 +350,7 @@ private:
   }
 
   /// A walk of @p histories against the truth, kept among the scene's walks.
-  const Walk& AddWalk(long long histories)
+  void AddWalk(long long histories)
   {
     Walk walk;
     walk.Histories = histories;
@@ -359,7 +361,6 @@ private:
     walk.Error = MeasureAgainstWalk(this->TheMedium, this->Truth, estimate.IncidentRadiation)
                    .GetEstimateError();
     this->Walks.push_back(walk);
-    return this->Walks.back();
   }
 
   /// The walk whose error is nearest @p error (by ratio); the scene's walks must not be empty.
@@ -377,17 +378,14 @@ private:
   void MatchWalk(MonteCarloRow& row)
   {
     const double error = row.Error;
-    const double truthError =
-      MeasureAgainstWalk(this->TheMedium, this->Truth, this->Truth.IncidentRadiation).WalkError;
-    row.TruthError = truthError;
-    if (error < 0.5 * truthError)
+    row.TruthError = this->TruthError;
+    if (error < 0.5 * this->TruthError)
     {
       return;
     }
-    const long long voxels = static_cast<long long>(this->TheMedium.GetNumberOfVoxels());
-    const long long most = this->Options.TruthHistoriesPerVoxel * voxels;
     if (this->Walks.empty())
     {
+      const long long voxels = static_cast<long long>(this->TheMedium.GetNumberOfVoxels());
       this->AddWalk(std::max(MinimumHistories, PilotHistoriesPerVoxel * voxels));
     }
     for (int walks = 1;; ++walks)
@@ -402,7 +400,8 @@ private:
       }
       const long long histories = std::max(MinimumHistories,
         static_cast<long long>(std::llround(nearest.Histories * ratio * ratio)));
-      if (walks >= MaximumMatchingWalks || histories > most || histories == nearest.Histories)
+      if (walks >= MaximumMatchingWalks || histories > this->TruthHistories ||
+        histories == nearest.Histories)
       {
         return;
       }
@@ -412,6 +411,8 @@ private:
 
   Medium TheMedium;
   MonteCarloResult Truth;
+  long long TruthHistories = 0;
+  double TruthError = 0.0; ///< the truth's own statistical error (MeasureAgainstWalk)
   std::vector<Walk> Walks;
   int Seeds = 0;
   std::vector<Curve> Curves;
