@@ -3,6 +3,7 @@
 
 #include "CellModel.h"
 #include "CubeTables.h"
+#include "Distribution.h"
 #include "FaceSlots.h"
 #include "Medium.h"
 #include "SweepOperator.h"
@@ -223,6 +224,20 @@ public:
   double Get(std::size_t n) const
   {
     return static_cast<double>(this->Sums[n].load(std::memory_order_relaxed)) / this->Scale;
+  }
+  /// The sums of every process's, in every process.
+  void Reduce(const Distribution& processes)
+  {
+    std::vector<std::int64_t> sums(this->Sums.size());
+    for (std::size_t n = 0; n < sums.size(); ++n)
+    {
+      sums[n] = this->Sums[n].load(std::memory_order_relaxed);
+    }
+    processes.AllReduceSum(sums);
+    for (std::size_t n = 0; n < sums.size(); ++n)
+    {
+      this->Sums[n].store(sums[n], std::memory_order_relaxed);
+    }
   }
 
 private:
@@ -1445,7 +1460,7 @@ void DirectLight::Conserve(const std::vector<double>& collected)
   }
 }
 
-bool DirectLight::Compute(const Progress& progress)
+bool DirectLight::Compute(const Progress& progress, const Distribution* processes)
 {
   const Clock::time_point start = Clock::now();
   const Medium& medium = this->Emitting;
@@ -1466,17 +1481,20 @@ bool DirectLight::Compute(const Progress& progress)
 
   // Batches of receivers between progress reports: the first pass counts what every emitter and
   // cluster delivers, the second applies the conservative factors and updates the cells.
-  const vtkIdType batch = std::max<vtkIdType>(1, static_cast<vtkIdType>(voxels / 32));
+  const std::pair<std::size_t, std::size_t> own = OwnShare(processes, voxels);
+  const vtkIdType first = static_cast<vtkIdType>(own.first);
+  const vtkIdType last = static_cast<vtkIdType>(own.second);
+  const vtkIdType batch = std::max<vtkIdType>(1, (last - first) / 32);
   const auto run = [&](ReceiverPass& pass, double from, double share)
   {
-    for (vtkIdType begin = 0; begin < static_cast<vtkIdType>(voxels); begin += batch)
+    for (vtkIdType begin = first; begin < last; begin += batch)
     {
-      const vtkIdType end = std::min<vtkIdType>(begin + batch, static_cast<vtkIdType>(voxels));
+      const vtkIdType end = std::min<vtkIdType>(begin + batch, last);
       if (!this->Nodes.empty())
       {
         vtkSMPTools::For(begin, end, pass);
       }
-      if (progress && !progress(from + share * static_cast<double>(end) / voxels))
+      if (progress && !progress(from + share * static_cast<double>(end - first) / (last - first)))
       {
         return false;
       }
@@ -1496,6 +1514,10 @@ bool DirectLight::Compute(const Progress& progress)
   if (!run(counting, 0.0, 0.5))
   {
     return false;
+  }
+  if (processes)
+  {
+    collectedSums.Reduce(*processes);
   }
   std::vector<double> collected(this->Nodes.size() * 3);
   for (std::size_t n = 0; n < collected.size(); ++n)
@@ -1517,7 +1539,24 @@ bool DirectLight::Compute(const Progress& progress)
         emitter.Escape[c] * this->NodeScale[this->LeafOf[e]][c];
     }
   }
-  this->RaysPerReceiver = voxels > 0 ? shading.CountRays() / voxels : 0.0;
+  std::vector<double> rays = { shading.CountRays() };
+  if (processes)
+  {
+    // Each receiver's results are its own voxel's.
+    const std::size_t perFace = FaceCount * channels;
+    GatherShares(processes, voxels, perFace, this->SourceFaces);
+    GatherShares(processes, voxels, perFace, this->EmitterFaces);
+    for (std::vector<float>* perVoxel : { &this->Radiosity, &this->IncidentRadiation,
+           &this->AimedMeanShift })
+    {
+      GatherShares(processes, voxels, channels, *perVoxel);
+    }
+    GatherShares(processes, voxels, 3 * channels, this->AimedSecondDifferences);
+    GatherShares(processes, voxels, channels, this->AbsorbedPower);
+    GatherShares(processes, voxels, channels, this->EmittedPower);
+    processes->AllReduceSum(rays);
+  }
+  this->RaysPerReceiver = voxels > 0 ? rays[0] / voxels : 0.0;
   this->Seconds = std::chrono::duration<double>(Clock::now() - start).count();
   return true;
 }

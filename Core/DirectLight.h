@@ -32,6 +32,7 @@ namespace globalcube
 {
 class CellModel;
 class CubeTables;
+class Distribution;
 class Medium;
 struct SweepOutputs;
 struct SweepTally;
@@ -65,8 +66,12 @@ public:
   DirectLight(const DirectLight&) = delete;
   DirectLight& operator=(const DirectLight&) = delete;
 
-  /// Run the direct pass; false when @p progress aborted it.
-  bool Compute(const Progress& progress = Progress());
+  /**
+   * Run the direct pass; false when @p progress aborted it. With @p processes, each process
+   * computes its share of the receivers (OwnShare) and every process gets the whole result, the
+   * same as one process's to the bit; @p progress must then not abort.
+   */
+  bool Compute(const Progress& progress = Progress(), const Distribution* processes = nullptr);
 
   /// b per face value ((voxel * 6 + face) * channels + channel): the light the direct light
   /// leaves each face with after its first scattering.

@@ -29,6 +29,8 @@
 #include <algorithm>
 #include <cstdint>
 #include <memory>
+#include <stdexcept>
+#include <string>
 #include <vector>
 
 namespace globalcube
@@ -62,31 +64,34 @@ struct Discretisation
   bool MakeOperator(const SweepOperatorFactory& backend, const BalanceProgress& progress,
     const Distribution* processes = nullptr)
   {
+    // Divided, each process takes its share of the receivers of every pass.
+    const Distribution* divided =
+      processes && processes->GetNumberOfProcesses() > 1 ? processes : nullptr;
     // The backward pass and the direct pass share the progress by their estimated work.
     const double balanceShare =
       this->EstimateBalanceWork() / std::max(1.0, this->EstimateSetupWork());
     const auto part = [&](double from, double share)
     { return [&progress, from, share](double f) { return !progress || progress(from + share * f); }; };
-    if (!BalanceTransport(
-          this->TheMedium, this->Tables, this->Cell, part(0.0, balanceShare), this->Balance))
+    if (!BalanceTransport(this->TheMedium, this->Tables, this->Cell, part(0.0, balanceShare),
+          this->Balance, divided))
     {
       return false;
     }
     const SweepContext context = { this->TheMedium, this->Tables, this->Phase, this->Cell,
       this->Balance };
-    this->Operator = backend ? backend(context) : MakeCpuSweep(context);
+    this->Operator = MakeAgreed(backend, context, divided);
     if (this->ScatteringMedium)
     {
       this->Direct = std::make_unique<DirectLight>(this->Emitting, this->Tables, this->Cell);
-      if (!this->Direct->Compute(part(balanceShare, 1.0 - balanceShare)))
+      if (!this->Direct->Compute(part(balanceShare, 1.0 - balanceShare), divided))
       {
         return false;
       }
       this->Operator = MakeDirectLightSweep(std::move(this->Operator), *this->Direct, this->Balance);
     }
-    if (processes && processes->GetNumberOfProcesses() > 1)
+    if (divided)
     {
-      this->Operator = MakeDistributedSweep(std::move(this->Operator), *processes,
+      this->Operator = MakeDistributedSweep(std::move(this->Operator), *divided,
         this->TheMedium.GetNumberOfVoxels(), this->TheMedium.GetNumberOfChannels());
     }
     return true;
@@ -195,6 +200,43 @@ private:
   TransportBalance Balance;
   std::unique_ptr<DirectLight> Direct;
   std::unique_ptr<SweepOperator> Operator;
+
+  /**
+   * The operator on @p backend; divided, a backend that fails on any process throws on all, so
+   * that all of them run the CPU backend instead or stop together.
+   */
+  static std::unique_ptr<SweepOperator> MakeAgreed(
+    const SweepOperatorFactory& backend, const SweepContext& context, const Distribution* divided)
+  {
+    if (!backend)
+    {
+      return MakeCpuSweep(context);
+    }
+    std::unique_ptr<SweepOperator> made;
+    std::string failure;
+    try
+    {
+      made = backend(context);
+    }
+    catch (const std::runtime_error& error)
+    {
+      failure = error.what();
+    }
+    if (divided)
+    {
+      std::vector<double> failed = { failure.empty() ? 0.0 : 1.0 };
+      divided->AllReduceMaximum(failed);
+      if (failed[0] > 0.0 && failure.empty())
+      {
+        failure = "the accelerated backend failed on another process";
+      }
+    }
+    if (!failure.empty())
+    {
+      throw std::runtime_error(failure);
+    }
+    return made;
+  }
 
   static Medium WithoutSource(const Medium& medium)
   {

@@ -37,12 +37,9 @@ public:
       this->Receivers.resize(this->Voxels);
       std::iota(this->Receivers.begin(), this->Receivers.end(), std::size_t(0));
     }
-    const std::size_t count = this->Receivers.size();
-    const std::size_t processes = static_cast<std::size_t>(this->Processes.GetNumberOfProcesses());
-    const std::size_t process = static_cast<std::size_t>(this->Processes.GetProcess());
-    const auto begin = this->Receivers.begin() + count * process / processes;
-    const auto end = this->Receivers.begin() + count * (process + 1) / processes;
-    this->Own.assign(begin, end);
+    const std::pair<std::size_t, std::size_t> own =
+      OwnShare(&this->Processes, this->Receivers.size());
+    this->Own.assign(this->Receivers.begin() + own.first, this->Receivers.begin() + own.second);
     if (!this->Own.empty())
     {
       this->Whole->SetReceivers(this->Own);

@@ -4,6 +4,7 @@
 #include "CellModel.h"
 #include "CpuSweep.h"
 #include "CubeTables.h"
+#include "Distribution.h"
 #include "FaceSlots.h"
 #include "Medium.h"
 #include "VoxelTraversal.h"
@@ -119,9 +120,13 @@ public:
     }
   }
 
-  /// The collection cross-sections of every batch.
-  void TakeCollection(std::vector<double>& collection) const
+  /// The collection cross-sections of every batch (of every process's, with @p processes).
+  void TakeCollection(std::vector<double>& collection, const Distribution* processes)
   {
+    if (processes)
+    {
+      processes->AllReduceSum(this->Total);
+    }
     collection.resize(this->Total.size());
     std::transform(this->Total.begin(), this->Total.end(), collection.begin(),
       [this](std::int64_t quanta) { return static_cast<double>(quanta) * this->Quantum; });
@@ -262,22 +267,27 @@ private:
 
 template <int Channels>
 bool Backwards(const Medium& medium, const CubeTables& tables, const CellModel& cell,
-  std::vector<double>& collection, std::vector<double>& escape, const BalanceProgress& progress)
+  std::vector<double>& collection, std::vector<double>& escape, const BalanceProgress& progress,
+  const Distribution* processes)
 {
   const std::size_t voxels = medium.GetNumberOfVoxels();
   escape.assign(voxels * FaceCount * Channels, 0.0);
   BackwardGather<Channels> backward(medium, tables, cell, escape);
-  const std::size_t batch = ReceiverBatch(voxels, tables.GetNumberOfPixels());
-  for (std::size_t begin = 0; begin < voxels; begin += batch)
+  const std::pair<std::size_t, std::size_t> own = OwnShare(processes, voxels);
+  const std::size_t receivers = own.second - own.first;
+  const std::size_t batch = ReceiverBatch(receivers, tables.GetNumberOfPixels());
+  for (std::size_t begin = own.first; begin < own.second; begin += batch)
   {
-    const std::size_t end = std::min(voxels, begin + batch);
+    const std::size_t end = std::min(own.second, begin + batch);
     vtkSMPTools::For(static_cast<vtkIdType>(begin), static_cast<vtkIdType>(end), backward);
-    if (progress && !progress(static_cast<double>(end) / voxels))
+    if (progress && !progress(static_cast<double>(end - own.first) / receivers))
     {
       return false;
     }
   }
-  backward.TakeCollection(collection);
+  backward.TakeCollection(collection, processes);
+  // A receiver's escape cross-sections are its own faces'.
+  GatherShares(processes, voxels, FaceCount * Channels, escape);
   return true;
 }
 } // namespace
@@ -322,13 +332,14 @@ void TransportBalance::EscapedPower(
 }
 
 bool GatherBackwards(const Medium& medium, const CubeTables& tables, const CellModel& cell,
-  std::vector<double>& collection, std::vector<double>& escape, const BalanceProgress& progress)
+  std::vector<double>& collection, std::vector<double>& escape, const BalanceProgress& progress,
+  const Distribution* processes)
 {
   if (medium.GetNumberOfChannels() == 3)
   {
-    return Backwards<3>(medium, tables, cell, collection, escape, progress);
+    return Backwards<3>(medium, tables, cell, collection, escape, progress, processes);
   }
-  return Backwards<1>(medium, tables, cell, collection, escape, progress);
+  return Backwards<1>(medium, tables, cell, collection, escape, progress, processes);
 }
 
 TransportBalance BalanceTransport(
@@ -340,11 +351,11 @@ TransportBalance BalanceTransport(
 }
 
 bool BalanceTransport(const Medium& medium, const CubeTables& tables, const CellModel& cell,
-  const BalanceProgress& progress, TransportBalance& balance)
+  const BalanceProgress& progress, TransportBalance& balance, const Distribution* processes)
 {
   std::vector<double> collection;
   std::vector<double> escape;
-  if (!GatherBackwards(medium, tables, cell, collection, escape, progress))
+  if (!GatherBackwards(medium, tables, cell, collection, escape, progress, processes))
   {
     return false;
   }

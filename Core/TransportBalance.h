@@ -35,6 +35,7 @@ namespace globalcube
 {
 class CellModel;
 class CubeTables;
+class Distribution;
 class Medium;
 
 struct TransportBalance
@@ -69,19 +70,23 @@ using BalanceProgress = std::function<bool(double)>;
  * W_f (@p collection) and E_f (@p escape) per face value: every receiver's gather walked
  * backwards (CPU, threaded) for @p medium with the tables and cell model of a sweep. Both
  * backends gather the same rays and face slots (FaceSlots.h). Returns false when @p progress
- * aborted the pass (the outputs are then incomplete).
+ * aborted the pass (the outputs are then incomplete). With @p processes, each process walks its
+ * share of the receivers (OwnShare) and every process gets the sums of all, the same as one
+ * process's to the bit (fixed-point sums); @p progress must then not abort.
  */
 bool GatherBackwards(const Medium& medium, const CubeTables& tables, const CellModel& cell,
   std::vector<double>& collection, std::vector<double>& escape,
-  const BalanceProgress& progress = BalanceProgress());
+  const BalanceProgress& progress = BalanceProgress(), const Distribution* processes = nullptr);
 
 /// The correction of the sweeps on @p medium with @p tables and @p cell (GatherBackwards).
 TransportBalance BalanceTransport(
   const Medium& medium, const CubeTables& tables, const CellModel& cell);
 /// The same into @p balance, reporting the backward pass to @p progress; false when it aborted
-/// (@p balance is then unspecified).
+/// (@p balance is then unspecified). The backward pass divided among @p processes as in
+/// GatherBackwards.
 bool BalanceTransport(const Medium& medium, const CubeTables& tables, const CellModel& cell,
-  const BalanceProgress& progress, TransportBalance& balance);
+  const BalanceProgress& progress, TransportBalance& balance,
+  const Distribution* processes = nullptr);
 
 /// Bytes BalanceTransport and its result take for @p values face values on @p threads threads.
 std::size_t EstimateTransportBalanceMemory(std::size_t faceValues, std::size_t threads);

@@ -49,16 +49,25 @@ void vtkGlobalCubeControllerDistribution::AllGather(
   this->Gather(mine, all);
 }
 
+template <typename Value>
+void vtkGlobalCubeControllerDistribution::Reduce(std::vector<Value>& values, int operation) const
+{
+  const std::vector<Value> mine = values;
+  this->Controller->AllReduce(
+    mine.data(), values.data(), static_cast<vtkIdType>(values.size()), operation);
+}
+
 void vtkGlobalCubeControllerDistribution::AllReduceMaximum(std::vector<double>& values) const
 {
-  const std::vector<double> mine = values;
-  this->Controller->AllReduce(mine.data(), values.data(), static_cast<vtkIdType>(values.size()),
-    vtkCommunicator::MAX_OP);
+  this->Reduce(values, vtkCommunicator::MAX_OP);
 }
 
 void vtkGlobalCubeControllerDistribution::AllReduceSum(std::vector<double>& values) const
 {
-  const std::vector<double> mine = values;
-  this->Controller->AllReduce(mine.data(), values.data(), static_cast<vtkIdType>(values.size()),
-    vtkCommunicator::SUM_OP);
+  this->Reduce(values, vtkCommunicator::SUM_OP);
+}
+
+void vtkGlobalCubeControllerDistribution::AllReduceSum(std::vector<std::int64_t>& values) const
+{
+  this->Reduce(values, vtkCommunicator::SUM_OP);
 }

@@ -23,8 +23,11 @@ public:
   void AllGather(const std::vector<double>& mine, std::vector<double>& all) const override;
   void AllReduceMaximum(std::vector<double>& values) const override;
   void AllReduceSum(std::vector<double>& values) const override;
+  void AllReduceSum(std::vector<std::int64_t>& values) const override;
 
 private:
+  template <typename Value>
+  void Reduce(std::vector<Value>& values, int operation) const;
   template <typename Value>
   void Gather(const std::vector<Value>& mine, std::vector<Value>& all) const;
 

@@ -363,9 +363,27 @@ int vtkGlobalCubeRadiosity::RequestData(
   const std::unique_ptr<vtkGlobalCubeControllerDistribution> processes = this->MakeDistribution();
   settings.Processes = processes.get();
   BackendChoice backend;
-  if (!this->CheckRunFits(medium, settings) || !this->ChooseBackend(medium, settings, backend))
+  std::string problem = this->CheckRunFits(medium, settings);
+  if (problem.empty())
   {
+    problem = this->ChooseBackend(medium, settings, backend);
+  }
+  // Divided, no process goes on alone: a problem on any stops all, and all run one backend.
+  problem = this->AgreeOnProblem(problem);
+  if (!problem.empty())
+  {
+    vtkErrorMacro(<< problem);
     return 0;
+  }
+  if (processes)
+  {
+    std::vector<double> cpu = { backend.Accelerated ? 0.0 : 1.0 };
+    processes->AllReduceMaximum(cpu);
+    if (cpu[0] > 0.0 && backend.Accelerated)
+    {
+      backend.Accelerated = nullptr;
+      backend.Note = "Auto: another process cannot run OpenGL, and all run one backend";
+    }
   }
   globalcube::SolverResult result;
   switch (this->Solve(medium, settings, backend, result))
@@ -416,44 +434,52 @@ globalcube::SolverSettings vtkGlobalCubeRadiosity::MakeSettings(
     static_cast<globalcube::Accuracy>(this->Accuracy), medium, settings);
 }
 
-bool vtkGlobalCubeRadiosity::CheckRunFits(
-  const globalcube::Medium& medium, const globalcube::SolverSettings& settings)
+std::string vtkGlobalCubeRadiosity::CheckRunFits(
+  const globalcube::Medium& medium, const globalcube::SolverSettings& settings) const
 {
   const int maximumLevels = globalcube::HaarPyramid::GetMaximumLevels(medium.GetExtent());
   if (settings.HierarchyLevels > maximumLevels)
   {
-    vtkErrorMacro(<< "HierarchyLevels " << settings.HierarchyLevels << " is more than the "
-                  << maximumLevels << " levels a grid of " << medium.GetExtent()[0] << " x "
-                  << medium.GetExtent()[1] << " x " << medium.GetExtent()[2] << " voxels has");
-    return false;
+    return "HierarchyLevels " + std::to_string(settings.HierarchyLevels) + " is more than the " +
+      std::to_string(maximumLevels) + " levels a grid of " +
+      std::to_string(medium.GetExtent()[0]) + " x " + std::to_string(medium.GetExtent()[1]) +
+      " x " + std::to_string(medium.GetExtent()[2]) + " voxels has";
   }
+  // Every process holds the whole run (docs/method.md, "Divided among processes").
   const double estimateMiB =
     static_cast<double>(globalcube::HierarchicalSolver::EstimateMemory(medium, settings)) /
     1048576.0;
+  const int sharing = this->CountProcessesOnThisHost();
   double limitMiB = this->MemoryLimit;
   if (limitMiB <= 0.0)
   {
     vtksys::SystemInformation system;
     system.RunMemoryCheck(); // the memory figures are only filled in by this query
-    limitMiB = static_cast<double>(system.GetAvailablePhysicalMemory());
+    limitMiB = static_cast<double>(system.GetAvailablePhysicalMemory()) / sharing;
   }
   if (estimateMiB > limitMiB)
   {
-    vtkErrorMacro(<< "the run needs an estimated " << estimateMiB << " MiB for "
-                  << medium.GetNumberOfVoxels() << " voxels at FrameBufferSize "
-                  << settings.FrameBufferSize << ", more than the " << limitMiB
-                  << " MiB allowed (MemoryLimit, or the available memory)");
-    return false;
+    std::ostringstream problem;
+    problem << "the run needs an estimated " << estimateMiB << " MiB"
+            << (settings.Processes ? " on each process" : "") << " for "
+            << medium.GetNumberOfVoxels() << " voxels at FrameBufferSize "
+            << settings.FrameBufferSize << ", more than the " << limitMiB
+            << " MiB allowed (MemoryLimit, or the available memory"
+            << (sharing > 1 ? " shared by the " + std::to_string(sharing) +
+                   " processes on this host"
+                            : std::string())
+            << ")";
+    return problem.str();
   }
-  return true;
+  return std::string();
 }
 
-bool vtkGlobalCubeRadiosity::ChooseBackend(const globalcube::Medium& medium,
+std::string vtkGlobalCubeRadiosity::ChooseBackend(const globalcube::Medium& medium,
   const globalcube::SolverSettings& settings, BackendChoice& choice)
 {
   if (this->Backend == CPU)
   {
-    return true;
+    return std::string();
   }
   if (!this->SweepBackend)
   {
@@ -468,8 +494,7 @@ bool vtkGlobalCubeRadiosity::ChooseBackend(const globalcube::Medium& medium,
   }
   if (!unsupported.empty() && this->Backend == OPENGL)
   {
-    vtkErrorMacro(<< "Backend OpenGL: " << unsupported);
-    return false;
+    return "Backend OpenGL: " + unsupported;
   }
   if (!unsupported.empty())
   {
@@ -485,7 +510,7 @@ bool vtkGlobalCubeRadiosity::ChooseBackend(const globalcube::Medium& medium,
   {
     choice.Accelerated = this->SweepBackend->GetSweepFactory();
   }
-  return true;
+  return std::string();
 }
 
 vtkGlobalCubeRadiosity::RunOutcome vtkGlobalCubeRadiosity::Solve(const globalcube::Medium& medium,

@@ -345,9 +345,11 @@ private:
     Failed
   };
   globalcube::SolverSettings MakeSettings(const globalcube::Medium& medium) const;
-  bool CheckRunFits(const globalcube::Medium& medium, const globalcube::SolverSettings& settings);
-  bool ChooseBackend(const globalcube::Medium& medium, const globalcube::SolverSettings& settings,
-    BackendChoice& choice);
+  /// The problems of the run: a non-empty description stops it (collective where divided).
+  std::string CheckRunFits(
+    const globalcube::Medium& medium, const globalcube::SolverSettings& settings) const;
+  std::string ChooseBackend(const globalcube::Medium& medium,
+    const globalcube::SolverSettings& settings, BackendChoice& choice);
   RunOutcome Solve(const globalcube::Medium& medium, const globalcube::SolverSettings& settings,
     BackendChoice& backend, globalcube::SolverResult& result);
   vtkGlobalCubeSummary MakeSummary(const globalcube::SolverSettings& settings,

@@ -12,8 +12,11 @@
 #include <vtkInformationVector.h>
 #include <vtkMultiProcessController.h>
 #include <vtkStreamingDemandDrivenPipeline.h>
+#include <vtksys/SystemInformation.hxx>
 
+#include <algorithm>
 #include <cmath>
+#include <functional>
 #include <sstream>
 #include <vector>
 
@@ -206,6 +209,27 @@ bool vtkGlobalCubeVolumeAlgorithm::ReadMedium(
 std::string vtkGlobalCubeVolumeAlgorithm::AgreeOnInput(
   const std::string& problem, const globalcube::Medium& medium) const
 {
+  const std::string anyProblem = this->AgreeOnProblem(problem);
+  if (!anyProblem.empty() || !this->Controller || this->Controller->GetNumberOfProcesses() < 2)
+  {
+    return anyProblem;
+  }
+  // The processes divide the work on one medium: it must be the same on all of them.
+  const unsigned long long mine = Fingerprint(medium);
+  unsigned long long lowest = 0;
+  unsigned long long highest = 0;
+  this->Controller->AllReduce(&mine, &lowest, 1, vtkCommunicator::MIN_OP);
+  this->Controller->AllReduce(&mine, &highest, 1, vtkCommunicator::MAX_OP);
+  if (lowest != highest)
+  {
+    return "the " + std::to_string(this->Controller->GetNumberOfProcesses()) +
+      " processes have different inputs: each must have the whole volume, the same on all";
+  }
+  return std::string();
+}
+
+std::string vtkGlobalCubeVolumeAlgorithm::AgreeOnProblem(const std::string& problem) const
+{
   if (!this->Controller || this->Controller->GetNumberOfProcesses() < 2)
   {
     return problem;
@@ -231,18 +255,22 @@ std::string vtkGlobalCubeVolumeAlgorithm::AgreeOnInput(
         std::string(problems.data() + offsets[n], static_cast<std::size_t>(lengths[n]));
     }
   }
-  // The processes divide the work on one medium: it must be the same on all of them.
-  const unsigned long long mine = Fingerprint(medium);
-  unsigned long long lowest = 0;
-  unsigned long long highest = 0;
-  this->Controller->AllReduce(&mine, &lowest, 1, vtkCommunicator::MIN_OP);
-  this->Controller->AllReduce(&mine, &highest, 1, vtkCommunicator::MAX_OP);
-  if (lowest != highest)
-  {
-    return "the " + std::to_string(count) +
-      " processes have different inputs: each must have the whole volume, the same on all";
-  }
   return std::string();
+}
+
+int vtkGlobalCubeVolumeAlgorithm::CountProcessesOnThisHost() const
+{
+  if (!this->Controller || this->Controller->GetNumberOfProcesses() < 2)
+  {
+    return 1;
+  }
+  vtksys::SystemInformation system;
+  const std::string host = system.GetHostname();
+  const unsigned long mine = std::hash<std::string>()(host);
+  std::vector<unsigned long> hosts(
+    static_cast<std::size_t>(this->Controller->GetNumberOfProcesses()));
+  this->Controller->AllGather(&mine, hosts.data(), 1);
+  return static_cast<int>(std::count(hosts.begin(), hosts.end(), mine));
 }
 
 void vtkGlobalCubeVolumeAlgorithm::PrintSelf(ostream& os, vtkIndent indent)

@@ -112,6 +112,12 @@ protected:
   /// @p problem, or the first process's where the work is divided and another has one, or the
   /// processes' inputs differing; empty where all is well. Collective.
   std::string AgreeOnInput(const std::string& problem, const globalcube::Medium& medium) const;
+  /// @p problem, or the first process's where the work is divided and another has one ("process
+  /// N of M: ..."); empty where none has one. Collective.
+  std::string AgreeOnProblem(const std::string& problem) const;
+  /// How many of the Controller's processes run on this host (this one included): they share its
+  /// memory. Collective.
+  int CountProcessesOnThisHost() const;
   /// The processes of the Controller as the core's Distribution; null where there is one.
   std::unique_ptr<vtkGlobalCubeControllerDistribution> MakeDistribution() const;
 

@@ -2,7 +2,8 @@
 mpirun): the radiosity filter and the Monte Carlo reference, divided among the ranks, must give
 every rank one clear error that names the rank the input is bad on and what is wrong, leave no
 output, and not hang (the test's timeout); inputs that differ between the ranks, each valid, get
-one clear error on every rank too. A good run after the bad ones gives the answer again.
+one clear error on every rank too, and so does a run that exceeds the MemoryLimit of one rank. A
+good run after the bad ones gives the answer again.
 
     mpirun -np N pvbatch --symmetric TestParallelBadInput.py   (Testing/Python on PYTHONPATH)
 """
@@ -36,22 +37,38 @@ def brighter_on_the_last_rank():
     return image
 
 
+def small_memory_limit_on_the_last_rank(solver):
+    if rank == last:
+        solver.SetMemoryLimit(1e-6)
+
+
+# (what, input, the error every rank reports or None, the filters it applies to, set-up per rank)
 CASES = [
     ("NaN Source on rank %d only" % last, nan_source_on_the_last_rank,
-     ["process %d of %d: " % (last, ranks), "Source array 'Source' component 0 has value nan at voxel 5"]),
+     ["process %d of %d: " % (last, ranks), "Source array 'Source' component 0 has value nan at voxel 5"],
+     (vtkGlobalCubeRadiosity, vtkGlobalCubeMonteCarlo), None),
     ("a brighter Source on rank %d only" % last, brighter_on_the_last_rank,
-     ["the %d processes have different inputs" % ranks]),
-    ("the same good input on every rank", haze_image, None),
+     ["the %d processes have different inputs" % ranks],
+     (vtkGlobalCubeRadiosity, vtkGlobalCubeMonteCarlo), None),
+    ("a MemoryLimit the run exceeds on rank %d only" % last, haze_image,
+     ["process %d of %d: the run needs an estimated" % (last, ranks), "MiB on each process"],
+     (vtkGlobalCubeRadiosity,), small_memory_limit_on_the_last_rank),
+    ("the same good input on every rank", haze_image, None,
+     (vtkGlobalCubeRadiosity, vtkGlobalCubeMonteCarlo), None),
 ]
 failures = []
 for filter_class in (vtkGlobalCubeRadiosity, vtkGlobalCubeMonteCarlo):
     name = filter_class.__name__
-    for what, image, expected in CASES:
+    for what, image, expected, filters, configure in CASES:
+        if filter_class not in filters:
+            continue
         solver = filter_class()
         if filter_class is vtkGlobalCubeRadiosity:
             solver.SetFrameBufferSize(2)
         else:
             solver.SetHistories(2000)
+        if configure:
+            configure(solver)
         solver.SetInputData(image())
         solver.Update()
         output = solver.GetOutput()
