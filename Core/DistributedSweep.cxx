@@ -5,6 +5,7 @@
 #include "Distribution.h"
 
 #include <algorithm>
+#include <chrono>
 #include <numeric>
 
 namespace globalcube
@@ -52,11 +53,13 @@ public:
     tally = SweepTally();
     // A process with no receivers (more processes than receivers) only takes part in the
     // exchange; an abort on any process stops all of them after this sweep.
+    const Clock::time_point start = Clock::now();
     const bool swept = this->Own.empty() || this->Whole->Sweep(progress, tally);
+    const double gathering = Seconds(start);
     std::vector<double> sums = { swept ? 0.0 : 1.0, tally.VoxelSteps, tally.IncidentChange,
-      tally.Incident };
+      tally.Incident, gathering };
     this->Processes.AllReduceSum(sums);
-    std::vector<double> largest = { tally.MaxUpdate };
+    std::vector<double> largest = { tally.MaxUpdate, gathering };
     this->Processes.AllReduceMaximum(largest);
     if (sums[0] > 0.0)
     {
@@ -65,11 +68,16 @@ public:
     tally.VoxelSteps = sums[1];
     tally.IncidentChange = sums[2];
     tally.Incident = sums[3];
+    tally.MeanGatherSeconds = sums[4] / this->Processes.GetNumberOfProcesses();
     tally.MaxUpdate = largest[0];
+    tally.SlowestGatherSeconds = largest[1];
+    // The reductions above waited for the slowest process: from here on, the exchange itself.
+    const Clock::time_point exchange = Clock::now();
     std::vector<float> faces;
     this->Whole->StoreFaces(faces);
     this->Swept = this->Loaded;
-    this->Exchange(faces, FaceCount * this->Channels, this->Swept);
+    tally.ExchangedBytes = this->Exchange(faces, FaceCount * this->Channels, this->Swept);
+    tally.ExchangeSeconds = Seconds(exchange);
     return true;
   }
   void ChainFaces() override { this->LoadFaces(this->Swept); }
@@ -97,8 +105,9 @@ public:
 private:
   /// The @p width values per voxel of this process's receivers in @p mine, and every process's
   /// into @p all (which may be @p mine: this process's values are packed before any is written).
+  /// Returns the bytes this process received.
   template <typename Value>
-  void Exchange(const std::vector<Value>& mine, std::size_t width, std::vector<Value>& all) const
+  double Exchange(const std::vector<Value>& mine, std::size_t width, std::vector<Value>& all) const
   {
     std::vector<Value> packed(this->Own.size() * width);
     for (std::size_t r = 0; r < this->Own.size(); ++r)
@@ -112,6 +121,12 @@ private:
     {
       std::copy_n(gathered.begin() + r * width, width, all.begin() + this->Receivers[r] * width);
     }
+    return static_cast<double>((gathered.size() - packed.size()) * sizeof(Value));
+  }
+  using Clock = std::chrono::steady_clock;
+  static double Seconds(Clock::time_point since)
+  {
+    return std::chrono::duration<double>(Clock::now() - since).count();
   }
 
   std::unique_ptr<SweepOperator> Whole;

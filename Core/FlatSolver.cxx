@@ -295,7 +295,7 @@ private:
       this->Row(gathered.empty() ? medium.GetNumberOfVoxels() : gathered.size());
     pass.Type = RelaxationStep::Kind::Gather;
     pass.Step = static_cast<int>(result.Steps.size()) + 1;
-    pass.VoxelSteps = tally.VoxelSteps;
+    pass.SetWork(tally);
     pass.Seconds = std::chrono::duration<double>(Clock::now() - start).count();
     // The update of the relaxed voxels only: the others are evaluated here for the first time.
     sweep.StoreOutputs(outputs);
@@ -350,6 +350,15 @@ SolverResult::DirectPass DescribeDirectPass(const DirectLight* light)
     pass.LargestCorrection = light->GetLargestCorrection();
   }
   return pass;
+}
+
+void RelaxationStep::SetWork(const SweepTally& tally)
+{
+  this->VoxelSteps = tally.VoxelSteps;
+  this->ExchangeSeconds = tally.ExchangeSeconds;
+  this->ExchangedBytes = tally.ExchangedBytes;
+  this->LoadImbalance =
+    tally.MeanGatherSeconds > 0.0 ? tally.SlowestGatherSeconds / tally.MeanGatherSeconds : 1.0;
 }
 
 const char* RelaxationStep::GetKindName(Kind kind)

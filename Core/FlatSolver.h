@@ -115,6 +115,14 @@ struct RelaxationStep
   std::size_t Rays = 0;     ///< Elements x 6 R^2
   double VoxelSteps = 0.0;  ///< voxels composited along all rays
   double Seconds = 0.0;
+  /// Divided among processes: the seconds and bytes of this process's exchange of the new faces,
+  /// and the slowest process's seconds gathering its share over the mean (SweepTally); 0, 0, 1
+  /// in one process.
+  double ExchangeSeconds = 0.0;
+  double ExchangedBytes = 0.0;
+  double LoadImbalance = 1.0;
+  /// VoxelSteps and the exchange's figures from @p tally.
+  void SetWork(const SweepTally& tally);
   /// Largest relative change of a face value in this sweep; for the sweeps inside a GMRES cycle,
   /// GMRES's estimate of the residual relative to the emission.
   double MaxUpdate = 0.0;

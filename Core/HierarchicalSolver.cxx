@@ -187,7 +187,7 @@ public:
         return false;
       }
       sweep.StoreOutputs(this->Levels[m]->Outputs);
-      tally.VoxelSteps += levelTally.VoxelSteps;
+      tally.AddWork(levelTally);
       swept += levelWork;
     }
     tally.MaxUpdate = this->TakeFaces(false);
@@ -484,7 +484,7 @@ private:
       row.Step = this->Steps.empty() ? 1 : this->Steps.back().Step + 1;
       row.Elements = count;
       row.Rays = count * static_cast<std::size_t>(grid.Tables.GetNumberOfPixels());
-      row.VoxelSteps = tally.VoxelSteps;
+      row.SetWork(tally);
       const float brightest = *std::max_element(outputs.Faces.begin(), outputs.Faces.end());
       row.MaxUpdate = LargestUpdate(
         faces.data(), outputs.Faces.data(), outputs.Faces.size(), DarkFaces * brightest);

@@ -173,7 +173,7 @@ bool Relaxation::Sweep(double& maxUpdate)
   maxUpdate = tally.MaxUpdate;
   RelaxationStep row = this->Row;
   row.Step = this->FirstStep + done + 1;
-  row.VoxelSteps = tally.VoxelSteps;
+  row.SetWork(tally);
   row.Seconds = std::chrono::duration<double>(Clock::now() - sweepStart).count();
   row.MaxUpdate = maxUpdate;
   row.Type = this->SweepKind;

@@ -65,6 +65,23 @@ struct SweepTally
   /// sweep made, which reads as light, where MaxUpdate is dominated by the darkest faces.
   double IncidentChange = 0.0;
   double Incident = 0.0;
+  /// Divided among processes (DistributedSweep.h): the seconds this process spent exchanging the
+  /// receivers' new faces after all had gathered, the bytes it received, and the slowest and the
+  /// mean of the processes' seconds gathering their shares (their ratio is the load imbalance).
+  double ExchangeSeconds = 0.0;
+  double ExchangedBytes = 0.0;
+  double SlowestGatherSeconds = 0.0;
+  double MeanGatherSeconds = 0.0;
+
+  /// Adds the work of @p other, a sweep of another level in the same step.
+  void AddWork(const SweepTally& other)
+  {
+    this->VoxelSteps += other.VoxelSteps;
+    this->ExchangeSeconds += other.ExchangeSeconds;
+    this->ExchangedBytes += other.ExchangedBytes;
+    this->SlowestGatherSeconds += other.SlowestGatherSeconds;
+    this->MeanGatherSeconds += other.MeanGatherSeconds;
+  }
 
   /// Adds a receiver's @p count values of G, @p after this sweep and @p before it.
   void AddIncident(const float* before, const float* after, std::size_t count, double volume)

@@ -23,7 +23,8 @@
  * element hierarchy (a vtkMultiBlockDataSet, one image block "Level m" per level with cell arrays
  * `IsLeaf`, `RefinedBy` (0 none, 1 static, 2 dynamic, 3 both oracles) and `Radiosity`), port 2 the
  * convergence log (a vtkTable, one row per relaxation step: its kind, level, elements, rays,
- * seconds, largest face update, the share of the light it moved and the error of G it leaves).
+ * seconds, largest face update, the share of the light it moved and the error of G it leaves;
+ * divided among processes, also the seconds and bytes of the exchange and the load imbalance).
  *
  * Each run simulates only what its data call for (docs/method.md, "Effects"): three identical
  * channels are solved as one, only scattering voxels gather while the light is relaxed, a volume

@@ -153,6 +153,12 @@ void vtkGlobalCubeSummary::FillConvergenceTable(
   change->SetName("Change");
   vtkNew<vtkStringArray> kind;
   kind->SetName("Kind");
+  vtkNew<vtkDoubleArray> exchangeSeconds;
+  exchangeSeconds->SetName("ExchangeSeconds");
+  vtkNew<vtkDoubleArray> exchangedBytes;
+  exchangedBytes->SetName("ExchangedBytes");
+  vtkNew<vtkDoubleArray> imbalance;
+  imbalance->SetName("LoadImbalance");
   for (const globalcube::RelaxationStep& row : steps)
   {
     level->InsertNextValue(row.Level);
@@ -165,9 +171,13 @@ void vtkGlobalCubeSummary::FillConvergenceTable(
     errorEstimate->InsertNextValue(row.ErrorEstimate);
     change->InsertNextValue(row.Change);
     kind->InsertNextValue(globalcube::RelaxationStep::GetKindName(row.Type));
+    exchangeSeconds->InsertNextValue(row.ExchangeSeconds);
+    exchangedBytes->InsertNextValue(row.ExchangedBytes);
+    imbalance->InsertNextValue(row.LoadImbalance);
   }
   for (vtkAbstractArray* column : std::initializer_list<vtkAbstractArray*>{
-         level, step, elements, rays, voxelSteps, seconds, maxUpdate, errorEstimate, change, kind })
+         level, step, elements, rays, voxelSteps, seconds, maxUpdate, errorEstimate, change, kind,
+         exchangeSeconds, exchangedBytes, imbalance })
   {
     table->AddColumn(column);
   }

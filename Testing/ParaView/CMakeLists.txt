@@ -125,3 +125,16 @@ foreach(_gc_ranks 2 3)
     ENVIRONMENT "PYTHONPATH=${GLOBALCUBE_PYTHON_PACKAGE_DIR}:${CMAKE_SOURCE_DIR}/Testing/Python;OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1"
     ENVIRONMENT_MODIFICATION "DISPLAY=unset:")
 endforeach()
+# Client-server: a pvserver on 2 ranks, started by the test on a free localhost port and stopped by
+# it, and a pvpython client that loads the plugin there, applies the filter and fetches each rank's
+# piece with its run summary: divided between the 2 ranks, converged, the serial answer.
+find_program(GLOBALCUBE_PVSERVER pvserver REQUIRED)
+add_test(NAME ParaView.ClientServerOnTwoRanks
+  COMMAND "${GLOBALCUBE_PVPYTHON}" --force-offscreen-rendering
+    "${CMAKE_CURRENT_SOURCE_DIR}/TestClientServer.py" "${GLOBALCUBE_MPIRUN}" "${GLOBALCUBE_PVSERVER}"
+    "${_gc_plugin_dir}/GlobalCubePlugin.so" "${CMAKE_CURRENT_BINARY_DIR}/ClientServer")
+set_tests_properties(ParaView.ClientServerOnTwoRanks PROPERTIES
+  TIMEOUT 300 LABELS "paraview;mpi" PASS_REGULAR_EXPRESSION "client-server OK"
+  FAIL_REGULAR_EXPRESSION "Traceback|FAIL:"
+  ENVIRONMENT "PYTHONPATH=${GLOBALCUBE_PYTHON_PACKAGE_DIR};OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1"
+  ENVIRONMENT_MODIFICATION "DISPLAY=unset:")
