@@ -34,7 +34,7 @@ find_package(VTK REQUIRED COMPONENTS
   CommonCore CommonDataModel CommonExecutionModel CommonSystem IOXML
   RenderingCore RenderingOpenGL2 glew FiltersSources IOImage ImagingCore TestingRendering
   RenderingAnnotation RenderingFreeType ChartsCore ViewsContext2D RenderingContext2D
-  RenderingContextOpenGL2 RenderingVolume RenderingVolumeOpenGL2 Python)
+  RenderingContextOpenGL2 RenderingVolume RenderingVolumeOpenGL2 ParallelMPI Python)
 # The Python wrapping builds against the system Python that ParaView's VTK was built for.
 find_package(Python3 REQUIRED COMPONENTS Interpreter Development)
 

@@ -34,7 +34,6 @@ public:
     this->Receivers = receivers;
     this->Scattered->SetReceivers(receivers);
   }
-  bool GathersEveryVoxel() const override { return this->Scattered->GathersEveryVoxel(); }
   bool Sweep(const std::function<bool(double)>& progress, SweepTally& tally) override
   {
     if (!this->Scattered->Sweep(progress, tally))

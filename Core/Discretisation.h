@@ -150,13 +150,11 @@ struct Discretisation
   /**
    * The work of a sweep of @p receivers, in voxel steps (ProgressPlan.h): their rays, each
    * expected to cross its receiver and half the grid along its direction (its traversal
-   * template); every voxel's where the operator gathers every voxel for any receivers.
+   * template).
    */
   double EstimateSweepWork(std::size_t receivers) const
   {
-    const bool everyVoxel = receivers > 0 && this->Operator && this->Operator->GathersEveryVoxel();
-    return static_cast<double>(everyVoxel ? this->TheMedium.GetNumberOfVoxels() : receivers) *
-      this->StepsPerReceiver;
+    return static_cast<double>(receivers) * this->StepsPerReceiver;
   }
   /**
    * The work of the transport balance's backward pass: the rays of every voxel that is not

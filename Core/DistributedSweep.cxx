@@ -46,7 +46,6 @@ public:
       this->Whole->SetReceivers(this->Own);
     }
   }
-  bool GathersEveryVoxel() const override { return this->Whole->GathersEveryVoxel(); }
 
   bool Sweep(const std::function<bool(double)>& progress, SweepTally& tally) override
   {

@@ -68,7 +68,6 @@ public:
   }
   /// The receivers are the subset.
   void SetReceivers(const std::vector<std::size_t>&) override {}
-  bool GathersEveryVoxel() const override { return this->Grid.GathersEveryVoxel(); }
   bool Sweep(const std::function<bool(double)>& progress, SweepTally& tally) override
   {
     return this->Grid.Sweep(progress, tally);

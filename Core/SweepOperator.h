@@ -133,9 +133,6 @@ public:
    * not apply). An operator may gather more voxels than asked for.
    */
   virtual void SetReceivers(const std::vector<std::size_t>& receivers) = 0;
-  /// Whether the sweeps gather every voxel whatever the receivers (the cost of a sweep is then
-  /// the whole grid's).
-  virtual bool GathersEveryVoxel() const { return false; }
   /**
    * Gather every receiver from the loaded faces. @p progress is called between batches with the
    * fraction of this sweep done; when it returns false the sweep stops and returns false.

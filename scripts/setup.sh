@@ -12,7 +12,7 @@ packages=(
   paraview-dev python3-paraview           # ParaView 5.11 SDK with its VTK 9.2 and Python modules
   qtbase5-dev libopenmpi-dev              # asked for by ParaView's CMake package (Qt5, VTK::mpi)
   libdouble-conversion-dev liblz4-dev     # asked for by ParaView's CMake package (the plugin)
-  python3-numpy                           # the Python examples
+  python3-numpy python3-mpi4py            # the Python examples (mpi4py: the distributed one)
   libegl-dev libgl1-mesa-dri libglew-dev  # headless OpenGL (EGL + llvmpipe) for the rendering path
   libgtest-dev                            # GoogleTest
   xvfb xauth                              # an X server for the ParaView render-view test only

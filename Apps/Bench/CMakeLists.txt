@@ -15,6 +15,7 @@ add_executable(globalcube-bench
   HierarchyStudies.cxx
   Measures.cxx
   MonteCarloStudy.cxx
+  MpiStudy.cxx
   RayMarchLimit.cxx
   Study.cxx
   StudyOptions.cxx
@@ -30,6 +31,7 @@ target_link_libraries(globalcube-bench
     GlobalCube::BackendOpenGL
     VTK::CommonCore
     VTK::IOXML
+    VTK::ParallelMPI
     VTK::RenderingContextOpenGL2
     VTK::RenderingFreeType
     VTK::RenderingOpenGL2

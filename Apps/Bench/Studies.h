@@ -11,7 +11,8 @@
  *   reference;
  * - `effects` (EffectsStudy.cxx): each shortcut of the effects analysis against the full model;
  * - `montecarlo` (MonteCarloStudy.cxx): the global cube against the Monte Carlo walk, in error
- *   and time.
+ *   and time;
+ * - `mpi` (MpiStudy.cxx): strong scaling of the run divided among MPI ranks.
  */
 #ifndef globalcube_bench_Studies_h
 #define globalcube_bench_Studies_h
@@ -29,6 +30,7 @@ void AddAlbedoStudy(CLI::App& program);
 void AddAccuracyStudy(CLI::App& program);
 void AddEffectsStudy(CLI::App& program);
 void AddMonteCarloStudy(CLI::App& program);
+void AddMpiStudy(CLI::App& program);
 
 } // namespace bench
 } // namespace globalcube

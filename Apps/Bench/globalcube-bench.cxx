@@ -26,5 +26,6 @@ int main(int argc, char* argv[])
   bench::AddAccuracyStudy(program);
   bench::AddEffectsStudy(program);
   bench::AddMonteCarloStudy(program);
+  bench::AddMpiStudy(program);
   return cli::RunCommandLine(program, argc, argv);
 }

@@ -269,6 +269,7 @@ public:
     , Reduction(window, PassSource(vtkGlobalCubeReductionFS, Channels, true))
     , Maximum(window, PassSource(vtkGlobalCubeMaximumFS, Channels))
     , Expansion(window, PassSource(vtkGlobalCubeExpandFS, Channels))
+    , Last(context.TheMedium.GetNumberOfVoxels())
   {
     this->Window->MakeCurrent();
     this->PlanBatches(atlasBytes);
@@ -316,10 +317,15 @@ public:
     this->OctantsCurrent = false;
   }
 
-  /// The device gathers every voxel (a receiver list in the atlas is not implemented): the
-  /// hierarchy gets correct leaves, and no saving from the voxels it does not read.
-  void SetReceivers(const std::vector<std::size_t>&) override {}
-  bool GathersEveryVoxel() const override { return true; }
+  /// The device gathers the run of voxels from the first receiver to the last (the atlas holds
+  /// runs of consecutive voxels): a process's share of a divided sweep exactly, the leaves of a
+  /// hierarchy level with the voxels between them.
+  void SetReceivers(const std::vector<std::size_t>& receivers) override
+  {
+    const std::size_t voxels = this->Context.TheMedium.GetNumberOfVoxels();
+    this->First = receivers.empty() ? 0 : receivers.front();
+    this->Last = receivers.empty() ? voxels : receivers.back() + 1;
+  }
 
   bool Sweep(const std::function<bool(double)>& progress, globalcube::SweepTally& tally) override
   {
@@ -332,17 +338,24 @@ public:
     }
 
     const std::size_t voxels = this->Context.TheMedium.GetNumberOfVoxels();
+    if (this->Last - this->First < voxels)
+    {
+      // The tally of the voxels outside the run is not this sweep's.
+      Upload3D(this->Tally, this->Extent[0], this->Extent[1], this->Layers(), 4,
+        std::vector<float>(4 * voxels * this->Channels, 0.0f));
+    }
     const std::size_t slice = static_cast<std::size_t>(this->Extent[0]) * this->Extent[1];
     bool finished = true;
-    for (std::size_t begin = 0; begin < voxels && finished;)
+    for (std::size_t begin = this->First; begin < this->Last && finished;)
     {
       const std::size_t sliceEnd = (begin / slice + 1) * slice;
-      const std::size_t end = std::min(sliceEnd, begin + this->BatchCapacity);
+      const std::size_t end = std::min({ sliceEnd, this->Last, begin + this->BatchCapacity });
       this->Project(begin, end);
       this->Reduce(begin, end);
       glFinish(); // honest progress: the batch is done, not only queued
       begin = end;
-      finished = !progress || progress(static_cast<double>(end) / voxels);
+      finished = !progress ||
+        progress(static_cast<double>(end - this->First) / (this->Last - this->First));
     }
     if (finished)
     {
@@ -731,8 +744,8 @@ private:
     this->TallyIncident(tally);
   }
 
-  /// The change of G over every voxel (each is gathered), from the read-back outputs: a few bytes
-  /// per voxel against the sweep's R x R rays per face.
+  /// The change of G over the voxels gathered, from the read-back outputs: a few bytes per voxel
+  /// against the sweep's R x R rays per face.
   void TallyIncident(globalcube::SweepTally& tally)
   {
     std::vector<float> values;
@@ -740,7 +753,7 @@ private:
     const std::size_t voxels = this->Context.TheMedium.GetNumberOfVoxels();
     const double volume = this->Context.TheMedium.GetVoxelVolume();
     this->SweptIncident.resize(voxels * this->Channels, 0.0f);
-    for (std::size_t n = 0; n < voxels; ++n)
+    for (std::size_t n = this->First; n < this->Last; ++n)
     {
       for (int c = 0; c < this->Channels; ++c)
       {
@@ -764,6 +777,9 @@ private:
   Pass Reduction;
   Pass Maximum;
   Pass Expansion;
+  /// The voxels [First, Last) the sweeps gather (SetReceivers).
+  std::size_t First = 0;
+  std::size_t Last;
   bool OctantsCurrent = false;
   int TilesPerRow = 1;
   std::size_t BatchCapacity = 1;

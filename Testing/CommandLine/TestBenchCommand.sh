@@ -54,6 +54,14 @@ awk -F, '$3 == "draft" && ($9 > 0 && $11 > 0 && $13 / $9 > 0.8 && $13 / $9 < 1.2
   $3 == "monte-carlo" && ($9 == 0.05 && $13 > 0.04 && $13 < 0.06) { walk++ }
   END { exit !(draft == 2 && walk == 2) }' montecarlo.plain ||
   fail "bench montecarlo: a preset without a matching walk, or no walk to the target"
+# The MPI study: a row per configuration; divided, the rank receives the other's faces in every
+# sweep and the run is as converged as on one rank.
+study mpi 3 'scene,size,levels,ranks,threads,seconds,setup_seconds,sweeps,seconds_per_sweep,exchange_seconds_per_sweep,exchange_share_of_sweep,bytes_received_per_sweep,load_imbalance,peak_memory_mib_per_rank,converged,speedup$' \
+  --runs haze-block:6:0 --configurations 1x1,2x1 --framebuffer 2
+awk -F, '$4 == 1 && $12 == 0 && $13 == 1 && $15 == 1 { one++ }
+  $4 == 2 && $12 > 0 && $13 >= 1 && $15 == 1 && $14 > 0 { two++ }
+  END { exit !(one == 1 && two == 1) }' mpi.plain ||
+  fail "bench mpi: no exchange on 2 ranks, an exchange on 1, or a run that did not converge"
 
 # Bad options.
 expect_error "albedo 1 in the study" "--albedos: must be in [0, 1), not '1'" "$bench" albedo --size 4 --albedos 1 --csv out.csv
@@ -64,6 +72,8 @@ expect_error "unknown scene" "unknown scene 'nope'" "$bench" accuracy --scenes n
 expect_error "bad scene parameter" "--scenes: 'wall:haze' must be NAME[:PARAMETER=VALUE...], not 'haze'" "$bench" montecarlo --scenes wall:haze --csv out.csv
 expect_error "unknown scene parameter" "--scenes: " "$bench" montecarlo --scenes wall:beta=2 --csv out.csv
 expect_error "bad size" "--sizes: must be between 1 and 1024, not '0'" "$bench" flat --sizes 4,0 --csv out.csv
+expect_error "bad run" "--runs: 'lounge:8' must be SCENE:SIZE:LEVELS" "$bench" mpi --runs lounge:8 --csv out.csv
+expect_error "bad configuration" "--configurations: '2' must be RANKSxTHREADS" "$bench" mpi --configurations 2 --csv out.csv
 expect_error "unknown option" "unknown option '--scenes'" "$bench" effects --scenes lounge:4
 expect_error "unknown study" "unknown command 'nope'" "$bench" nope
 

@@ -66,19 +66,26 @@ set_tests_properties(ParaView.GUIApplyWithDefaults PROPERTIES FIXTURES_REQUIRED 
   ENVIRONMENT "PV_PLUGIN_PATH=${_gc_plugin_dir};LP_NUM_THREADS=0")
 # The filter under ParaView's MPI: pvbatch on 1, 2 and 3 ranks (more ranks than cores:
 # --oversubscribe; as root, Open MPI asks for the two OMPI_ALLOW_RUN_AS_ROOT variables), the
-# pieces each rank writes against the serial answer, from a .vti and from a .pvti in pieces.
+# pieces each rank writes against the serial answer, from a .vti and from a .pvti in pieces, on
+# the CPU backend (Auto, on Mesa) and on OpenGL.
 find_program(GLOBALCUBE_MPIRUN mpirun REQUIRED)
 find_program(GLOBALCUBE_PVBATCH pvbatch REQUIRED)
-foreach(_gc_case "1;lounge;16;2" "2;lounge;16;2" "3;haze-block;16;0")
+foreach(_gc_case "1;lounge;16;2;Auto" "2;lounge;16;2;Auto" "3;haze-block;16;0;Auto"
+    "2;haze-block;12;0;OpenGL" "3;lounge;16;2;OpenGL")
   list(GET _gc_case 0 _gc_ranks)
   list(GET _gc_case 1 _gc_scene)
   list(GET _gc_case 2 _gc_size)
   list(GET _gc_case 3 _gc_levels)
+  list(GET _gc_case 4 _gc_backend)
   set(_gc_name "ParaView.ParallelPiecesEqualTheSerialAnswer.${_gc_ranks}Ranks")
+  if (_gc_backend STREQUAL "OpenGL")
+    set(_gc_name "${_gc_name}OpenGL")
+  endif ()
   add_test(NAME "${_gc_name}"
     COMMAND "${GLOBALCUBE_MPIRUN}" -np ${_gc_ranks} --oversubscribe "${GLOBALCUBE_PVBATCH}"
       "${CMAKE_CURRENT_SOURCE_DIR}/TestParallelPieces.py" "${_gc_plugin_dir}/GlobalCubePlugin.so"
-      "${CMAKE_CURRENT_BINARY_DIR}/ParallelPieces" ${_gc_scene} ${_gc_size} ${_gc_levels})
+      "${CMAKE_CURRENT_BINARY_DIR}/ParallelPieces" ${_gc_scene} ${_gc_size} ${_gc_levels}
+      ${_gc_backend})
   set_tests_properties("${_gc_name}" PROPERTIES
     TIMEOUT 300 LABELS "paraview;mpi" PASS_REGULAR_EXPRESSION "parallel pieces OK"
     ENVIRONMENT "PYTHONPATH=${GLOBALCUBE_PYTHON_PACKAGE_DIR};OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1"

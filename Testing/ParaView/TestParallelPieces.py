@@ -3,7 +3,7 @@ volume, computed with the light of the whole volume, so that the pieces written 
 writer are the serial answer. The input comes from piece-aware readers: an XML image (.vti) and
 the same volume written as a .pvti in three pieces.
 
-    mpirun -np N pvbatch TestParallelPieces.py PLUGIN.so WORK_DIR SCENE SIZE LEVELS
+    mpirun -np N pvbatch TestParallelPieces.py PLUGIN.so WORK_DIR SCENE SIZE LEVELS [BACKEND]
 """
 import os
 import sys
@@ -19,10 +19,11 @@ from vtkmodules.vtkParallelCore import vtkDummyController, vtkMultiProcessContro
 from globalcube import vtkGlobalCubeRadiosity, vtkGlobalCubeScene
 
 plugin, work, scene_name, size, levels = sys.argv[1:6]
+backend = sys.argv[6] if len(sys.argv) > 6 else "Auto"
 size, levels = int(size), int(levels)
 pv.LoadPlugin(plugin)
 ranks = vtkMultiProcessController.GetGlobalController().GetNumberOfProcesses()
-work = os.path.join(work, "%s-%d-ranks" % (scene_name, ranks))
+work = os.path.join(work, "%s-%d-ranks-%s" % (scene_name, ranks, backend))
 os.makedirs(work, exist_ok=True)
 SETTINGS = {"FrameBufferSize": 4, "HierarchyLevels": levels}
 
@@ -50,6 +51,7 @@ serial.SetController(vtkDummyController())  # run here alone, not by every rank
 serial.SetInputData(scene.GetOutput())
 for name, value in SETTINGS.items():
     getattr(serial, "Set" + name)(value)
+getattr(serial, "SetBackendTo" + backend)()
 serial.Update()
 expected = serial.GetOutput()
 
@@ -59,7 +61,7 @@ def array(image, name):
 
 
 for reader in (pv.OpenDataFile(whole), pv.OpenDataFile(pieces)):
-    radiosity = pv.GlobalCubeRadiosity(Input=reader, **SETTINGS)
+    radiosity = pv.GlobalCubeRadiosity(Input=reader, Backend=backend, **SETTINGS)
     result = os.path.join(work, "result-%s.pvti" % reader.GetXMLName())
     pv.SaveData(result, proxy=radiosity)
     files = [os.path.join(os.path.dirname(result), piece.get("Source"))
@@ -74,6 +76,8 @@ for reader in (pv.OpenDataFile(whole), pv.OpenDataFile(pieces)):
         assert ranks == 1 or piece.GetOutput().GetExtent() != whole_extent, file
         summary = piece.GetOutput().GetFieldData()
         assert summary.GetArray("Processes").GetValue(0) == ranks, file  # the work was divided
+        ran = summary.GetAbstractArray("Backend").GetValue(0)
+        assert backend == "Auto" or ran == backend, (file, ran, backend)
         for name in ("TotalEmittedPower", "TotalAbsorbedPower", "TotalEscapedPower", "Iterations"):
             piece_value = summary.GetArray(name).GetTuple(0)
             serial_value = expected.GetFieldData().GetArray(name).GetTuple(0)

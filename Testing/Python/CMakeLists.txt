@@ -13,6 +13,16 @@ add_test(NAME Python.NumpySceneExample
     "${CMAKE_CURRENT_BINARY_DIR}/numpy_scene")
 set_tests_properties(Python.NumpySceneExample PROPERTIES
   TIMEOUT 300 LABELS python ${_gc_python_environment})
+# The distributed example: a VTK Python script every rank of `mpirun -np 2` runs (mpi4py and
+# vtkMPIController), each rank writing its piece.
+find_program(GLOBALCUBE_MPIRUN mpirun REQUIRED)
+add_test(NAME Python.DistributedExample
+  COMMAND "${GLOBALCUBE_MPIRUN}" -np 2 --oversubscribe "${Python3_EXECUTABLE}"
+    "${CMAKE_SOURCE_DIR}/examples/distributed.py" "${CMAKE_CURRENT_BINARY_DIR}/distributed")
+set_tests_properties(Python.DistributedExample PROPERTIES
+  TIMEOUT 300 LABELS "python;mpi" PASS_REGULAR_EXPRESSION "Processes: 2.*wrote .*lounge.pvti"
+  ENVIRONMENT "PYTHONPATH=${GLOBALCUBE_PYTHON_PACKAGE_DIR};OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1"
+  ENVIRONMENT_MODIFICATION "DISPLAY=unset:")
 # `cmake --install` into a fresh prefix: the command runs, the package imports and the plugin
 # loads (PV_PLUGIN_PATH) from there.
 find_program(GLOBALCUBE_PVPYTHON pvpython REQUIRED)
