@@ -92,7 +92,8 @@ struct Discretisation
     if (divided)
     {
       this->Operator = MakeDistributedSweep(std::move(this->Operator), *divided,
-        this->TheMedium.GetNumberOfVoxels(), this->TheMedium.GetNumberOfChannels());
+        this->TheMedium.GetNumberOfVoxels(), this->TheMedium.GetNumberOfChannels(),
+        this->Balance.GatherWork);
     }
     return true;
   }

@@ -16,11 +16,12 @@ class DistributedSweep : public SweepOperator
 {
 public:
   DistributedSweep(std::unique_ptr<SweepOperator> whole, const Distribution& processes,
-    std::size_t voxels, int channels)
+    std::size_t voxels, int channels, const std::vector<float>& work)
     : Whole(std::move(whole))
     , Processes(processes)
     , Voxels(voxels)
     , Channels(static_cast<std::size_t>(channels))
+    , Work(work)
   {
     this->SetReceivers({});
   }
@@ -38,9 +39,26 @@ public:
       this->Receivers.resize(this->Voxels);
       std::iota(this->Receivers.begin(), this->Receivers.end(), std::size_t(0));
     }
-    const std::pair<std::size_t, std::size_t> own =
-      OwnShare(&this->Processes, this->Receivers.size());
-    this->Own.assign(this->Receivers.begin() + own.first, this->Receivers.begin() + own.second);
+    // Each process takes the receivers whose work, accumulated in order, falls in its share of
+    // the whole by its middle: contiguous runs of about equal work, the same on every process.
+    double total = 0.0;
+    for (std::size_t r : this->Receivers)
+    {
+      total += this->Work[r];
+    }
+    const double process = this->Processes.GetProcess();
+    const double processes = this->Processes.GetNumberOfProcesses();
+    this->Own.clear();
+    double before = 0.0;
+    for (std::size_t r : this->Receivers)
+    {
+      const double middle = before + 0.5 * this->Work[r];
+      if (middle * processes >= process * total && middle * processes < (process + 1) * total)
+      {
+        this->Own.push_back(r);
+      }
+      before += this->Work[r];
+    }
     if (!this->Own.empty())
     {
       this->Whole->SetReceivers(this->Own);
@@ -132,6 +150,7 @@ private:
   const Distribution& Processes;
   const std::size_t Voxels;
   const std::size_t Channels;
+  const std::vector<float>& Work; ///< per voxel (TransportBalance::GatherWork)
   std::vector<std::size_t> Receivers; ///< of all processes, ascending
   std::vector<std::size_t> Own;       ///< this process's share of them
   std::vector<float> Loaded;
@@ -140,9 +159,9 @@ private:
 } // namespace
 
 std::unique_ptr<SweepOperator> MakeDistributedSweep(std::unique_ptr<SweepOperator> whole,
-  const Distribution& processes, std::size_t voxels, int channels)
+  const Distribution& processes, std::size_t voxels, int channels, const std::vector<float>& work)
 {
-  return std::make_unique<DistributedSweep>(std::move(whole), processes, voxels, channels);
+  return std::make_unique<DistributedSweep>(std::move(whole), processes, voxels, channels, work);
 }
 
 } // namespace globalcube

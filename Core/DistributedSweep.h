@@ -12,17 +12,21 @@
 
 #include "SweepOperator.h"
 
+#include <vector>
+
 namespace globalcube
 {
 class Distribution;
 
 /**
  * @p whole divided among the processes of @p processes, on a grid of @p voxels voxels and
- * @p channels channels. The receivers are shared in contiguous runs of equal length (a voxel's
- * rays cost about the same anywhere in the grid).
+ * @p channels channels. The receivers are shared in contiguous runs of about equal @p work (per
+ * voxel, TransportBalance::GatherWork: rays near opaque surfaces end sooner), which must outlive
+ * the operator.
  */
 std::unique_ptr<SweepOperator> MakeDistributedSweep(std::unique_ptr<SweepOperator> whole,
-  const Distribution& processes, std::size_t voxels, int channels);
+  const Distribution& processes, std::size_t voxels, int channels,
+  const std::vector<float>& work);
 
 } // namespace globalcube
 

@@ -40,11 +40,12 @@ class BackwardGather
 {
 public:
   BackwardGather(const Medium& medium, const CubeTables& tables, const CellModel& cell,
-    std::vector<double>& escape)
+    std::vector<double>& escape, std::vector<float>& work)
     : TheMedium(medium)
     , Tables(tables)
     , Cell(cell)
     , Escape(escape)
+    , Work(work)
     , Total(escape.size(), 0)
   {
     // The unit: 2^-58 of pi times a voxel's surface, the largest cross-section a voxel has
@@ -96,11 +97,13 @@ public:
         static_cast<int>(p / (static_cast<vtkIdType>(extent[0]) * extent[1])) };
       const ThickChannels<Channels> thick =
         ThickChannelsOf<Channels>(this->TheMedium, static_cast<std::size_t>(p), shadeAll);
+      std::size_t walked = 0;
       for (int k = 0; k < pixels; ++k)
       {
         this->Receive(static_cast<std::size_t>(p), ijk, k, weights.data() + k * Channels,
-          uniformEscape, thick, collection);
+          uniformEscape, thick, collection, walked);
       }
+      this->Work[p] = static_cast<float>(walked);
     }
   }
 
@@ -136,7 +139,7 @@ private:
   /// Pixel @p k of receiver @p p, whose collided power weights it by @p weight per channel.
   void Receive(std::size_t p, const std::array<int, 3>& ijk, int k, const double* weight,
     const double* uniformEscape, const ThickChannels<Channels>& thick,
-    std::vector<std::int64_t>& collection)
+    std::vector<std::int64_t>& collection, std::size_t& walked)
   {
     const CubePixel& pixel = this->Tables.GetPixel(k);
     const std::array<int, 3>& extent = this->TheMedium.GetExtent();
@@ -158,7 +161,7 @@ private:
       }
     }
     float centre[Channels];
-    this->ScatterRay(k, ijk, p, onRay, collection, centre);
+    this->ScatterRay(k, ijk, p, onRay, collection, centre, walked);
 
     const std::ptrdiff_t stride[3] = { 1, extent[0],
       static_cast<std::ptrdiff_t>(extent[0]) * extent[1] };
@@ -192,7 +195,8 @@ private:
             this->Quanta(faceWeight * (1.0 - through[c]));
         }
         float beyond[Channels];
-        this->ScatterRay(k, NeighbourAlong(pixel, a, ijk), n, onNeighbourRay, collection, beyond);
+        this->ScatterRay(
+          k, NeighbourAlong(pixel, a, ijk), n, onNeighbourRay, collection, beyond, walked);
         for (int c = 0; c < Channels; ++c)
         {
           slot[c] = thick.Channel[c] ? through[c] * beyond[c] : centre[c];
@@ -209,11 +213,12 @@ private:
   /**
    * The ray of pixel @p k from voxel @p ijk (index @p start), which a collided power weights by
    * @p weight: every face it composites gets its share of that weight. @p transmittance is the
-   * ray's transmittance to the boundary.
+   * ray's transmittance to the boundary. @p walked counts the ray and its steps.
    */
   void ScatterRay(int k, const std::array<int, 3>& ijk, std::size_t start, const double* weight,
-    std::vector<std::int64_t>& collection, float* transmittance) const
+    std::vector<std::int64_t>& collection, float* transmittance, std::size_t& walked) const
   {
+    ++walked;
     const CubePixel& pixel = this->Tables.GetPixel(k);
     const float* extinction = this->TheMedium.Extinction.data();
     for (int c = 0; c < Channels; ++c)
@@ -223,6 +228,7 @@ private:
     WalkRay(this->Tables, k, this->Walks[k], ijk, this->TheMedium.GetExtent(), start,
       [&](std::ptrdiff_t q, float chord, const std::array<float, 3>& share)
       {
+        ++walked;
         bool blocked = true;
         for (int c = 0; c < Channels; ++c)
         {
@@ -257,6 +263,7 @@ private:
   const CubeTables& Tables;
   const CellModel& Cell;
   std::vector<double>& Escape;
+  std::vector<float>& Work;
   std::vector<PixelWalk> Walks;
   double Quantum = 0.0; ///< the cross-section of one fixed-point unit
   double UnitsPerCrossSection = 0.0;
@@ -267,12 +274,13 @@ private:
 
 template <int Channels>
 bool Backwards(const Medium& medium, const CubeTables& tables, const CellModel& cell,
-  std::vector<double>& collection, std::vector<double>& escape, const BalanceProgress& progress,
-  const Distribution* processes)
+  std::vector<double>& collection, std::vector<double>& escape, std::vector<float>& work,
+  const BalanceProgress& progress, const Distribution* processes)
 {
   const std::size_t voxels = medium.GetNumberOfVoxels();
   escape.assign(voxels * FaceCount * Channels, 0.0);
-  BackwardGather<Channels> backward(medium, tables, cell, escape);
+  work.assign(voxels, 0.0f);
+  BackwardGather<Channels> backward(medium, tables, cell, escape, work);
   const std::pair<std::size_t, std::size_t> own = OwnShare(processes, voxels);
   const std::size_t receivers = own.second - own.first;
   const std::size_t batch = ReceiverBatch(receivers, tables.GetNumberOfPixels());
@@ -286,8 +294,19 @@ bool Backwards(const Medium& medium, const CubeTables& tables, const CellModel& 
     }
   }
   backward.TakeCollection(collection, processes);
-  // A receiver's escape cross-sections are its own faces'.
+  // A receiver's escape cross-sections and its work are its own.
   GatherShares(processes, voxels, FaceCount * Channels, escape);
+  GatherShares(processes, voxels, 1, work);
+  // An empty voxel, which the pass skips, gathers like the others.
+  double total = 0.0;
+  std::size_t walked = 0;
+  for (float receiver : work)
+  {
+    total += receiver;
+    walked += receiver > 0.0f ? 1 : 0;
+  }
+  const float mean = walked > 0 ? static_cast<float>(total / walked) : 1.0f;
+  std::replace(work.begin(), work.end(), 0.0f, mean);
   return true;
 }
 } // namespace
@@ -333,13 +352,15 @@ void TransportBalance::EscapedPower(
 
 bool GatherBackwards(const Medium& medium, const CubeTables& tables, const CellModel& cell,
   std::vector<double>& collection, std::vector<double>& escape, const BalanceProgress& progress,
-  const Distribution* processes)
+  const Distribution* processes, std::vector<float>* work)
 {
+  std::vector<float> unused;
+  std::vector<float>& walked = work ? *work : unused;
   if (medium.GetNumberOfChannels() == 3)
   {
-    return Backwards<3>(medium, tables, cell, collection, escape, progress, processes);
+    return Backwards<3>(medium, tables, cell, collection, escape, walked, progress, processes);
   }
-  return Backwards<1>(medium, tables, cell, collection, escape, progress, processes);
+  return Backwards<1>(medium, tables, cell, collection, escape, walked, progress, processes);
 }
 
 TransportBalance BalanceTransport(
@@ -355,12 +376,14 @@ bool BalanceTransport(const Medium& medium, const CubeTables& tables, const Cell
 {
   std::vector<double> collection;
   std::vector<double> escape;
-  if (!GatherBackwards(medium, tables, cell, collection, escape, progress, processes))
+  std::vector<float> work;
+  if (!GatherBackwards(medium, tables, cell, collection, escape, progress, processes, &work))
   {
     return false;
   }
   const int channels = medium.GetNumberOfChannels();
   balance = TransportBalance();
+  balance.GatherWork = std::move(work);
   balance.Channels = channels;
   balance.Correction.assign(escape.size(), 1.0f);
   balance.Coupling.assign(escape.size(), 0.0f);

@@ -52,6 +52,9 @@ struct TransportBalance
   /// light (1, 1 without any).
   double SmallestCorrection = 1.0;
   double LargestCorrection = 1.0;
+  /// Per voxel, the work of its gather: the rays it walks and their voxel steps (a voxel the
+  /// backward pass skips, the mean of the others). A divided sweep shares its receivers by it.
+  std::vector<float> GatherWork;
 
   /// The faces as the gathers see them.
   void Show(const std::vector<float>& faces, std::vector<float>& shown) const;
@@ -72,11 +75,13 @@ using BalanceProgress = std::function<bool(double)>;
  * backends gather the same rays and face slots (FaceSlots.h). Returns false when @p progress
  * aborted the pass (the outputs are then incomplete). With @p processes, each process walks its
  * share of the receivers (OwnShare) and every process gets the sums of all, the same as one
- * process's to the bit (fixed-point sums); @p progress must then not abort.
+ * process's to the bit (fixed-point sums); @p progress must then not abort. @p work, where
+ * given, gets TransportBalance::GatherWork.
  */
 bool GatherBackwards(const Medium& medium, const CubeTables& tables, const CellModel& cell,
   std::vector<double>& collection, std::vector<double>& escape,
-  const BalanceProgress& progress = BalanceProgress(), const Distribution* processes = nullptr);
+  const BalanceProgress& progress = BalanceProgress(), const Distribution* processes = nullptr,
+  std::vector<float>* work = nullptr);
 
 /// The correction of the sweeps on @p medium with @p tables and @p cell (GatherBackwards).
 TransportBalance BalanceTransport(

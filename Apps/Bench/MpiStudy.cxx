@@ -170,7 +170,7 @@ public:
     std::ostringstream text;
     text << "bench mpi: R = " << this->Options.FrameBufferSize
          << ", CPU backend, each configuration RANKSxTHREADS under " << this->Options.MpiRun
-         << " (--oversubscribe)";
+         << " (--oversubscribe; --bind-to none with more than one thread)";
     return text.str();
   }
 
@@ -180,7 +180,10 @@ public:
       ("globalcube-bench-mpi-" + std::to_string(::getpid()) + ".txt");
     std::filesystem::remove(out);
     std::ostringstream command;
-    command << this->Options.MpiRun << " -np " << setting.Processes.Ranks << " --oversubscribe '"
+    // Open MPI binds each rank of a small job to one core: a rank's threads need them unbound.
+    const char* binding = setting.Processes.Threads > 1 ? " --bind-to none" : "";
+    command << this->Options.MpiRun << " -np " << setting.Processes.Ranks << " --oversubscribe"
+            << binding << " '"
             << std::filesystem::read_symlink("/proc/self/exe").string() << "' mpi-worker --scene "
             << setting.Run.Scene << " --size " << setting.Run.Size << " --levels "
             << setting.Run.Levels << " --framebuffer " << this->Options.FrameBufferSize

@@ -229,3 +229,40 @@ TEST(TransportBalance, TheBackwardPassReportsItsProgressAndStopsWhenAsked)
     aborted));
   EXPECT_EQ(calls, 2u);
 }
+
+TEST(TransportBalance, TheGatherWorkIsLessWhereOpaqueVoxelsEndTheRays)
+{
+  // A divided sweep shares its receivers by the work of their gathers: a receiver beside an
+  // opaque half of the grid walks fewer steps than the same receiver in haze everywhere, every
+  // receiver walks at least its rays, and an empty voxel (which the backward pass skips) counts
+  // as the mean of the others.
+  Medium haze({ 8, 8, 8 }, { 1.0, 1.0, 1.0 }, 1);
+  std::fill(haze.Extinction.begin(), haze.Extinction.end(), 0.1f);
+  Medium half = haze;
+  for (int k = 0; k < 8; ++k)
+  {
+    for (int j = 0; j < 8; ++j)
+    {
+      for (int i = 4; i < 8; ++i)
+      {
+        half.Extinction[half.Index(i, j, k)] = INFINITY;
+      }
+    }
+  }
+  half.Extinction[half.Index(0, 0, 0)] = 0.0f;
+  const CubeTables tables(4, haze.GetSpacing(), haze.GetExtent());
+  const CellModel cell(tables);
+  const TransportBalance open = BalanceTransport(haze, tables, cell);
+  const TransportBalance shaded = BalanceTransport(half, tables, cell);
+  ASSERT_EQ(open.GatherWork.size(), haze.GetNumberOfVoxels());
+  const std::size_t receiver = haze.Index(3, 4, 4);
+  EXPECT_LT(shaded.GatherWork[receiver], 0.8f * open.GatherWork[receiver]);
+  double total = 0.0;
+  for (std::size_t v = 0; v < half.GetNumberOfVoxels(); ++v)
+  {
+    EXPECT_GE(open.GatherWork[v], tables.GetNumberOfPixels()) << "voxel " << v;
+    total += v == half.Index(0, 0, 0) ? 0.0 : shaded.GatherWork[v];
+  }
+  EXPECT_NEAR(shaded.GatherWork[half.Index(0, 0, 0)], total / (half.GetNumberOfVoxels() - 1),
+    1e-3 * total / half.GetNumberOfVoxels());
+}
