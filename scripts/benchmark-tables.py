@@ -241,6 +241,67 @@ def monte_carlo(name):
                      "walk s / cube s"], rows, [":--", ":--"] + ["--:"] * 5)
 
 
+def mpi(name):
+    """`bench mpi`: a row per run and configuration (ranks x threads)."""
+    rows = []
+    for r in read(name):
+        levels = int(number(r["levels"]))
+        rows.append([f"{r['scene']} {r['size']}^3" + (f", {levels} levels" if levels else ", flat"),
+                     f"{r['ranks']} x {r['threads']}", decimals(1)(r["seconds"]),
+                     decimals(1)(r["setup_seconds"]), whole(r["sweeps"]),
+                     decimals(3)(r["seconds_per_sweep"]),
+                     shown(lambda x: f"{x * 1000:.2f}")(r["exchange_seconds_per_sweep"]),
+                     shown(lambda x: f"{100 * x:.2f}%")(r["exchange_share_of_sweep"]),
+                     shown(lambda x: f"{x / 1048576:.2f}")(r["bytes_received_per_sweep"]),
+                     decimals(3)(r["load_imbalance"]), decimals(0)(r["peak_memory_mib_per_rank"]),
+                     shown(lambda x: f"{x:.2f}x")(r["speedup"])])
+    return markdown(["run", "ranks x threads", "seconds", "setup s", "sweeps", "s per sweep",
+                     "exchange ms per sweep", "exchange / sweep", "MiB received per sweep",
+                     "load imbalance", "peak MiB per rank", "speedup"], rows, [":--", ":--"] + ["--:"] * 10)
+
+
+# The model's assumptions beyond the measured run: a node's network rate, and one rank per node.
+NETWORK_BYTES_PER_SECOND = 12.5e9
+
+
+def mpi_model(name, scene):
+    """Strong scaling of a flat run of SCENE to 64-1024 ranks at 256^3 and 512^3, from its
+    1 x 1 and 2 x 1 rows of `bench mpi`: a sweep's gather per rank scales as N^4 / P (receivers x
+    rays of about N steps) times the measured load imbalance; every rank receives (P - 1) / P of
+    the grid's faces per sweep (the measured bytes per voxel); the setup is Amdahl's law from its
+    two measured times (its serial part scaled as the voxels, its divided part as the gather);
+    every rank holds the whole run (the measured peak memory per voxel, the process's own
+    included)."""
+    rows = {(r["ranks"], r["threads"]): r for r in read(name)
+            if r["scene"] == scene and int(number(r["levels"])) == 0}
+    one, two = rows[("1", "1")], rows[("2", "1")]
+    n = number(one["size"])
+    voxels = n ** 3
+    gather = number(one["seconds_per_sweep"]) / (voxels * n)  # seconds per voxel and step of N
+    imbalance = number(two["load_imbalance"])
+    face_bytes = 2 * number(two["bytes_received_per_sweep"]) / voxels  # per voxel
+    serial = max(0.0, 2 * number(two["setup_seconds"]) - number(one["setup_seconds"]))
+    divided = number(one["setup_seconds"]) - serial
+    sweeps = number(one["sweeps"])
+    memory = number(one["peak_memory_mib_per_rank"]) / voxels  # MiB per voxel
+    out = []
+    for size in (256, 512):
+        scale = (size / n) ** 3
+        for ranks in (64, 256, 1024):
+            sweep = gather * size ** 4 / ranks * imbalance
+            received = (ranks - 1) / ranks * size ** 3 * face_bytes
+            exchange = received / NETWORK_BYTES_PER_SECOND
+            setup = serial * scale + divided * scale * (size / n) / ranks
+            total = setup + sweeps * (sweep + exchange)
+            out.append([f"{size}^3", str(ranks), f"{sweep:.3g}", f"{received / 1048576:.0f}",
+                        f"{exchange:.3g}", f"{100 * exchange / (sweep + exchange):.2g}%",
+                        f"{setup:.3g}", f"{total / 3600:.2g}",
+                        f"{memory * size ** 3 / 1024:.3g}"])
+    return markdown(["grid", "ranks", "gather s per sweep", "MiB received per sweep",
+                     "exchange s per sweep", "exchange / sweep", "setup s", "solve hours",
+                     "GiB per rank"], out, [":--"] + ["--:"] * 8)
+
+
 # --- docs/accuracy.md -------------------------------------------------------------------------
 
 
@@ -350,6 +411,8 @@ KINDS = {
     "albedo": albedo,
     "effects": effects,
     "monte-carlo": monte_carlo,
+    "mpi": mpi,
+    "mpi-model": mpi_model,
     "accuracy-scene": accuracy_scene,
     "accuracy-presets": accuracy_presets,
     "accuracy-monte-carlo": accuracy_monte_carlo,

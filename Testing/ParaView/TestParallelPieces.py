@@ -1,7 +1,8 @@
 """The filter under ParaView's MPI (pvbatch on N ranks): every rank's output is its own piece of the
 volume, computed with the light of the whole volume, so that the pieces written by a parallel
 writer are the serial answer. The input comes from piece-aware readers: an XML image (.vti) and
-the same volume written as a .pvti in three pieces.
+the same volume written as a .pvti in three pieces. Every rank's Hierarchy port is the serial
+one.
 
     mpirun -np N pvbatch TestParallelPieces.py PLUGIN.so WORK_DIR SCENE SIZE LEVELS [BACKEND]
 """
@@ -60,6 +61,24 @@ def array(image, name):
     return vtk_to_numpy(image.GetPointData().GetArray(name)).astype(float)
 
 
+def check_hierarchy(radiosity):
+    """Every rank's Hierarchy port (the whole hierarchy on each) is the serial one."""
+    serial_blocks = serial.GetOutputDataObject(1)
+    for rank in range(ranks):
+        blocks = pv.servermanager.Fetch(radiosity, rank, idx=1)
+        assert blocks.GetNumberOfBlocks() == serial_blocks.GetNumberOfBlocks(), rank
+        for b in range(blocks.GetNumberOfBlocks()):
+            got, want = blocks.GetBlock(b), serial_blocks.GetBlock(b)
+            assert got.GetExtent() == want.GetExtent(), (rank, b)
+            for name in ("IsLeaf", "RefinedBy", "Radiosity"):
+                a = vtk_to_numpy(got.GetCellData().GetArray(name)).astype(float)
+                e = vtk_to_numpy(want.GetCellData().GetArray(name)).astype(float)
+                difference = abs(a - e).max() / max(abs(e).max(), 1e-30)
+                assert difference <= 1e-6, ("Hierarchy", rank, b, name, difference)
+    print("%d ranks: every rank's Hierarchy port is the serial one (%d levels)"
+          % (ranks, serial_blocks.GetNumberOfBlocks()))
+
+
 for reader in (pv.OpenDataFile(whole), pv.OpenDataFile(pieces)):
     radiosity = pv.GlobalCubeRadiosity(Input=reader, Backend=backend, **SETTINGS)
     result = os.path.join(work, "result-%s.pvti" % reader.GetXMLName())
@@ -93,5 +112,6 @@ for reader in (pv.OpenDataFile(whole), pv.OpenDataFile(pieces)):
         print("%s, %d ranks, %s: largest difference %.2e" % (reader.GetXMLName(), ranks, name,
                                                              difference))
         assert difference <= 1e-6, (name, difference)
+    check_hierarchy(radiosity)
     pv.Delete(radiosity)
 print("parallel pieces OK")
