@@ -106,20 +106,21 @@ struct WorkerMeasures
 {
   double Seconds = 0.0;      ///< the whole solve
   double SweepSeconds = 0.0; ///< its relaxation steps and final gathers
-  int Sweeps = 0;
-  int Processes = 1;
+  double Sweeps = 0.0;
+  double Processes = 1.0;
   double ExchangeSeconds = 0.0; ///< the first rank's, over every sweep
   double ExchangedBytes = 0.0;  ///< received by the first rank, over every sweep
   double LoadImbalance = 1.0;   ///< over the sweeps, weighted by their seconds
   double PeakMemoryMiB = 0.0;   ///< the largest of the ranks'
-  bool Converged = false;
+  double Converged = 0.0; ///< 1 where the run converged
 
   std::map<std::string, double*> Fields()
   {
     return { { "seconds", &this->Seconds }, { "sweep_seconds", &this->SweepSeconds },
       { "exchange_seconds", &this->ExchangeSeconds },
       { "exchanged_bytes", &this->ExchangedBytes }, { "load_imbalance", &this->LoadImbalance },
-      { "peak_memory_mib", &this->PeakMemoryMiB } };
+      { "peak_memory_mib", &this->PeakMemoryMiB }, { "sweeps", &this->Sweeps },
+      { "processes", &this->Processes }, { "converged", &this->Converged } };
   }
 };
 
@@ -201,12 +202,6 @@ public:
     MpiRow row;
     row.Setting = setting;
     std::map<std::string, double*> fields = row.Measured.Fields();
-    double sweeps = 0.0;
-    double processes = 0.0;
-    double converged = 0.0;
-    fields["sweeps"] = &sweeps;
-    fields["processes"] = &processes;
-    fields["converged"] = &converged;
     std::ifstream file(out);
     std::string name;
     for (double value = 0.0; file >> name >> value;)
@@ -217,9 +212,6 @@ public:
       }
     }
     std::filesystem::remove(out);
-    row.Measured.Sweeps = static_cast<int>(sweeps);
-    row.Measured.Processes = static_cast<int>(processes);
-    row.Measured.Converged = converged != 0.0;
     if (row.Measured.Processes != setting.Processes.Ranks || row.Measured.Sweeps < 1)
     {
       throw std::runtime_error("bench mpi: the worker's report is incomplete: " + command.str());
@@ -245,7 +237,8 @@ public:
       { "setup_seconds",
         [](const Row& row)
         { return vtkVariant(row.Measured.Seconds - row.Measured.SweepSeconds); } },
-      { "sweeps", [](const Row& row) { return vtkVariant(row.Measured.Sweeps); } },
+      { "sweeps",
+        [](const Row& row) { return vtkVariant(static_cast<int>(row.Measured.Sweeps)); } },
       { "seconds_per_sweep",
         [perSweep](const Row& row) { return perSweep(row, row.Measured.SweepSeconds); } },
       { "exchange_seconds_per_sweep",
@@ -258,7 +251,8 @@ public:
       { "load_imbalance", [](const Row& row) { return vtkVariant(row.Measured.LoadImbalance); } },
       { "peak_memory_mib_per_rank",
         [](const Row& row) { return vtkVariant(row.Measured.PeakMemoryMiB); } },
-      { "converged", [](const Row& row) { return vtkVariant(row.Measured.Converged ? 1 : 0); } },
+      { "converged",
+        [](const Row& row) { return vtkVariant(static_cast<int>(row.Measured.Converged)); } },
       { "speedup", [](const Row& row) { return vtkVariant(row.Speedup); } },
     };
   }
@@ -325,11 +319,11 @@ void RunWorker(const WorkerOptions& options)
       measures.ExchangedBytes += step.ExchangedBytes;
       weightedImbalance += step.Seconds * step.LoadImbalance;
     }
-    measures.Sweeps = static_cast<int>(result.Steps.size());
+    measures.Sweeps = static_cast<double>(result.Steps.size());
     measures.LoadImbalance =
       measures.SweepSeconds > 0.0 ? weightedImbalance / measures.SweepSeconds : 1.0;
     measures.Processes = controller->GetNumberOfProcesses();
-    measures.Converged = result.Converged;
+    measures.Converged = result.Converged ? 1.0 : 0.0;
     std::vector<double> peak = { PeakMemoryMiB() };
     processes.AllReduceMaximum(peak);
     measures.PeakMemoryMiB = peak[0];
@@ -341,8 +335,6 @@ void RunWorker(const WorkerOptions& options)
     {
       file << field.first << ' ' << *field.second << '\n';
     }
-    file << "sweeps " << measures.Sweeps << "\nprocesses " << measures.Processes
-         << "\nconverged " << (measures.Converged ? 1 : 0) << '\n';
   }
   controller->Finalize();
 }
