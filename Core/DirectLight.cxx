@@ -38,6 +38,10 @@ struct Transmission
 /// diagonal) of a cluster that stands for its emitters.
 constexpr double ThinCluster = 0.05;
 
+/// The relative spread of the near field's light over a pixel's centre and corner rays below
+/// which its centre ray stands for it.
+constexpr double NearFieldVariation = 0.05;
+
 /// Optical depths beyond which the direct light is dropped (exp(-50) of the source).
 constexpr double NegligibleDepth = 50.0;
 
@@ -97,18 +101,16 @@ int CellOf(double x, double spacing, int extent)
 }
 
 /**
- * The optical depth from @p from to @p to through the voxels between them (Amanatides-Woo), not
- * counting the voxel of @p from (the receiver: its own chord is its cell model's business) and
- * stopping where the segment enters the box [@p lower, @p upper] of voxel indices (the source:
- * what happens inside it is in its intensity); with @p lower null, up to @p to itself.
+ * Visits the voxels the segment from @p from to @p to crosses after the voxel of @p from
+ * (Amanatides-Woo), up to the voxel of @p to or the grid's boundary: @p visit(cell, voxel, chord)
+ * gets each one's index, linear index and chord (world units) and returns false to stop.
  */
-Transmission Transmit(const Medium& medium, const Point& from, const Point& to,
-  const std::array<int, 3>* lower = nullptr, const std::array<int, 3>* upper = nullptr)
+template <typename Visit>
+void Traverse(const Medium& medium, const Point& from, const Point& to, Visit&& visit)
 {
   const std::array<int, 3>& extent = medium.GetExtent();
   const std::array<double, 3> h = ShapeOf(medium);
   const double unit = UnitOf(medium);
-  const int channels = medium.GetNumberOfChannels();
   std::array<int, 3> cell{};
   std::array<int, 3> step{};
   std::array<double, 3> next{};
@@ -129,26 +131,54 @@ Transmission Transmit(const Medium& medium, const Point& from, const Point& to,
                            : ((cell[a] + (step[a] > 0 ? 1 : 0)) * h[a] - from[a]) / d[a];
     delta[a] = step[a] == 0 ? 0.0 : h[a] / std::fabs(d[a]);
   }
-  const auto inSource = [&]()
-  {
-    return lower && cell[0] >= (*lower)[0] && cell[0] <= (*upper)[0] && cell[1] >= (*lower)[1] &&
-      cell[1] <= (*upper)[1] && cell[2] >= (*lower)[2] && cell[2] <= (*upper)[2];
-  };
-  Transmission result;
   double t = 0.0;
   bool first = true;
   while (true)
   {
     const int a = next[0] <= next[1] ? (next[0] <= next[2] ? 0 : 2) : (next[1] <= next[2] ? 1 : 2);
     const double end = std::min(next[a], 1.0);
-    if (!first && inSource())
+    if (!first && !visit(cell, medium.Index(cell[0], cell[1], cell[2]), (end - t) * length * unit))
     {
-      return result;
+      return;
     }
-    const double chord = (end - t) * length * unit;
-    if (!first && chord > 0.0)
+    if (next[a] >= 1.0)
     {
-      const std::size_t voxel = medium.Index(cell[0], cell[1], cell[2]);
+      return;
+    }
+    first = false;
+    t = next[a];
+    cell[a] += step[a];
+    next[a] += delta[a];
+    if (cell[a] < 0 || cell[a] >= extent[a])
+    {
+      return;
+    }
+  }
+}
+
+/**
+ * The optical depth from @p from to @p to through the voxels between them (Traverse), not
+ * counting the voxel of @p from (the receiver: its own chord is its cell model's business) and
+ * stopping where the segment enters the box [@p lower, @p upper] of voxel indices (the source:
+ * what happens inside it is in its intensity); with @p lower null, up to @p to itself.
+ */
+Transmission Transmit(const Medium& medium, const Point& from, const Point& to,
+  const std::array<int, 3>* lower = nullptr, const std::array<int, 3>* upper = nullptr)
+{
+  const int channels = medium.GetNumberOfChannels();
+  Transmission result;
+  Traverse(medium, from, to,
+    [&](const std::array<int, 3>& cell, std::size_t voxel, double chord)
+    {
+      if (lower && cell[0] >= (*lower)[0] && cell[0] <= (*upper)[0] && cell[1] >= (*lower)[1] &&
+        cell[1] <= (*upper)[1] && cell[2] >= (*lower)[2] && cell[2] <= (*upper)[2])
+      {
+        return false;
+      }
+      if (!(chord > 0.0))
+      {
+        return true;
+      }
       double shallowest = INFINITY;
       for (int c = 0; c < channels; ++c)
       {
@@ -157,25 +187,10 @@ Transmission Transmit(const Medium& medium, const Point& from, const Point& to,
         result.LastExtinction[c] = sigma;
         shallowest = std::min(shallowest, result.Depth[c]);
       }
-      if (shallowest > NegligibleDepth)
-      {
-        result.Blocked = true;
-        return result;
-      }
-    }
-    if (next[a] >= 1.0)
-    {
-      return result;
-    }
-    first = false;
-    t = next[a];
-    cell[a] += step[a];
-    next[a] += delta[a];
-    if (cell[a] < 0 || cell[a] >= extent[a])
-    {
-      return result;
-    }
-  }
+      result.Blocked = shallowest > NegligibleDepth;
+      return !result.Blocked;
+    });
+  return result;
 }
 
 /// The pixel of @p tables whose ray from a voxel's centre points along @p direction (unit).
@@ -905,63 +920,110 @@ private:
   }
 
   /**
-   * Walks the traversal template of pixel @p k from voxel @p start through the receiver's
-   * near-field box, compositing the emitters it crosses: @p visit(emitter, channel, radiance) gets
-   * each one's light as it arrives at @p start.
+   * Walks one ray from @p from along @p direction through the receiver's near-field box,
+   * compositing the emitters it crosses: @p visit(emitter, channel, radiance) gets each one's
+   * light as it arrives at @p from, times @p weight.
    */
   template <typename Visit>
-  void WalkNearField(const Receiver& receiver, int k, const std::array<int, 3>& start, Visit&& visit)
+  void WalkNearFieldRay(const Receiver& receiver, const Point& from, const Point& direction,
+    double weight, Visit&& visit)
   {
-    const CubeTables& tables = this->Light.Tables;
     const Medium& medium = this->TheMedium;
-    const std::array<int, 3>& extent = medium.GetExtent();
     const int nearField = this->Light.Settings.NearField;
-    const CubePixel& pixel = tables.GetPixel(k);
-    std::array<int, 3> sign{};
-    for (int a = 0; a < 3; ++a)
-    {
-      sign[a] = pixel.Direction[a] > 0.0 ? 1 : (pixel.Direction[a] < 0.0 ? -1 : 0);
-    }
+    // Beyond the near-field box from any voxel in it.
+    const double reach = 2.0 * (nearField + 1);
+    const Point to = { from[0] + reach * direction[0], from[1] + reach * direction[1],
+      from[2] + reach * direction[2] };
     std::array<double, 3> depth{};
-    std::array<int, 3> at = start;
-    const TraversalStep* step = tables.GetTemplate(k);
-    const TraversalStep* const last = step + tables.GetTemplateLength(k);
-    for (; step != last; ++step)
-    {
-      bool inside = true;
-      for (int a = 0; a < 3; ++a)
+    Traverse(medium, from, to,
+      [&](const std::array<int, 3>& at, std::size_t q, double chord)
       {
-        at[a] += (step->AxisMask >> a) & 1u ? sign[a] : 0;
-        inside = inside && at[a] >= 0 && at[a] < extent[a] &&
-          std::abs(at[a] - receiver.Index[a]) <= nearField;
-      }
-      if (!inside)
-      {
-        return;
-      }
-      const std::size_t q = medium.Index(at[0], at[1], at[2]);
-      const int emitter = this->Light.EmitterAt(q);
-      bool open = false;
-      for (int c = 0; c < this->Channels; ++c)
-      {
-        const double sigma = medium.Extinction[q * this->Channels + c];
-        if (emitter >= 0 && depth[c] < NegligibleDepth)
+        for (int a = 0; a < 3; ++a)
         {
-          const double opacity = std::isinf(sigma) ? 1.0 : -std::expm1(-sigma * step->Chord);
-          const double radiance =
-            std::exp(-depth[c]) * opacity * this->Light.Emitters[emitter].Radiance[c];
-          if (radiance > 0.0)
+          if (std::abs(at[a] - receiver.Index[a]) > nearField)
           {
-            visit(emitter, c, radiance);
+            return false;
           }
         }
-        depth[c] += std::isinf(sigma) ? INFINITY : sigma * step->Chord;
-        open = open || depth[c] < NegligibleDepth;
-      }
-      if (!open)
+        const int emitter = this->Light.EmitterAt(q);
+        bool open = false;
+        for (int c = 0; c < this->Channels; ++c)
+        {
+          const double sigma = medium.Extinction[q * this->Channels + c];
+          if (emitter >= 0 && depth[c] < NegligibleDepth)
+          {
+            const double opacity = std::isinf(sigma) ? 1.0 : -std::expm1(-sigma * chord);
+            const double radiance =
+              weight * std::exp(-depth[c]) * opacity * this->Light.Emitters[emitter].Radiance[c];
+            if (radiance > 0.0)
+            {
+              visit(emitter, c, radiance);
+            }
+          }
+          depth[c] += std::isinf(sigma) ? INFINITY : sigma * chord;
+          open = open || depth[c] < NegligibleDepth;
+        }
+        return open;
+      });
+  }
+
+  /**
+   * The light of pixel @p k at the centre of voxel @p start from the emitters of the receiver's
+   * near field: @p visit(emitter, channel, radiance) gets each one's, so that the visits sum to
+   * the pixel's mean radiance. Where the pixel's centre ray and its four corner rays see the same
+   * light (within NearFieldVariation) the centre ray stands for the pixel, as in the global cube;
+   * else its sub-rays (DirectLight::NearFieldRays) sample it: an emitter's edge crosses the pixel,
+   * and one ray would see it or miss it (the ray effects next to small sources).
+   */
+  template <typename Visit>
+  void WalkNearField(
+    const Receiver& receiver, int k, const std::array<int, 3>& start, Visit&& visit)
+  {
+    const Point from = CentreOf(start, ShapeOf(this->TheMedium));
+    if (!this->MaySeeNearEmitter(from, k))
+    {
+      return;
+    }
+    std::vector<std::pair<int, double>>& centre = this->CentreLight.Local();
+    centre.clear();
+    std::array<double, 3> lowest{};
+    std::array<double, 3> highest{};
+    this->WalkNearFieldRay(receiver, from, this->Light.Tables.GetPixel(k).Direction, 1.0,
+      [&](int emitter, int c, double radiance)
       {
-        return;
+        centre.emplace_back(emitter * 3 + c, radiance);
+        highest[c] += radiance;
+      });
+    lowest = highest;
+    for (int corner = 0; corner < 4; ++corner)
+    {
+      std::array<double, 3> total{};
+      this->WalkNearFieldRay(receiver, from, this->Light.NearFieldCorners[4 * k + corner], 1.0,
+        [&](int, int c, double radiance) { total[c] += radiance; });
+      for (int c = 0; c < this->Channels; ++c)
+      {
+        lowest[c] = std::min(lowest[c], total[c]);
+        highest[c] = std::max(highest[c], total[c]);
       }
+    }
+    bool smooth = true;
+    for (int c = 0; c < this->Channels; ++c)
+    {
+      smooth = smooth && highest[c] - lowest[c] <= NearFieldVariation * highest[c];
+    }
+    if (smooth)
+    {
+      for (const std::pair<int, double>& light : centre)
+      {
+        visit(light.first / 3, light.first % 3, light.second);
+      }
+      return;
+    }
+    const int rays = this->Light.NearFieldRaysPerPixel;
+    for (int r = k * rays; r < (k + 1) * rays; ++r)
+    {
+      const NearFieldRay& ray = this->Light.NearFieldRays[r];
+      this->WalkNearFieldRay(receiver, from, ray.Direction, ray.Weight, visit);
     }
   }
 
@@ -977,6 +1039,27 @@ private:
     const CubeTables& tables = this->Light.Tables;
     const Medium& medium = this->TheMedium;
     const std::array<int, 3>& extent = medium.GetExtent();
+    const int nearField = this->Light.Settings.NearField;
+    const std::array<double, 3> h = ShapeOf(medium);
+    std::vector<Point>& nearEmitters = this->NearEmitters.Local();
+    nearEmitters.clear();
+    std::array<int, 3> at{};
+    for (at[2] = std::max(0, receiver.Index[2] - nearField);
+         at[2] <= std::min(extent[2] - 1, receiver.Index[2] + nearField); ++at[2])
+    {
+      for (at[1] = std::max(0, receiver.Index[1] - nearField);
+           at[1] <= std::min(extent[1] - 1, receiver.Index[1] + nearField); ++at[1])
+      {
+        for (at[0] = std::max(0, receiver.Index[0] - nearField);
+             at[0] <= std::min(extent[0] - 1, receiver.Index[0] + nearField); ++at[0])
+        {
+          if (this->Light.EmitterAt(medium.Index(at[0], at[1], at[2])) >= 0)
+          {
+            nearEmitters.push_back(CentreOf(at, h));
+          }
+        }
+      }
+    }
     for (int k = 0; k < tables.GetNumberOfPixels(); ++k)
     {
       const CubePixel& pixel = tables.GetPixel(k);
@@ -1032,6 +1115,47 @@ private:
       }
     }
     return total;
+  }
+
+  /**
+   * Whether a ray of pixel @p k from @p from may meet an emitter of the receiver's near field
+   * (NearEmitters): whether the pixel's cone and an emitter's bounding sphere overlap in angle. A
+   * pixel's rays lie within sqrt(2) / R of its centre ray (its half diagonal on the unit cube's
+   * face, which is at least 1 away).
+   */
+  bool MaySeeNearEmitter(const Point& from, int k)
+  {
+    const CubeTables& tables = this->Light.Tables;
+    const std::array<double, 3>& direction = tables.GetPixel(k).Direction;
+    const std::array<double, 3> h = ShapeOf(this->TheMedium);
+    const double radius = 0.5 * std::sqrt(h[0] * h[0] + h[1] * h[1] + h[2] * h[2]);
+    const double pixelRadius = 1.01 * std::sqrt(2.0) / tables.GetResolution();
+    for (const Point& centre : this->NearEmitters.Local())
+    {
+      double distance2 = 0.0;
+      double along = 0.0;
+      for (int a = 0; a < 3; ++a)
+      {
+        const double d = centre[a] - from[a];
+        distance2 += d * d;
+        along += d * direction[a];
+      }
+      if (!(distance2 > 0.0))
+      {
+        continue; // the voxel the walk starts in, which it skips
+      }
+      const double distance = std::sqrt(distance2);
+      if (distance <= radius)
+      {
+        return true;
+      }
+      const double angle = std::acos(std::clamp(along / distance, -1.0, 1.0));
+      if (angle <= std::asin(radius / distance) + pixelRadius)
+      {
+        return true;
+      }
+    }
+    return false;
   }
 
   /// The receiver's cell model from the direct light: b, and its share of the outputs.
@@ -1113,6 +1237,10 @@ private:
   vtkSMPThreadLocal<std::vector<float>> Radiance;
   vtkSMPThreadLocal<std::vector<float>> FaceRadiance;
   vtkSMPThreadLocal<std::vector<int>> Touched;
+  /// The centres of the emitters in the near field of the receiver being gathered.
+  vtkSMPThreadLocal<std::vector<Point>> NearEmitters;
+  /// What a pixel's centre ray saw of the near field: (emitter * 3 + channel, radiance).
+  vtkSMPThreadLocal<std::vector<std::pair<int, double>>> CentreLight;
   /// Per channel, what G at the receiver's centre gains from the exact half chords (Arrive).
   vtkSMPThreadLocal<std::array<double, 3>> CentreShift;
   /// Per channel, the aimed light's mean over the receiver less its centre value, and per
@@ -1324,6 +1452,61 @@ void DirectLight::FindEmitters()
   }
 }
 
+void DirectLight::BuildNearFieldRays()
+{
+  // Each pixel (u, v) of a cube face is split into S x S sub-pixels, a sub-ray through each centre.
+  // A sub-ray's weight is its sub-pixel's exact solid angle over the pixel's, so that the
+  // pixel's light is the integral over its solid angle however coarse the cube.
+  const int R = this->Tables.GetResolution();
+  const int S = std::max(1, (this->Settings.NearFieldResolution + R - 1) / R);
+  // The solid angle of the rectangle [0, u] x [0, v] of the plane at distance 1, signed.
+  const auto corner = [](double u, double v)
+  { return std::atan(u * v / std::sqrt(1.0 + u * u + v * v)); };
+  this->NearFieldRaysPerPixel = S * S;
+  this->NearFieldCorners.assign(
+    4 * static_cast<std::size_t>(this->Tables.GetNumberOfPixels()), std::array<double, 3>{});
+  this->NearFieldRays.assign(
+    static_cast<std::size_t>(this->Tables.GetNumberOfPixels()) * S * S, NearFieldRay{});
+  for (int k = 0; k < this->Tables.GetNumberOfPixels(); ++k)
+  {
+    const int i = k % R;
+    const int j = (k / R) % R;
+    const int face = k / (R * R);
+    const int axis = face / 2;
+    const double side = face % 2 ? 1.0 : -1.0;
+    NearFieldRay* rays = this->NearFieldRays.data() + static_cast<std::size_t>(k) * S * S;
+    for (int corner = 0; corner < 4; ++corner)
+    {
+      const double u = -1.0 + 2.0 * (i + (corner & 1)) / R;
+      const double v = -1.0 + 2.0 * (j + (corner >> 1)) / R;
+      const double norm = std::sqrt(1.0 + u * u + v * v);
+      std::array<double, 3>& direction = this->NearFieldCorners[4 * k + corner];
+      direction[axis] = side / norm;
+      direction[(axis + 1) % 3] = u / norm;
+      direction[(axis + 2) % 3] = v / norm;
+    }
+    for (int t = 0; t < S; ++t)
+    {
+      for (int s = 0; s < S; ++s)
+      {
+        const double step = 2.0 / (R * S);
+        const double u0 = -1.0 + (i * S + s) * step;
+        const double v0 = -1.0 + (j * S + t) * step;
+        const double u = u0 + 0.5 * step;
+        const double v = v0 + 0.5 * step;
+        const double norm = std::sqrt(1.0 + u * u + v * v);
+        NearFieldRay& ray = rays[t * S + s];
+        ray.Direction[axis] = side / norm;
+        ray.Direction[(axis + 1) % 3] = u / norm;
+        ray.Direction[(axis + 2) % 3] = v / norm;
+        ray.Weight = (corner(u0 + step, v0 + step) - corner(u0, v0 + step) - corner(u0 + step, v0) +
+                       corner(u0, v0)) /
+          this->Tables.GetPixel(k).SolidAngle;
+      }
+    }
+  }
+}
+
 void DirectLight::EscapeOfEmitters()
 {
   const Medium& medium = this->Emitting;
@@ -1478,6 +1661,7 @@ bool DirectLight::Compute(const Progress& progress, const Distribution* processe
   this->EscapedPower.assign(values, 0.0);
   this->FindEmitters();
   this->EscapeOfEmitters();
+  this->BuildNearFieldRays();
 
   // Batches of receivers between progress reports: the first pass counts what every emitter and
   // cluster delivers, the second applies the conservative factors and updates the cells.

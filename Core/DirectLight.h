@@ -10,14 +10,16 @@
  * first scattering, comes from here: at every receiver the emitters are cut into clusters of a
  * binary tree (a cluster stands for its emitters where it looks small from the receiver, as in
  * Barnes-Hut, or where a bound on its light is a small share of the receiver's, as in
- * Lightcuts; so the clusters per receiver grow with the log of the emitters), each cluster's light travels to the receiver along
- * one ray of exact transmittance (voxel traversal), and enters the receiver's cell model as the
- * radiance of the pixel that looks at it. Translucent emitters send their volume emission, opaque
- * ones the light of their faces that no opaque neighbour covers. Emitters within NearField voxels
- * of a receiver (per axis) subtend many of its pixels: there its own pixels' rays gather them,
- * as the global cube does. The direct light is made conservative per emitter: the power all
- * receivers collect from it plus what escapes the grid along its own rays is scaled to the power
- * it emits, so that the direct pass delivers plus lets escape exactly what the emitters emit.
+ * Lightcuts; so the clusters per receiver grow with the log of the emitters), each cluster's light
+ * travels to the receiver along one ray of exact transmittance (voxel traversal), and enters the
+ * receiver's cell model as the radiance of the pixel that looks at it. Translucent emitters send
+ * their volume emission, opaque ones the light of their faces that no opaque neighbour covers.
+ * Emitters within NearField voxels of a receiver (per axis) subtend many of its pixels: there its
+ * own pixels gather them, as the global cube does, each pixel split into sub-rays where an
+ * emitter's edge crosses it, so that the near field's light does not depend on where the pixels'
+ * rays fall. The direct light is made conservative per emitter: the power all receivers collect
+ * from it plus what escapes the grid along its own rays is scaled to the power it emits, so that
+ * the direct pass delivers plus lets escape exactly what the emitters emit.
  */
 #ifndef globalcube_DirectLight_h
 #define globalcube_DirectLight_h
@@ -51,6 +53,10 @@ public:
     double ClusterError = 0.01;
     /// Emitters within this many voxels of a receiver (per axis) are gathered by its pixels' rays.
     int NearField = 2;
+    /// ... a pixel that an emitter's edge crosses split into sub-rays over its solid angle, as
+    /// fine as the pixels of a global cube of at least this R: one ray of a wide pixel sees a near
+    /// emitter or misses it (ray effects next to the emitters). 0: the pixels' own rays.
+    int NearFieldResolution = 32;
   };
 
   /// Gets the fraction of the direct pass done; returns false to abort it.
@@ -159,6 +165,13 @@ private:
     std::array<int, 2> Children; ///< -1, -1 for a single emitter
   };
   class ReceiverPass;
+  /// A sub-ray of a pixel for the near field: its direction, and its sub-pixel's solid angle over
+  /// the pixel's.
+  struct NearFieldRay
+  {
+    std::array<double, 3> Direction;
+    double Weight;
+  };
 
   /// The emitters, their tree, and the receivers near them.
   void FindEmitters();
@@ -166,6 +179,8 @@ private:
   /// The emitter of @p voxel (index into Emitters), or -1.
   int EmitterAt(std::size_t voxel) const;
   void EscapeOfEmitters();
+  /// The near field's sub-rays of every pixel (NearFieldRays).
+  void BuildNearFieldRays();
   /// The conservative factors per emitter and node from the power collected per node.
   void Conserve(const std::vector<double>& collected);
 
@@ -180,6 +195,11 @@ private:
   /// (voxel, emitter) in voxel order, and per voxel whether an emitter is within NearField.
   std::vector<std::pair<std::size_t, int>> EmitterOfVoxel;
   std::vector<bool> NearEmitter;
+  /// NearFieldRaysPerPixel sub-rays per pixel, pixel by pixel, and the directions of each
+  /// pixel's four corners.
+  std::vector<NearFieldRay> NearFieldRays;
+  std::vector<std::array<double, 3>> NearFieldCorners;
+  int NearFieldRaysPerPixel = 1;
   /// Per node (and leaf emitter) and channel: the factor that makes its direct light conservative.
   std::vector<std::array<double, 3>> NodeScale;
 

@@ -203,3 +203,83 @@ TEST(DirectLight, RaysPerReceiverGrowWithTheLogOfTheEmitters)
     EXPECT_LT(rays[n] / rays[n - 1], std::pow(emitters[n] / emitters[n - 1], 2.0 / 3.0));
   }
 }
+
+namespace
+{
+/**
+ * G at @p x from a unit cube of extinction @p sigma and emission e = 1 centred at the origin, in
+ * vacuum: the volume integral of sigma exp(-sigma s(y)) / |x - y|^2, s(y) the path from y out of
+ * the cube towards x, by the midpoint rule on @p n^3 points.
+ */
+double CubeEmitterIncident(const std::array<double, 3>& x, double sigma, int n)
+{
+  double sum = 0.0;
+  const double cell = 1.0 / n;
+  for (int k = 0; k < n; ++k)
+  {
+    for (int j = 0; j < n; ++j)
+    {
+      for (int i = 0; i < n; ++i)
+      {
+        const std::array<double, 3> y = { -0.5 + (i + 0.5) * cell, -0.5 + (j + 0.5) * cell,
+          -0.5 + (k + 0.5) * cell };
+        std::array<double, 3> d{};
+        double r2 = 0.0;
+        for (int a = 0; a < 3; ++a)
+        {
+          d[a] = x[a] - y[a];
+          r2 += d[a] * d[a];
+        }
+        const double r = std::sqrt(r2);
+        double inside = INFINITY;
+        for (int a = 0; a < 3; ++a)
+        {
+          if (d[a] != 0.0)
+          {
+            inside = std::min(inside, ((d[a] > 0.0 ? 0.5 : -0.5) - y[a]) / (d[a] / r));
+          }
+        }
+        sum += sigma * std::exp(-sigma * inside) / r2;
+      }
+    }
+  }
+  return sum * cell * cell * cell;
+}
+} // namespace
+
+TEST(DirectLight, TheNearFieldDoesNotDependOnTheCubesResolution)
+{
+  // One translucent emitting voxel in a void: G at the centres of the receivers within NearField,
+  // which the receivers' own pixels gather, against the exact integral over the emitter. Split
+  // into sub-rays (NearFieldResolution) a small cube's pixels see it as well as a large cube's;
+  // a pixel's single ray sees the emitter or misses it (ray effects).
+  Medium medium = Haze(7, 0.0f);
+  Emit(medium, { 3, 3, 3 }, { 3, 3, 3 }, 1.0f, false);
+  medium.Extinction[medium.Index(3, 3, 3)] = 1.0f;
+  const std::vector<std::array<int, 3>> offsets = { { 1, 0, 0 }, { 1, 1, 0 }, { 1, 1, 1 },
+    { 2, 0, 0 }, { 2, 1, 0 }, { 2, 1, 1 }, { 2, 2, 1 }, { 2, 2, 2 } };
+  const auto worstError = [&](int resolution, const DirectLight::Options& options)
+  {
+    const DirectRun run(medium, resolution, options);
+    double worst = 0.0;
+    for (const std::array<int, 3>& o : offsets)
+    {
+      const double exact =
+        CubeEmitterIncident({ double(o[0]), double(o[1]), double(o[2]) }, 1.0, 64);
+      const double g = run.Outputs.IncidentRadiation[medium.Index(3 + o[0], 3 + o[1], 3 + o[2])];
+      worst = std::max(worst, std::fabs(g / exact - 1.0));
+    }
+    return worst;
+  };
+  DirectLight::Options pixelRays;
+  pixelRays.NearFieldResolution = 0;
+  for (int resolution : { 4, 8 })
+  {
+    const double split = worstError(resolution, DirectLight::Options());
+    const double single = worstError(resolution, pixelRays);
+    std::printf("R = %d: worst error of G %.4f with sub-rays, %.4f with the pixels' rays\n",
+      resolution, split, single);
+    EXPECT_LT(split, 0.02);
+    EXPECT_GT(single, 0.05);
+  }
+}
