@@ -971,7 +971,8 @@ private:
    * The light of pixel @p k at the centre of voxel @p start from the emitters of the receiver's
    * near field: @p visit(emitter, channel, radiance) gets each one's, so that the visits sum to
    * the pixel's mean radiance. Where the pixel's centre ray and its four corner rays see the same
-   * light (within NearFieldVariation) the centre ray stands for the pixel, as in the global cube;
+   * light (within NearFieldVariation, per channel) the centre ray stands for the pixel, as in the
+   * global cube;
    * else its sub-rays (DirectLight::NearFieldRays) sample it: an emitter's edge crosses the pixel,
    * and one ray would see it or miss it (the ray effects next to small sources).
    */
@@ -1006,24 +1007,37 @@ private:
         highest[c] = std::max(highest[c], total[c]);
       }
     }
-    bool smooth = true;
+    // Per channel, so that each channel of a colour medium is its gray problem.
+    std::array<bool, 3> smooth{};
+    bool allSmooth = true;
     for (int c = 0; c < this->Channels; ++c)
     {
-      smooth = smooth && highest[c] - lowest[c] <= NearFieldVariation * highest[c];
+      smooth[c] = highest[c] - lowest[c] <= NearFieldVariation * highest[c];
+      allSmooth = allSmooth && smooth[c];
     }
-    if (smooth)
+    for (const std::pair<int, double>& light : centre)
     {
-      for (const std::pair<int, double>& light : centre)
+      if (smooth[light.first % 3])
       {
         visit(light.first / 3, light.first % 3, light.second);
       }
+    }
+    if (allSmooth)
+    {
       return;
     }
     const int rays = this->Light.NearFieldRaysPerPixel;
     for (int r = k * rays; r < (k + 1) * rays; ++r)
     {
       const NearFieldRay& ray = this->Light.NearFieldRays[r];
-      this->WalkNearFieldRay(receiver, from, ray.Direction, ray.Weight, visit);
+      this->WalkNearFieldRay(receiver, from, ray.Direction, ray.Weight,
+        [&](int emitter, int c, double radiance)
+        {
+          if (!smooth[c])
+          {
+            visit(emitter, c, radiance);
+          }
+        });
     }
   }
 
