@@ -1474,7 +1474,7 @@ void DirectLight::BuildNearFieldRays()
   const int R = this->Tables.GetResolution();
   const int S = std::max(1, (this->Settings.NearFieldResolution + R - 1) / R);
   // The solid angle of the rectangle [0, u] x [0, v] of the plane at distance 1, signed.
-  const auto corner = [](double u, double v)
+  const auto rectangleSolidAngle = [](double u, double v)
   { return std::atan(u * v / std::sqrt(1.0 + u * u + v * v)); };
   this->NearFieldRaysPerPixel = S * S;
   this->NearFieldCorners.assign(
@@ -1488,16 +1488,21 @@ void DirectLight::BuildNearFieldRays()
     const int face = k / (R * R);
     const int axis = face / 2;
     const double side = face % 2 ? 1.0 : -1.0;
-    NearFieldRay* rays = this->NearFieldRays.data() + static_cast<std::size_t>(k) * S * S;
-    for (int corner = 0; corner < 4; ++corner)
+    // The unit direction through (u, v) of this pixel's face of the unit cube.
+    const auto directionAt = [&](double u, double v)
     {
-      const double u = -1.0 + 2.0 * (i + (corner & 1)) / R;
-      const double v = -1.0 + 2.0 * (j + (corner >> 1)) / R;
       const double norm = std::sqrt(1.0 + u * u + v * v);
-      std::array<double, 3>& direction = this->NearFieldCorners[4 * k + corner];
+      std::array<double, 3> direction{};
       direction[axis] = side / norm;
       direction[(axis + 1) % 3] = u / norm;
       direction[(axis + 2) % 3] = v / norm;
+      return direction;
+    };
+    NearFieldRay* rays = this->NearFieldRays.data() + static_cast<std::size_t>(k) * S * S;
+    for (int corner = 0; corner < 4; ++corner)
+    {
+      this->NearFieldCorners[4 * k + corner] =
+        directionAt(-1.0 + 2.0 * (i + (corner & 1)) / R, -1.0 + 2.0 * (j + (corner >> 1)) / R);
     }
     for (int t = 0; t < S; ++t)
     {
@@ -1506,15 +1511,11 @@ void DirectLight::BuildNearFieldRays()
         const double step = 2.0 / (R * S);
         const double u0 = -1.0 + (i * S + s) * step;
         const double v0 = -1.0 + (j * S + t) * step;
-        const double u = u0 + 0.5 * step;
-        const double v = v0 + 0.5 * step;
-        const double norm = std::sqrt(1.0 + u * u + v * v);
         NearFieldRay& ray = rays[t * S + s];
-        ray.Direction[axis] = side / norm;
-        ray.Direction[(axis + 1) % 3] = u / norm;
-        ray.Direction[(axis + 2) % 3] = v / norm;
-        ray.Weight = (corner(u0 + step, v0 + step) - corner(u0, v0 + step) - corner(u0 + step, v0) +
-                       corner(u0, v0)) /
+        ray.Direction = directionAt(u0 + 0.5 * step, v0 + 0.5 * step);
+        ray.Weight =
+          (rectangleSolidAngle(u0 + step, v0 + step) - rectangleSolidAngle(u0, v0 + step) -
+            rectangleSolidAngle(u0 + step, v0) + rectangleSolidAngle(u0, v0)) /
           this->Tables.GetPixel(k).SolidAngle;
       }
     }
