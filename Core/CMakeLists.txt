@@ -10,6 +10,7 @@ set(classes
   DiffusionPreconditioner
   Effects
   ElementTree
+  FirstScattering
   FlatSolver
   HaarPyramid
   HierarchicalSolver
@@ -30,6 +31,7 @@ set(headers
 set(private_headers
   Discretisation.h
   FaceSlots.h
+  FixedPointSums.h
   VoxelTraversal.h)
 
 vtk_module_add_module(GlobalCube::Core

@@ -5,6 +5,8 @@
 #include "CubeTables.h"
 #include "Distribution.h"
 #include "FaceSlots.h"
+#include "FirstScattering.h"
+#include "FixedPointSums.h"
 #include "Medium.h"
 #include "SweepOperator.h"
 
@@ -12,7 +14,6 @@
 #include <vtkSMPTools.h>
 
 #include <algorithm>
-#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <cstdint>
@@ -219,46 +220,6 @@ Point CentreOf(const std::array<int, 3>& ijk, const std::array<double, 3>& h)
   return { (ijk[0] + 0.5) * h[0], (ijk[1] + 0.5) * h[1], (ijk[2] + 0.5) * h[2] };
 }
 
-/// Fixed-point sums, so that the power collected per cluster does not depend on the threads.
-class FixedPointSums
-{
-public:
-  FixedPointSums(std::size_t count, double largest)
-    : Sums(count)
-    , Scale(largest > 0.0 ? std::ldexp(1.0, 56) / largest : 1.0)
-  {
-    for (std::atomic<std::int64_t>& sum : this->Sums)
-    {
-      sum.store(0, std::memory_order_relaxed);
-    }
-  }
-  void Add(std::size_t n, double value)
-  {
-    this->Sums[n].fetch_add(std::llround(value * this->Scale), std::memory_order_relaxed);
-  }
-  double Get(std::size_t n) const
-  {
-    return static_cast<double>(this->Sums[n].load(std::memory_order_relaxed)) / this->Scale;
-  }
-  /// The sums of every process's, in every process.
-  void Reduce(const Distribution& processes)
-  {
-    std::vector<std::int64_t> sums(this->Sums.size());
-    for (std::size_t n = 0; n < sums.size(); ++n)
-    {
-      sums[n] = this->Sums[n].load(std::memory_order_relaxed);
-    }
-    processes.AllReduceSum(sums);
-    for (std::size_t n = 0; n < sums.size(); ++n)
-    {
-      this->Sums[n].store(sums[n], std::memory_order_relaxed);
-    }
-  }
-
-private:
-  std::vector<std::atomic<std::int64_t>> Sums;
-  const double Scale;
-};
 } // namespace
 
 /**
@@ -275,6 +236,7 @@ public:
     , Channels(light.Emitting.GetNumberOfChannels())
     , Collected(collected)
     , CentreShift(std::array<double, 3>{})
+    , Arrival(std::array<std::array<double, 4>, 3>{})
     , AimedMeanShift(std::array<double, 3>{})
     , AimedSecond(std::array<std::array<double, 3>, 3>{})
     , Rays(0.0)
@@ -323,6 +285,9 @@ private:
     ThickChannels<3> Thick;
     std::array<double, 3> Extinction;
     std::array<double, 3> UniformEscape;
+    /// Per channel, whether its first scattering leaves as a lobe (FirstScattering.h), which
+    /// needs the direction the direct light arrives along.
+    std::array<bool, 3> Anisotropic;
   };
 
   void Receive(std::size_t p)
@@ -338,6 +303,8 @@ private:
     {
       receiver.Extinction[c] = this->TheMedium.Extinction[p * this->Channels + c];
       receiver.UniformEscape[c] = this->Light.Cell.UniformEscapeProbability(receiver.Extinction[c]);
+      receiver.Anisotropic[c] = this->Light.Settings.ExactFirstScattering &&
+        FirstScattering::HasLobe(this->TheMedium, p * this->Channels + c);
     }
     std::vector<int>& touched = this->Touched.Local();
     touched.clear();
@@ -727,7 +694,7 @@ private:
       {
         slot[a] = radiance * this->SlotTransmittance(receiver, k, a, c);
       }
-      this->Deposit(receiver, k, c, radiance, slot, n, touched);
+      this->Deposit(receiver, k, c, radiance, slot, n, direction, touched);
       if (!this->Collected)
       {
         // G at the centre: the cell model passes the pixel's light through the receiver's half
@@ -881,15 +848,18 @@ private:
   }
 
   /**
-   * Light of node @p n along pixel @p k, channel @p c: @p radiance on the centre ray, @p slot on
-   * the receiving face slots. The first pass counts the power it collides in the receiver (the
-   * cell model's sum, CellModel::Update); the second adds it to the pixel, scaled conservative.
+   * Light of node @p n along pixel @p k, channel @p c, arriving from @p towards (a unit vector
+   * from the receiver): @p radiance on the centre ray, @p slot on the receiving face slots. The
+   * first pass counts the power it collides in the receiver (the cell model's sum,
+   * CellModel::Update); the second adds it to the pixel, scaled conservative, and where the
+   * receiver scatters anisotropically its collided power's direction to the receiver's mean
+   * direction of arrival (FirstScattering.h).
    */
   void Deposit(const Receiver& receiver, int k, int c, double radiance,
-    const std::array<double, 3>& slot, int n, std::vector<int>& touched)
+    const std::array<double, 3>& slot, int n, const Point& towards, std::vector<int>& touched)
   {
     const CubePixel& pixel = this->Light.Tables.GetPixel(k);
-    if (this->Collected)
+    const auto collided = [&]()
     {
       const double escape = receiver.UniformEscape[c];
       double entering = 0.0;
@@ -897,12 +867,25 @@ private:
       {
         entering += pixel.FaceShare[a] * (escape * radiance + (1.0 - escape) * slot[a]);
       }
-      this->Collected->Add(static_cast<std::size_t>(n) * 3 + c,
-        pixel.SolidAngle * CellModel::CollisionCrossSection(receiver.Extinction[c], pixel) *
-          entering);
+      return pixel.SolidAngle * CellModel::CollisionCrossSection(receiver.Extinction[c], pixel) *
+        entering;
+    };
+    if (this->Collected)
+    {
+      this->Collected->Add(static_cast<std::size_t>(n) * 3 + c, collided());
       return;
     }
     const double scale = this->Light.NodeScale[n][c];
+    if (receiver.Anisotropic[c])
+    {
+      const double power = scale * collided();
+      std::array<double, 4>& arrival = this->Arrival.Local()[c];
+      for (int a = 0; a < 3; ++a)
+      {
+        arrival[a] -= power * towards[a]; // the light travels away from where it comes from
+      }
+      arrival[3] += power;
+    }
     std::vector<float>& radiances = this->Radiance.Local();
     std::vector<float>& faceRadiances = this->FaceRadiance.Local();
     const int entry = k * this->Channels + c;
@@ -1087,7 +1070,8 @@ private:
               SlotLightOf(pixel, a, receiver.Thick.Channel[c], receiver.Index, extent);
             slot[a] = light == SlotLight::CentreRay ? radiance : 0.0;
           }
-          this->Deposit(receiver, k, c, radiance, slot, this->Light.LeafOf[emitter], touched);
+          this->Deposit(
+            receiver, k, c, radiance, slot, this->Light.LeafOf[emitter], pixel.Direction, touched);
           total += pixel.SolidAngle * radiance;
         });
       if (!receiver.Thick.Any)
@@ -1115,7 +1099,8 @@ private:
           {
             std::array<double, 3> slot{};
             slot[a] = radiance;
-            this->Deposit(receiver, k, c, 0.0, slot, this->Light.LeafOf[emitter], touched);
+            this->Deposit(
+              receiver, k, c, 0.0, slot, this->Light.LeafOf[emitter], pixel.Direction, touched);
           }
         };
         this->WalkNearField(receiver, k, m,
@@ -1204,7 +1189,7 @@ private:
       {
         const std::size_t face = (p * FaceCount + f) * this->Channels + c;
         this->Light.SourceFaces[face] = static_cast<float>(direct.Faces[f]);
-        this->Light.EmitterFaces[face] = static_cast<float>(own.Faces[f]);
+        this->Light.UnrelaxedFaces[face] = static_cast<float>(own.Faces[f]);
       }
       this->Light.Radiosity[n] = static_cast<float>(direct.MeanRadiance + own.MeanRadiance);
       this->Light.IncidentRadiation[n] = static_cast<float>(std::max(
@@ -1217,7 +1202,14 @@ private:
       }
       this->Light.AbsorbedPower[n] = direct.AbsorbedPower + own.AbsorbedPower;
       this->Light.EmittedPower[n] = own.EmittedPower;
+      const std::array<double, 4>& arrival = this->Arrival.Local()[c];
+      for (int a = 0; a < 3; ++a)
+      {
+        this->Light.ArrivalDirection[3 * n + a] =
+          arrival[3] > 0.0 ? static_cast<float>(arrival[a] / arrival[3]) : 0.0f;
+      }
     }
+    this->Arrival.Local() = {};
     this->CentreShift.Local() = {};
     this->AimedMeanShift.Local() = {};
     this->AimedSecond.Local() = {};
@@ -1257,6 +1249,9 @@ private:
   vtkSMPThreadLocal<std::vector<std::pair<int, double>>> CentreLight;
   /// Per channel, what G at the receiver's centre gains from the exact half chords (Arrive).
   vtkSMPThreadLocal<std::array<double, 3>> CentreShift;
+  /// Per channel, the collided power times its direction of travel, and the collided power
+  /// (Deposit).
+  vtkSMPThreadLocal<std::array<std::array<double, 4>, 3>> Arrival;
   /// Per channel, the aimed light's mean over the receiver less its centre value, and per
   /// channel and axis its second difference (AddAimedMean).
   vtkSMPThreadLocal<std::array<double, 3>> AimedMeanShift;
@@ -1666,11 +1661,12 @@ bool DirectLight::Compute(const Progress& progress, const Distribution* processe
   const std::size_t voxels = medium.GetNumberOfVoxels();
   const std::size_t values = voxels * channels;
   this->SourceFaces.assign(values * FaceCount, 0.0f);
-  this->EmitterFaces.assign(values * FaceCount, 0.0f);
+  this->UnrelaxedFaces.assign(values * FaceCount, 0.0f);
   this->Radiosity.assign(values, 0.0f);
   this->IncidentRadiation.assign(values, 0.0f);
   this->AimedMeanShift.assign(values, 0.0f);
   this->AimedSecondDifferences.assign(3 * values, 0.0f);
+  this->ArrivalDirection.assign(3 * values, 0.0f);
   this->AbsorbedPower.assign(values, 0.0);
   this->EmittedPower.assign(values, 0.0);
   this->EscapedPower.assign(values, 0.0);
@@ -1684,8 +1680,13 @@ bool DirectLight::Compute(const Progress& progress, const Distribution* processe
   const vtkIdType first = static_cast<vtkIdType>(own.first);
   const vtkIdType last = static_cast<vtkIdType>(own.second);
   const vtkIdType batch = std::max<vtkIdType>(1, (last - first) / 32);
+  // The lobes' two passes take as long as a sweep each, about as long as the direct passes.
+  const bool lobes = this->Settings.ExactFirstScattering && FirstScattering::AnyLobe(medium);
+  const double directShare = lobes ? 0.5 : 1.0;
   const auto run = [&](ReceiverPass& pass, double from, double share)
   {
+    from *= directShare;
+    share *= directShare;
     for (vtkIdType begin = first; begin < last; begin += batch)
     {
       const vtkIdType end = std::min<vtkIdType>(begin + batch, last);
@@ -1744,19 +1745,62 @@ bool DirectLight::Compute(const Progress& progress, const Distribution* processe
     // Each receiver's results are its own voxel's.
     const std::size_t perFace = FaceCount * channels;
     GatherShares(processes, voxels, perFace, this->SourceFaces);
-    GatherShares(processes, voxels, perFace, this->EmitterFaces);
+    GatherShares(processes, voxels, perFace, this->UnrelaxedFaces);
     for (std::vector<float>* perVoxel : { &this->Radiosity, &this->IncidentRadiation,
            &this->AimedMeanShift })
     {
       GatherShares(processes, voxels, channels, *perVoxel);
     }
     GatherShares(processes, voxels, 3 * channels, this->AimedSecondDifferences);
+    GatherShares(processes, voxels, 3 * channels, this->ArrivalDirection);
     GatherShares(processes, voxels, channels, this->AbsorbedPower);
     GatherShares(processes, voxels, channels, this->EmittedPower);
     processes->AllReduceSum(rays);
   }
   this->RaysPerReceiver = voxels > 0 ? rays[0] / voxels : 0.0;
+  if (lobes &&
+    !this->ScatterLobes([&](double f)
+      { return !progress || progress(directShare + (1.0 - directShare) * f); },
+      processes))
+  {
+    return false;
+  }
   this->Seconds = std::chrono::duration<double>(Clock::now() - start).count();
+  return true;
+}
+
+bool DirectLight::ScatterLobes(const Progress& progress, const Distribution* processes)
+{
+  FirstScattering scattering(this->Emitting, this->Tables, this->Cell);
+  if (!scattering.Compute(this->SourceFaces, this->ArrivalDirection, progress, processes))
+  {
+    return false;
+  }
+  this->NumberOfLobes = scattering.GetNumberOfLobes();
+  this->SmallestLobeCorrection = scattering.GetSmallestCorrection();
+  this->LargestLobeCorrection = scattering.GetLargestCorrection();
+  // The lobes' b leaves the relaxation's source (its light is gathered), and what the receivers
+  // make of it enters.
+  const std::size_t channels = static_cast<std::size_t>(this->Emitting.GetNumberOfChannels());
+  const std::vector<std::uint8_t>& lobes = scattering.GetLobes();
+  const std::vector<float>& scattered = scattering.GetScatteredFaces();
+  for (std::size_t face = 0; face < this->SourceFaces.size(); ++face)
+  {
+    const std::size_t n = face / (FaceCount * channels) * channels + face % channels;
+    if (lobes[n])
+    {
+      this->UnrelaxedFaces[face] += this->SourceFaces[face];
+      this->SourceFaces[face] = 0.0f;
+    }
+    this->SourceFaces[face] += scattered[face];
+  }
+  for (std::size_t n = 0; n < lobes.size(); ++n)
+  {
+    this->Radiosity[n] += scattering.GetRadiosity()[n];
+    this->IncidentRadiation[n] += scattering.GetIncidentRadiation()[n];
+    this->AbsorbedPower[n] += scattering.GetAbsorbedPower()[n];
+    this->EscapedPower[n] += scattering.GetEscapedPower()[n];
+  }
   return true;
 }
 

@@ -57,6 +57,9 @@ public:
     /// fine as the pixels of a global cube of at least this R: one ray of a wide pixel sees a near
     /// emitter or misses it (ray effects next to the emitters). 0: the pixels' own rays.
     int NearFieldResolution = 32;
+    /// Where voxels scatter anisotropically, gather their b as Henyey-Greenstein lobes about
+    /// the direction the direct light arrives along (FirstScattering.h), not through their faces.
+    bool ExactFirstScattering = true;
   };
 
   /// Gets the fraction of the direct pass done; returns false to abort it.
@@ -79,8 +82,12 @@ public:
    */
   bool Compute(const Progress& progress = Progress(), const Distribution* processes = nullptr);
 
-  /// b per face value ((voxel * 6 + face) * channels + channel): the light the direct light
-  /// leaves each face with after its first scattering.
+  /**
+   * b per face value ((voxel * 6 + face) * channels + channel): the light the direct light
+   * leaves each face with after its first scattering. Where that scattering is anisotropic and
+   * gathered as lobes (Options::ExactFirstScattering, FirstScattering.h), the lobes' b is not
+   * here: in its place are the faces the receivers make of the lobes' light.
+   */
   const std::vector<float>& GetSourceFaces() const { return this->SourceFaces; }
   /**
    * Replace b by @p faces (as GetSourceFaces holds them): a coarse level of the hierarchy takes
@@ -88,8 +95,9 @@ public:
    * light the final gathers start from.
    */
   void SetSourceFaces(std::vector<float> faces) { this->SourceFaces = std::move(faces); }
-  /// D per face value: the emitters' own Q e.
-  const std::vector<float>& GetEmitterFaces() const { return this->EmitterFaces; }
+  /// Per face value, the faces no sweep changes and the relaxation does not carry: the emitters'
+  /// own Q e (D), and the b of the lobes.
+  const std::vector<float>& GetUnrelaxedFaces() const { return this->UnrelaxedFaces; }
 
   /**
    * Adds to the outputs of a sweep of the scattered light X on the same grid (whose faces are X
@@ -122,6 +130,11 @@ public:
   /// without emitters): the direct pass's own discretisation error.
   double GetSmallestCorrection() const { return this->SmallestCorrection; }
   double GetLargestCorrection() const { return this->LargestCorrection; }
+  /// Values (voxel and channel) whose first scattering is gathered as a lobe, and the smallest
+  /// and largest factor that made the lobes' gather conservative (1, 1 without lobes).
+  std::size_t GetNumberOfLobes() const { return this->NumberOfLobes; }
+  double GetSmallestLobeCorrection() const { return this->SmallestLobeCorrection; }
+  double GetLargestLobeCorrection() const { return this->LargestLobeCorrection; }
   /// Seconds the direct pass took.
   double GetSeconds() const { return this->Seconds; }
 
@@ -183,6 +196,9 @@ private:
   void BuildNearFieldRays();
   /// The conservative factors per emitter and node from the power collected per node.
   void Conserve(const std::vector<double>& collected);
+  /// The lobes of b gathered (FirstScattering.h), and their results taken in; false when
+  /// @p progress aborted.
+  bool ScatterLobes(const Progress& progress, const Distribution* processes);
 
   const Medium& Emitting;
   const CubeTables& Tables;
@@ -204,17 +220,23 @@ private:
   std::vector<std::array<double, 3>> NodeScale;
 
   std::vector<float> SourceFaces;
-  std::vector<float> EmitterFaces;
+  std::vector<float> UnrelaxedFaces;
   std::vector<float> Radiosity;
   std::vector<float> IncidentRadiation;
   std::vector<float> AimedMeanShift;
   std::vector<float> AimedSecondDifferences;
+  /// Per value and axis: the mean direction of travel of the direct light collided there,
+  /// weighted by its collided power (its length the mean cosine); 0 where the value has no lobe.
+  std::vector<float> ArrivalDirection;
   std::vector<double> AbsorbedPower;
   std::vector<double> EmittedPower;
   std::vector<double> EscapedPower;
   double RaysPerReceiver = 0.0;
   double SmallestCorrection = 1.0;
   double LargestCorrection = 1.0;
+  std::size_t NumberOfLobes = 0;
+  double SmallestLobeCorrection = 1.0;
+  double LargestLobeCorrection = 1.0;
   double Seconds = 0.0;
 };
 

@@ -20,6 +20,7 @@
 #include "DistributedSweep.h"
 #include "Distribution.h"
 #include "Effects.h"
+#include "FirstScattering.h"
 #include "Medium.h"
 #include "PhaseTables.h"
 #include "SweepOperator.h"
@@ -117,12 +118,13 @@ struct Discretisation
       this->Direct->SetSourceFaces(std::move(faces));
     }
   }
-  /// The faces of the result from the relaxed ones: with the direct light, the emitters' own added.
-  void AddEmitterFaces(std::vector<float>& faces) const
+  /// The faces of the result from the relaxed ones: with the direct light, those the relaxation
+  /// does not carry added (the emitters' own, and the lobes' first scattering).
+  void AddUnrelaxedFaces(std::vector<float>& faces) const
   {
     if (this->Direct)
     {
-      const std::vector<float>& own = this->Direct->GetEmitterFaces();
+      const std::vector<float>& own = this->Direct->GetUnrelaxedFaces();
       for (std::size_t n = 0; n < faces.size(); ++n)
       {
         faces[n] += own[n];
@@ -170,15 +172,23 @@ struct Discretisation
   }
   /**
    * The work of making the operator: the backward pass, and the direct pass where there is one
-   * (two passes over every receiver, each aiming some tens of rays across half the grid).
+   * (two passes over every receiver, each aiming some tens of rays across half the grid, and
+   * where the first scattering leaves as lobes two passes over a sweep's rays).
    */
   double EstimateSetupWork() const
   {
     constexpr double RaysPerReceiver = 32.0;
     const std::array<int, 3>& e = this->TheMedium.GetExtent();
-    const double direct = this->ScatteringMedium
-      ? 2.0 * RaysPerReceiver * 0.5 * (e[0] + e[1] + e[2]) * this->TheMedium.GetNumberOfVoxels()
-      : 0.0;
+    double direct = 0.0;
+    if (this->ScatteringMedium)
+    {
+      const std::size_t voxels = this->TheMedium.GetNumberOfVoxels();
+      direct = 2.0 * RaysPerReceiver * 0.5 * (e[0] + e[1] + e[2]) * voxels;
+      if (FirstScattering::AnyLobe(this->Emitting))
+      {
+        direct += 2.0 * this->EstimateSweepWork(voxels);
+      }
+    }
     return this->EstimateBalanceWork() + direct;
   }
 

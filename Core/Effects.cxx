@@ -299,6 +299,11 @@ std::string DescribeEffects(
                 : "compact emission: 90% of it in " + std::to_string(analysis.PowerCarriers) +
                   " voxels")
          << ")";
+    if (result.Direct.Lobes > 0)
+    {
+      text << ", its first scattering gathered as " << result.Direct.Lobes
+           << " Henyey-Greenstein lobes (one per voxel and channel)";
+    }
   }
   else if (analysis.Emitting == 0)
   {

@@ -148,7 +148,7 @@ public:
     sweep.StoreOutputs(outputs);
     result.TakeOutputs(std::move(outputs), medium.GetNumberOfChannels());
     this->Grid.ToVoxelMeans(result.IncidentRadiationComputed, result.IncidentRadiation);
-    this->Grid.AddEmitterFaces(result.Faces);
+    this->Grid.AddUnrelaxedFaces(result.Faces);
     result.Direct = DescribeDirectPass(this->Grid.GetDirectLight());
     result.SmallestTransportCorrection = this->Grid.GetBalance().SmallestCorrection;
     result.LargestTransportCorrection = this->Grid.GetBalance().LargestCorrection;
@@ -347,6 +347,9 @@ SolverResult::DirectPass DescribeDirectPass(const DirectLight* light)
     pass.Seconds = light->GetSeconds();
     pass.SmallestCorrection = light->GetSmallestCorrection();
     pass.LargestCorrection = light->GetLargestCorrection();
+    pass.Lobes = light->GetNumberOfLobes();
+    pass.SmallestLobeCorrection = light->GetSmallestLobeCorrection();
+    pass.LargestLobeCorrection = light->GetLargestLobeCorrection();
   }
   return pass;
 }

@@ -204,6 +204,11 @@ struct SolverResult
     double Seconds = 0.0;
     double SmallestCorrection = 1.0;
     double LargestCorrection = 1.0;
+    /// Values (voxel and channel) whose first scattering was gathered as a lobe
+    /// (FirstScattering.h), and the range of the lobes' conservative factors.
+    std::size_t Lobes = 0;
+    double SmallestLobeCorrection = 1.0;
+    double LargestLobeCorrection = 1.0;
   };
   DirectPass Direct;
 

@@ -502,7 +502,7 @@ private:
   {
     result.TakeOutputs(std::move(gathered), this->Tree.GetNumberOfChannels());
     this->Levels[0]->ToVoxelMeans(result.IncidentRadiationComputed, result.IncidentRadiation);
-    this->Levels[0]->AddEmitterFaces(result.Faces);
+    this->Levels[0]->AddUnrelaxedFaces(result.Faces);
     result.Direct = DescribeDirectPass(this->Levels[0]->GetDirectLight());
     result.Device = this->Sweep.GetDeviceDescription();
     result.Steps = std::move(this->Steps);

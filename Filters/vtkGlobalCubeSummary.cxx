@@ -113,6 +113,12 @@ void vtkGlobalCubeSummary::AddToFieldData(vtkFieldData* data) const
     AddNumbers(data, "DirectLightSeconds", { this->DirectLight.Seconds });
     AddNumbers(data, "DirectLightCorrection",
       { this->DirectLight.SmallestCorrection, this->DirectLight.LargestCorrection });
+    if (this->DirectLight.Lobes > 0)
+    {
+      AddNumbers(data, "FirstScatteringLobes", { static_cast<double>(this->DirectLight.Lobes) });
+      AddNumbers(data, "FirstScatteringLobeCorrection",
+        { this->DirectLight.SmallestLobeCorrection, this->DirectLight.LargestLobeCorrection });
+    }
   }
 }
 

@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // The global cube against the Monte Carlo walk of the same voxel medium (docs/accuracy.md,
 // "Against the voxel medium"): the model's error in G falls as the grid is refined, and on
-// haze-block as R grows from 4 to 8; at 24^3 haze-block is within 2%.
+// haze-block as R grows from 4 to 8; at 24^3 haze-block is within 2%, with isotropic and with
+// anisotropic scattering, whose effect on G the global cube reproduces.
 #include "HierarchicalSolver.h"
 #include "Medium.h"
 #include "MonteCarlo.h"
@@ -26,9 +27,10 @@ struct Truth
   MonteCarloResult Walk;
 };
 
-Truth WalkScene(const std::string& scene, int size, long long histories)
+Truth WalkScene(const std::string& scene, int size, long long histories,
+  const std::map<std::string, double>& parameters = std::map<std::string, double>())
 {
-  Truth truth{ ToMedium(SceneLibrary::Make(scene, size)), {} };
+  Truth truth{ ToMedium(SceneLibrary::Make(scene, size, parameters)), {} };
   MonteCarloSettings settings;
   settings.Histories = histories;
   settings.Seed = 11;
@@ -81,6 +83,55 @@ TEST(MonteCarloAgreement, HazeBlockErrorFallsWithTheGridAndWithR)
   // The values docs/accuracy.md reports (the walks have fixed seeds).
   EXPECT_LT(fineR8, 0.022);
   EXPECT_LT(finerR8, 0.02);
+}
+
+TEST(MonteCarloAgreement, AnisotropicScatteringAsTheWalkHasIt)
+{
+  // What a Henyey-Greenstein g changes in G, the global cube's change against the walk's, on
+  // haze-block 16^3: the change is the walk's g run less its isotropic one, the part of the global
+  // cube's along it is the share of the effect it reproduces (six face values alone reproduce
+  // about half of it; the lobes of the first scattering, FirstScattering.h, nearly all).
+  const long long histories = 10000000;
+  const Truth isotropic = WalkScene("haze-block", 16, histories);
+  const SolverResult isotropicCube = SolveAt(isotropic.TheMedium, 8);
+  for (double g : { 0.6, -0.5 })
+  {
+    const Truth truth = WalkScene("haze-block", 16, histories, { { "g", g } });
+    const SolverResult cube = SolveAt(truth.TheMedium, 8);
+    double along = 0.0;
+    double walkSquares = 0.0;
+    double residualSquares = 0.0;
+    double reference = 0.0;
+    for (std::size_t v = 0; v < truth.Walk.IncidentRadiation.size(); ++v)
+    {
+      if (std::isinf(truth.TheMedium.Extinction[v]))
+      {
+        continue;
+      }
+      const double walkChange =
+        truth.Walk.IncidentRadiation[v] - isotropic.Walk.IncidentRadiation[v];
+      const double cubeChange =
+        static_cast<double>(cube.IncidentRadiation[v]) - isotropicCube.IncidentRadiation[v];
+      along += walkChange * cubeChange;
+      walkSquares += walkChange * walkChange;
+      residualSquares += (cubeChange - walkChange) * (cubeChange - walkChange);
+      reference += truth.Walk.IncidentRadiation[v] * truth.Walk.IncidentRadiation[v];
+    }
+    const double share = along / walkSquares;
+    const double residual = std::sqrt(residualSquares / reference);
+    std::printf("haze-block 16^3 g %+.1f: the walk's change of G %.4f RMS, the global cube's "
+                "share of it %.3f, what it misses %.4f RMS\n",
+      g, std::sqrt(walkSquares / reference), share, residual);
+    EXPECT_GT(share, 0.9) << "g " << g;
+    EXPECT_LT(share, 1.1) << "g " << g;
+    EXPECT_LT(residual, 0.006) << "g " << g;
+  }
+  for (double g : { 0.6, -0.5 })
+  {
+    const Truth truth = WalkScene("haze-block", 24, 20000000, { { "g", g } });
+    const std::string what = "haze-block 24^3 g " + std::to_string(g).substr(0, 4) + " R 8";
+    EXPECT_LT(ModelError(truth, SolveAt(truth.TheMedium, 8), what.c_str()), 0.02) << "g " << g;
+  }
 }
 
 TEST(MonteCarloAgreement, WallErrorFallsWithTheGrid)
