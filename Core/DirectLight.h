@@ -19,7 +19,9 @@
  * emitter's edge crosses it, so that the near field's light does not depend on where the pixels'
  * rays fall. The direct light is made conservative per emitter: the power all receivers collect
  * from it plus what escapes the grid along its own rays is scaled to the power it emits, so that
- * the direct pass delivers plus lets escape exactly what the emitters emit.
+ * the direct pass delivers plus lets escape exactly what the emitters emit. Where the first
+ * scattering is anisotropic, b leaves as lobes about the direction the direct light arrives along,
+ * gathered with the exact phase function (FirstScattering.h).
  */
 #ifndef globalcube_DirectLight_h
 #define globalcube_DirectLight_h
