@@ -74,8 +74,9 @@ std::string SummaryJson(vtkDataObject* data, vtkTable* convergence)
       Json step = Json::object();
       for (vtkIdType column = 0; column < convergence->GetNumberOfColumns(); ++column)
       {
+        const vtkVariant value = convergence->GetValue(row, column);
         step[convergence->GetColumnName(column)] =
-          Number(convergence->GetValue(row, column).ToDouble());
+          value.IsString() ? Json(value.ToString()) : Number(value.ToDouble());
       }
       steps.push_back(step);
     }

@@ -21,6 +21,7 @@
 #include "Distribution.h"
 #include "Effects.h"
 #include "FirstScattering.h"
+#include "FlatSolver.h"
 #include "Medium.h"
 #include "PhaseTables.h"
 #include "SweepOperator.h"
@@ -28,6 +29,8 @@
 #include "VoxelMeans.h"
 
 #include <algorithm>
+#include <chrono>
+#include <cmath>
 #include <cstdint>
 #include <memory>
 #include <stdexcept>
@@ -73,11 +76,13 @@ struct Discretisation
       this->EstimateBalanceWork() / std::max(1.0, this->EstimateSetupWork());
     const auto part = [&](double from, double share)
     { return [&progress, from, share](double f) { return !progress || progress(from + share * f); }; };
+    const Clock::time_point balanceStart = Clock::now();
     if (!BalanceTransport(this->TheMedium, this->Tables, this->Cell, part(0.0, balanceShare),
           this->Balance, divided))
     {
       return false;
     }
+    this->BalanceSeconds = std::chrono::duration<double>(Clock::now() - balanceStart).count();
     const SweepContext context = { this->TheMedium, this->Tables, this->Phase, this->Cell,
       this->Balance };
     this->Operator = MakeAgreed(backend, context, divided);
@@ -143,6 +148,41 @@ struct Discretisation
     }
     CentresToVoxelMeans(this->Emitting, computed, incident);
   }
+  /**
+   * Append to @p rows the convergence table's rows of MakeOperator for level @p level: the
+   * transport balance's backward pass and, where there is one, the direct pass.
+   */
+  void AppendSetupRows(int level, std::vector<RelaxationStep>& rows) const
+  {
+    const EffectsAnalysis effects = AnalyseEffects(this->TheMedium);
+    RelaxationStep balance = SetupRow(RelaxationStep::Kind::Balance, level);
+    balance.Elements = effects.Voxels - effects.Empty;
+    balance.Rays = balance.Elements * static_cast<std::size_t>(this->Tables.GetNumberOfPixels());
+    balance.Seconds = this->BalanceSeconds;
+    rows.push_back(balance);
+    if (this->Direct)
+    {
+      RelaxationStep direct = SetupRow(RelaxationStep::Kind::DirectLight, level);
+      direct.Elements = this->TheMedium.GetNumberOfVoxels();
+      direct.Rays = static_cast<std::size_t>(
+        std::llround(this->Direct->GetRaysPerReceiver() * static_cast<double>(direct.Elements)));
+      direct.Seconds = this->Direct->GetSeconds();
+      rows.push_back(direct);
+    }
+  }
+  /// A row of the setup (RelaxationStep::Kind) at level @p level: no update, change or estimate.
+  static RelaxationStep SetupRow(RelaxationStep::Kind kind, int level)
+  {
+    RelaxationStep row;
+    row.Type = kind;
+    row.Level = level;
+    row.Step = 0;
+    row.MaxUpdate = NAN;
+    row.Change = NAN;
+    row.ErrorEstimate = NAN;
+    return row;
+  }
+
   /// The direct light, once MakeOperator made it (null without).
   const DirectLight* GetDirectLight() const { return this->Direct.get(); }
 
@@ -205,7 +245,9 @@ public:
   const CellModel Cell;
 
 private:
+  using Clock = std::chrono::steady_clock;
   double StepsPerReceiver = 0.0; ///< the voxel steps expected of one receiver's rays
+  double BalanceSeconds = 0.0;   ///< MakeOperator's backward pass
   TransportBalance Balance;
   std::unique_ptr<DirectLight> Direct;
   std::unique_ptr<SweepOperator> Operator;

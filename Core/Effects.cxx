@@ -4,6 +4,7 @@
 #include "SweepOperator.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <functional>
 #include <sstream>
@@ -205,6 +206,7 @@ void ReplicateChannels(SolverResult& result, int channels)
 bool SolveWithEffects(const Medium& medium, const SolverSettings& settings, SolverResult& result,
   const std::function<bool(const Medium&, SolverResult&)>& solve)
 {
+  const std::chrono::steady_clock::time_point start = std::chrono::steady_clock::now();
   const EffectsAnalysis analysis = AnalyseEffects(medium);
   SolverResult computed;
   if (analysis.Channels > 1 && analysis.Gray && settings.Shortcuts.GrayChannels)
@@ -222,6 +224,8 @@ bool SolveWithEffects(const Medium& medium, const SolverSettings& settings, Solv
   computed.Effects = DescribeEffects(analysis, settings, computed);
   EstimateErrors(computed.Steps);
   computed.ErrorEstimate = computed.Steps.empty() ? 1.0 : computed.Steps.back().ErrorEstimate;
+  computed.Seconds =
+    std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   result = std::move(computed);
   return true;
 }

@@ -100,7 +100,8 @@ class FlatRun
 public:
   FlatRun(const Medium& medium, const SolverSettings& settings,
     const FlatSolver::ProgressCallback& progress, const SweepOperatorFactory& factory)
-    : Settings(settings)
+    : Started(Clock::now())
+    , Settings(settings)
     , Factory(factory)
     , Grid(medium, settings.FrameBufferSize, CellOptions(settings),
         UsesDirectLight(settings, AnalyseEffects(medium)))
@@ -112,7 +113,6 @@ public:
   /// Run to convergence; false when aborted.
   bool Run(SolverResult& result)
   {
-    const Clock::time_point start = Clock::now();
     const Medium& medium = this->Grid.TheMedium;
     const std::size_t voxels = medium.GetNumberOfVoxels();
     // Only scattering voxels need relaxing: every other voxel's faces are its own Q e.
@@ -127,11 +127,15 @@ public:
     const std::size_t relaxed = subset ? scattering.size() : voxels;
     const std::size_t passed = !subset ? 0 : (gathered.empty() ? voxels : gathered.size());
     this->PlanRun(relaxed, passed);
+    RelaxationStep tables = Discretisation::SetupRow(RelaxationStep::Kind::Setup, 0);
+    tables.Seconds = std::chrono::duration<double>(Clock::now() - this->Started).count();
     if (!this->Grid.MakeOperator(
           this->Factory, this->Plan.ReportStep(this->Setup, 0.0), this->Settings.Processes))
     {
       return false;
     }
+    result.Setup.assign(1, tables);
+    this->Grid.AppendSetupRows(0, result.Setup);
     this->SetSweepWork(relaxed, passed);
     std::vector<float> faces;
     this->Grid.SourceFaces(faces);
@@ -162,7 +166,6 @@ public:
     cells.RefinedBy.assign(voxels, 0);
     cells.Radiosity = result.Radiosity;
     result.Hierarchy.assign(1, std::move(cells));
-    result.Seconds = std::chrono::duration<double>(Clock::now() - start).count();
     return true;
   }
 
@@ -325,6 +328,7 @@ private:
     return true;
   }
 
+  const Clock::time_point Started; ///< before the grid's tables
   const SolverSettings& Settings;
   const SweepOperatorFactory& Factory;
   Discretisation Grid;
@@ -371,6 +375,12 @@ const char* RelaxationStep::GetKindName(Kind kind)
       return "Krylov";
     case Kind::Gather:
       return "Gather";
+    case Kind::Setup:
+      return "Setup";
+    case Kind::Balance:
+      return "Balance";
+    case Kind::DirectLight:
+      return "DirectLight";
     default:
       return "Jacobi";
   }

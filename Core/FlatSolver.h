@@ -94,17 +94,27 @@ struct SolverSettings
   }
 };
 
-/// One relaxation sweep, a row of the convergence table (the paper's Table 1).
+/// One relaxation sweep, or one part of the setup before the first: a row of the convergence
+/// table (the paper's Table 1).
 struct RelaxationStep
 {
-  /// A sweep of a Jacobi relaxation (or the Jacobi sweep that starts a GMRES cycle), a sweep of
-  /// GMRES's Krylov space, or a gather of every voxel from a relaxed subset (the hierarchy's
-  /// final gathers, the flat solve's pass after relaxing its scattering voxels).
+  /**
+   * A sweep of a Jacobi relaxation (or the Jacobi sweep that starts a GMRES cycle), a sweep of
+   * GMRES's Krylov space, or a gather of every voxel from a relaxed subset (the hierarchy's final
+   * gathers, the flat solve's pass after relaxing its scattering voxels). The setup's rows: the
+   * pixel, traversal and phase tables and the cell model of every level, with a hierarchical
+   * run's medium pyramid and element tree (Setup); a level's transport-balance backward pass
+   * (Balance); its direct pass (DirectLight). A setup row has Step 0 and no MaxUpdate, Change or
+   * ErrorEstimate (NaN).
+   */
   enum class Kind
   {
     Jacobi,
     Krylov,
-    Gather
+    Gather,
+    Setup,
+    Balance,
+    DirectLight
   };
   static const char* GetKindName(Kind kind);
 
@@ -171,6 +181,10 @@ struct SolverResult
   std::vector<float> IncidentRadiation;
   std::vector<float> AbsorbedPowerDensity;
   std::vector<RelaxationStep> Steps;
+  /// The setup's rows (RelaxationStep::Kind Setup, Balance, DirectLight) in the order they ran,
+  /// all before the first of Steps. With Steps they account for Seconds but for the analysis of
+  /// the effects.
+  std::vector<RelaxationStep> Setup;
   /// Level m at index m; the flat solve has one level, every voxel a leaf.
   std::vector<HierarchyLevel> Hierarchy;
   int Iterations = 0;
@@ -186,7 +200,7 @@ struct SolverResult
   std::string Effects;
   /// Per voxel: 1 where IncidentRadiation was computed; empty: everywhere.
   std::vector<std::uint8_t> IncidentRadiationComputed;
-  double Seconds = 0.0;
+  double Seconds = 0.0; ///< the whole solve's wall time
   /// Energy balance per channel: emitted = absorbed + escaped up to the discretisation.
   std::vector<double> EmittedPower;
   std::vector<double> AbsorbedPower;

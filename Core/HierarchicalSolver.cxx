@@ -306,7 +306,8 @@ class StagedRelaxation
 public:
   StagedRelaxation(const Medium& medium, const SolverSettings& settings,
     const FlatSolver::ProgressCallback& progress, const SweepOperatorFactory& factory)
-    : Settings(settings)
+    : Started(Clock::now())
+    , Settings(settings)
     , Factory(factory)
     , Media(medium, settings.HierarchyLevels)
     , Levels(Discretise(this->Media, settings))
@@ -320,9 +321,11 @@ public:
 
   bool Run(SolverResult& result)
   {
-    const Clock::time_point start = Clock::now();
     const int top = this->Settings.HierarchyLevels;
     this->PlanRun();
+    RelaxationStep tables = Discretisation::SetupRow(RelaxationStep::Kind::Setup, top);
+    tables.Seconds = std::chrono::duration<double>(Clock::now() - this->Started).count();
+    this->SetupRows.assign(1, tables);
     for (int m = top; m >= 0; --m)
     {
       if (!this->Levels[m]->MakeOperator(
@@ -330,6 +333,7 @@ public:
       {
         return false;
       }
+      this->Levels[m]->AppendSetupRows(m, this->SetupRows);
     }
     if (this->Levels[0]->GetDirectLight())
     {
@@ -372,7 +376,6 @@ public:
       return false;
     }
     this->Finish(result, gathered, converged);
-    result.Seconds = std::chrono::duration<double>(Clock::now() - start).count();
     return true;
   }
 
@@ -506,6 +509,7 @@ private:
     result.Direct = DescribeDirectPass(this->Levels[0]->GetDirectLight());
     result.Device = this->Sweep.GetDeviceDescription();
     result.Steps = std::move(this->Steps);
+    result.Setup = std::move(this->SetupRows);
     result.Iterations = static_cast<int>(result.Steps.size());
     result.Residual = this->Residual;
     result.Converged = converged;
@@ -520,6 +524,7 @@ private:
     }
   }
 
+  const Clock::time_point Started; ///< before the medium's pyramid
   const SolverSettings& Settings;
   const SweepOperatorFactory& Factory;
   const MediumHierarchy Media;
@@ -533,6 +538,7 @@ private:
   ProgressPlan::Phase Gathers = 0;
   /// Of the update per sweep, as the last relaxation observed it (expected before the first).
   double Contraction;
+  std::vector<RelaxationStep> SetupRows;
   std::vector<RelaxationStep> Steps;
   bool UsedGmres = false;     ///< some relaxation ran GMRES
   double GatherChange = 0.0;  ///< SolverResult::GatherChange

@@ -402,7 +402,7 @@ int vtkGlobalCubeRadiosity::RequestData(
   FillImage(output, input, layout, result);
   this->MakeSummary(settings, backend, result).AddToFieldData(output->GetFieldData());
   FillHierarchy(hierarchy, input, layout, result);
-  vtkGlobalCubeSummary::FillConvergenceTable(convergence, result.Steps);
+  vtkGlobalCubeSummary::FillConvergenceTable(convergence, result);
 
   this->Previous->Image->ShallowCopy(output);
   this->Previous->Hierarchy->ShallowCopy(hierarchy);

@@ -24,7 +24,9 @@
  * `IsLeaf`, `RefinedBy` (0 none, 1 static, 2 dynamic, 3 both oracles) and `Radiosity`), port 2 the
  * convergence log (a vtkTable, one row per relaxation step: its kind, level, elements, rays,
  * seconds, largest face update, the share of the light it moved and the error of G it leaves;
- * divided among processes, also the seconds and bytes of the exchange and the load imbalance).
+ * divided among processes, also the seconds and bytes of the exchange and the load imbalance;
+ * before them the rows of the setup, Kind Setup, Balance and DirectLight, Step 0, whose seconds
+ * with the steps' make up the summary's Seconds).
  *
  * Each run simulates only what its data call for (docs/method.md, "Effects"): three identical
  * channels are solved as one, only scattering voxels gather while the light is relaxed, a volume

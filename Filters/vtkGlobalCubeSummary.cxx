@@ -137,8 +137,10 @@ std::string vtkGlobalCubeSummary::DescribeCPU(int requestedThreads)
 }
 
 void vtkGlobalCubeSummary::FillConvergenceTable(
-  vtkTable* table, const std::vector<globalcube::RelaxationStep>& steps)
+  vtkTable* table, const globalcube::SolverResult& result)
 {
+  std::vector<globalcube::RelaxationStep> steps = result.Setup;
+  steps.insert(steps.end(), result.Steps.begin(), result.Steps.end());
   vtkNew<vtkIntArray> level;
   level->SetName("Level");
   vtkNew<vtkIntArray> step;

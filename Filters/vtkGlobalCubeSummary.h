@@ -53,8 +53,8 @@ struct vtkGlobalCubeSummary
 
   /// "CPU, N threads (STDThread)"
   static std::string DescribeCPU(int requestedThreads);
-  static void FillConvergenceTable(
-    vtkTable* table, const std::vector<globalcube::RelaxationStep>& steps);
+  /// The convergence table of @p result: its setup's rows, then its sweeps (RelaxationStep).
+  static void FillConvergenceTable(vtkTable* table, const globalcube::SolverResult& result);
 };
 
 #endif

@@ -20,6 +20,7 @@
 #include <vtkTextProperty.h>
 
 #include <algorithm>
+#include <cmath>
 #include <stdexcept>
 
 namespace globalcube
@@ -36,6 +37,10 @@ Plot ConvergencePlot(const std::vector<int>& levels, const std::vector<double>& 
   for (std::size_t step = 0; step < levels.size(); ++step)
   {
     elapsed += seconds[step];
+    if (std::isnan(updates[step]))
+    {
+      continue; // a row of the setup: its time, and no update
+    }
     const std::string name = "level " + std::to_string(levels[step]);
     if (plot.Series.empty() || plot.Series.back().Name != name)
     {

@@ -325,3 +325,49 @@ TEST(HierarchicalSolver, TheFinalGathersSayWhatTheyChangedAndHowFarTheFlatSolveR
     EXPECT_LE(result.ErrorEstimate, 10.0 * distance) << scene;
   }
 }
+
+TEST(HierarchicalSolver, TheConvergenceTablePricesEverySecondOfTheSolve)
+{
+  // What accuracy costs in time counts the setup: the rows of the tables, of every level's
+  // transport balance and direct pass come before the sweeps, in the order they ran, and with
+  // the sweeps they make up the solve's wall time but for the effects' analysis around it.
+  const Medium medium = ToMedium(SceneLibrary::Make("lounge", 16));
+  for (int levels : { 0, 1 })
+  {
+    SolverSettings settings;
+    settings.FrameBufferSize = 4;
+    settings.HierarchyLevels = levels;
+    const SolverResult result = SolveHierarchy(medium, settings);
+    using Kind = RelaxationStep::Kind;
+    std::vector<std::pair<Kind, int>> expected = { { Kind::Setup, levels } };
+    for (int m = levels; m >= 0; --m)
+    {
+      expected.push_back({ Kind::Balance, m });
+      expected.push_back({ Kind::DirectLight, m });
+    }
+    ASSERT_EQ(result.Setup.size(), expected.size()) << levels << " levels";
+    double seconds = 0.0;
+    for (std::size_t r = 0; r < expected.size(); ++r)
+    {
+      const RelaxationStep& row = result.Setup[r];
+      EXPECT_EQ(row.Type, expected[r].first) << "row " << r;
+      EXPECT_EQ(row.Level, expected[r].second) << "row " << r;
+      EXPECT_EQ(row.Step, 0);
+      EXPECT_TRUE(std::isnan(row.MaxUpdate) && std::isnan(row.Change));
+      EXPECT_GE(row.Seconds, 0.0);
+      seconds += row.Seconds;
+    }
+    EXPECT_GT(result.Setup[1].Elements, 0u) << "the balance walks the non-empty voxels";
+    EXPECT_GT(result.Setup[1].Seconds, 0.0);
+    for (const RelaxationStep& step : result.Steps)
+    {
+      EXPECT_TRUE(
+        step.Type == Kind::Jacobi || step.Type == Kind::Krylov || step.Type == Kind::Gather);
+      seconds += step.Seconds;
+    }
+    std::cout << levels << " levels: the table's rows add up to " << seconds << " s of the solve's "
+              << result.Seconds << " s\n";
+    EXPECT_LE(seconds, result.Seconds);
+    EXPECT_GE(seconds, 0.9 * result.Seconds);
+  }
+}

@@ -100,8 +100,14 @@ TEST(RadiosityFilter, ProducesTheDocumentedArraysAndOutputs)
   EXPECT_EQ(level->GetNumberOfCells(), 512);
   EXPECT_NE(level->GetCellData()->GetArray("IsLeaf"), nullptr);
   vtkTable* table = filter->GetConvergenceOutput();
-  EXPECT_GE(table->GetNumberOfRows(), 1);
+  ASSERT_GE(table->GetNumberOfRows(), 3);
   EXPECT_NE(table->GetColumnByName("MaxUpdate"), nullptr);
+  // The setup's rows first, then the sweeps.
+  EXPECT_EQ(table->GetValueByName(0, "Kind").ToString(), "Setup");
+  EXPECT_EQ(table->GetValueByName(1, "Kind").ToString(), "Balance");
+  const vtkIdType last = table->GetNumberOfRows() - 1;
+  EXPECT_NE(table->GetValueByName(last, "Kind").ToString(), "Setup");
+  EXPECT_GE(table->GetValueByName(last, "Step").ToInt(), 1);
 }
 
 TEST(RadiosityFilter, CellDataGivesTheSameAnswerAsPointData)
