@@ -1203,10 +1203,13 @@ private:
       this->Light.AbsorbedPower[n] = direct.AbsorbedPower + own.AbsorbedPower;
       this->Light.EmittedPower[n] = own.EmittedPower;
       const std::array<double, 4>& arrival = this->Arrival.Local()[c];
-      for (int a = 0; a < 3; ++a)
+      if (!this->Light.ArrivalDirection.empty())
       {
-        this->Light.ArrivalDirection[3 * n + a] =
-          arrival[3] > 0.0 ? static_cast<float>(arrival[a] / arrival[3]) : 0.0f;
+        for (int a = 0; a < 3; ++a)
+        {
+          this->Light.ArrivalDirection[3 * n + a] =
+            arrival[3] > 0.0 ? static_cast<float>(arrival[a] / arrival[3]) : 0.0f;
+        }
       }
     }
     this->Arrival.Local() = {};
@@ -1276,8 +1279,11 @@ DirectLight::DirectLight(
 std::size_t DirectLight::EstimateMemory(const Medium& medium)
 {
   const std::size_t values = medium.GetNumberOfVoxels() * medium.GetNumberOfChannels();
+  const std::size_t lobes = FirstScattering::AnyLobe(medium)
+    ? values * 3 * sizeof(float) + FirstScattering::EstimateMemory(medium)
+    : 0;
   return values * (2 * FaceCount * sizeof(float) + 6 * sizeof(float) + 3 * sizeof(double)) +
-    medium.GetNumberOfVoxels() / 8;
+    medium.GetNumberOfVoxels() / 8 + lobes;
 }
 
 int DirectLight::EmitterAt(std::size_t voxel) const
@@ -1666,7 +1672,9 @@ bool DirectLight::Compute(const Progress& progress, const Distribution* processe
   this->IncidentRadiation.assign(values, 0.0f);
   this->AimedMeanShift.assign(values, 0.0f);
   this->AimedSecondDifferences.assign(3 * values, 0.0f);
-  this->ArrivalDirection.assign(3 * values, 0.0f);
+  // The lobes' two passes take as long as a sweep each, about as long as the direct passes.
+  const bool lobes = this->Settings.ExactFirstScattering && FirstScattering::AnyLobe(medium);
+  this->ArrivalDirection.assign(lobes ? 3 * values : 0, 0.0f);
   this->AbsorbedPower.assign(values, 0.0);
   this->EmittedPower.assign(values, 0.0);
   this->EscapedPower.assign(values, 0.0);
@@ -1680,8 +1688,6 @@ bool DirectLight::Compute(const Progress& progress, const Distribution* processe
   const vtkIdType first = static_cast<vtkIdType>(own.first);
   const vtkIdType last = static_cast<vtkIdType>(own.second);
   const vtkIdType batch = std::max<vtkIdType>(1, (last - first) / 32);
-  // The lobes' two passes take as long as a sweep each, about as long as the direct passes.
-  const bool lobes = this->Settings.ExactFirstScattering && FirstScattering::AnyLobe(medium);
   const double directShare = lobes ? 0.5 : 1.0;
   const auto run = [&](ReceiverPass& pass, double from, double share)
   {
@@ -1752,7 +1758,10 @@ bool DirectLight::Compute(const Progress& progress, const Distribution* processe
       GatherShares(processes, voxels, channels, *perVoxel);
     }
     GatherShares(processes, voxels, 3 * channels, this->AimedSecondDifferences);
-    GatherShares(processes, voxels, 3 * channels, this->ArrivalDirection);
+    if (lobes)
+    {
+      GatherShares(processes, voxels, 3 * channels, this->ArrivalDirection);
+    }
     GatherShares(processes, voxels, channels, this->AbsorbedPower);
     GatherShares(processes, voxels, channels, this->EmittedPower);
     processes->AllReduceSum(rays);
@@ -1776,6 +1785,7 @@ bool DirectLight::ScatterLobes(const Progress& progress, const Distribution* pro
   {
     return false;
   }
+  std::vector<float>().swap(this->ArrivalDirection);
   this->NumberOfLobes = scattering.GetNumberOfLobes();
   this->SmallestLobeCorrection = scattering.GetSmallestCorrection();
   this->LargestLobeCorrection = scattering.GetLargestCorrection();

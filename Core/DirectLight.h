@@ -140,7 +140,9 @@ public:
   /// Seconds the direct pass took.
   double GetSeconds() const { return this->Seconds; }
 
-  /// Bytes the direct light of @p medium takes (its per-voxel results).
+  /// Bytes the direct light of @p medium takes at its peak (its per-voxel results and, where
+  /// the first scattering leaves as lobes, their arrival directions and FirstScattering's
+  /// passes).
   static std::size_t EstimateMemory(const Medium& medium);
 
 private:
@@ -229,6 +231,7 @@ private:
   std::vector<float> AimedSecondDifferences;
   /// Per value and axis: the mean direction of travel of the direct light collided there,
   /// weighted by its collided power (its length the mean cosine); 0 where the value has no lobe.
+  /// Only while the lobes are computed: empty without them and once ScatterLobes used it.
   std::vector<float> ArrivalDirection;
   std::vector<double> AbsorbedPower;
   std::vector<double> EmittedPower;

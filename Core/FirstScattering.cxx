@@ -346,6 +346,16 @@ bool FirstScattering::AnyLobe(const Medium& medium)
   return false;
 }
 
+std::size_t FirstScattering::EstimateMemory(const Medium& medium)
+{
+  const std::size_t values = medium.GetNumberOfVoxels() * medium.GetNumberOfChannels();
+  const std::size_t results = sizeof(std::uint8_t) + ShapeWidth * sizeof(float) +
+    FaceCount * sizeof(float) + 2 * sizeof(float) + 3 * sizeof(double);
+  const std::size_t counting = sizeof(std::atomic<std::int64_t>) + sizeof(std::int64_t) +
+    sizeof(double); // the collected sums, their reduction copy, the escape
+  return values * (results + counting);
+}
+
 FirstScattering::FirstScattering(
   const Medium& medium, const CubeTables& tables, const CellModel& cell)
   : TheMedium(medium)

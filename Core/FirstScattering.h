@@ -50,6 +50,9 @@ public:
   static bool HasLobe(const Medium& medium, std::size_t n);
   /// Whether any value of @p medium does.
   static bool AnyLobe(const Medium& medium);
+  /// Bytes Compute takes for @p medium at its peak: its per-value results and the counting
+  /// pass's sums (a divided run's reduction copy among them).
+  static std::size_t EstimateMemory(const Medium& medium);
 
   FirstScattering(const Medium& medium, const CubeTables& tables, const CellModel& cell);
   FirstScattering(const FirstScattering&) = delete;
