@@ -5,7 +5,8 @@
  * positional correction, docs/method.md §4): the face the pixel's ray leaves by sees the ray; in
  * an optically thick receiver another face facing the pixel sees its neighbour's ray, or vacuum at
  * the grid's boundary. The CPU sweep shades the slots this way, the transport balance
- * (TransportBalance.h) walks the same slots backwards; ProjectionFS.glsl mirrors it.
+ * (TransportBalance.h) and the lobes' counting pass (FirstScattering.h) walk the same slots
+ * backwards; ProjectionFS.glsl mirrors it.
  */
 #ifndef globalcube_FaceSlots_h
 #define globalcube_FaceSlots_h
@@ -67,6 +68,36 @@ inline SlotLight SlotLightOf(const CubePixel& pixel, int a, bool thickReceiver,
   }
   const int neighbour = ijk[a] + (pixel.Direction[a] > 0.0 ? 1 : -1);
   return neighbour < 0 || neighbour >= extent[a] ? SlotLight::Vacuum : SlotLight::Neighbour;
+}
+
+/**
+ * A backward walk of @p pixel's slots (the transport balance, the lobes' counting pass), for a
+ * receiver whose collided power weights the pixel by @p weight per channel: the light of each
+ * slot (@p light, SlotLightOf), and the weight per channel of the pixel's centre ray
+ * (@p onRay). The model spreads the part P_u (@p uniformEscape) of each face's share over the
+ * pixel's centre ray, and the rest where the face sees it: the centre ray, or in a thin channel
+ * the centre ray in place of its neighbour's.
+ */
+template <int Channels>
+void BackwardSlots(const CubePixel& pixel, const ThickChannels<Channels>& thick,
+  const std::array<int, 3>& ijk, const std::array<int, 3>& extent, const double* weight,
+  const double* uniformEscape, SlotLight* light, double* onRay)
+{
+  for (int c = 0; c < Channels; ++c)
+  {
+    onRay[c] = 0.0;
+  }
+  for (int a = 0; a < 3; ++a)
+  {
+    light[a] = SlotLightOf(pixel, a, thick.Any, ijk, extent);
+    for (int c = 0; c < Channels; ++c)
+    {
+      const bool seesRay =
+        light[a] == SlotLight::CentreRay || (light[a] == SlotLight::Neighbour && !thick.Channel[c]);
+      onRay[c] += weight[c] * pixel.FaceShare[a] *
+        (uniformEscape[c] + (seesRay ? 1.0 - uniformEscape[c] : 0.0));
+    }
+  }
 }
 
 /// The voxel across axis @p a from @p ijk in the direction of @p pixel.

@@ -137,21 +137,8 @@ private:
     const std::size_t p = receiver.Voxel;
     SlotLight light[3];
     double onRay[Channels];
-    for (int c = 0; c < Channels; ++c)
-    {
-      onRay[c] = 0.0;
-    }
-    for (int a = 0; a < 3; ++a)
-    {
-      light[a] = SlotLightOf(pixel, a, receiver.Thick.Any, receiver.Index, extent);
-      for (int c = 0; c < Channels; ++c)
-      {
-        const double u = receiver.UniformEscape[c];
-        const bool seesRay = light[a] == SlotLight::CentreRay ||
-          (light[a] == SlotLight::Neighbour && !receiver.Thick.Channel[c]);
-        onRay[c] += weight[c] * pixel.FaceShare[a] * (u + (seesRay ? 1.0 - u : 0.0));
-      }
-    }
+    BackwardSlots<Channels>(
+      pixel, receiver.Thick, receiver.Index, extent, weight, receiver.UniformEscape, light, onRay);
     double centre[Channels];
     float transmittance[Channels];
     this->WalkRay(k, receiver.Index, p, onRay, centre, transmittance);

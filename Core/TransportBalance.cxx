@@ -145,21 +145,7 @@ private:
     const std::array<int, 3>& extent = this->TheMedium.GetExtent();
     SlotLight light[3];
     double onRay[Channels];
-    for (int c = 0; c < Channels; ++c)
-    {
-      onRay[c] = 0.0;
-    }
-    for (int a = 0; a < 3; ++a)
-    {
-      light[a] = SlotLightOf(pixel, a, thick.Any, ijk, extent);
-      for (int c = 0; c < Channels; ++c)
-      {
-        const bool seesRay = light[a] == SlotLight::CentreRay ||
-          (light[a] == SlotLight::Neighbour && !thick.Channel[c]);
-        onRay[c] += weight[c] * pixel.FaceShare[a] *
-          (uniformEscape[c] + (seesRay ? 1.0 - uniformEscape[c] : 0.0));
-      }
-    }
+    BackwardSlots<Channels>(pixel, thick, ijk, extent, weight, uniformEscape, light, onRay);
     float centre[Channels];
     this->ScatterRay(k, ijk, p, onRay, collection, centre, walked);
 
@@ -221,11 +207,13 @@ private:
     ++walked;
     const CubePixel& pixel = this->Tables.GetPixel(k);
     const float* extinction = this->TheMedium.Extinction.data();
+    const std::size_t voxels = this->TheMedium.GetNumberOfVoxels();
     for (int c = 0; c < Channels; ++c)
     {
       transmittance[c] = 1.0f;
     }
-    WalkRay(this->Tables, k, this->Walks[k], ijk, this->TheMedium.GetExtent(), start,
+    WalkRay(
+      this->Tables, k, this->Walks[k], ijk, this->TheMedium.GetExtent(), start,
       [&](std::ptrdiff_t q, float chord, const std::array<float, 3>& share)
       {
         ++walked;
@@ -246,7 +234,9 @@ private:
           blocked = blocked && transmittance[c] == 0.0f;
         }
         return !blocked;
-      });
+      },
+      [&](std::ptrdiff_t q)
+      { FetchForWriting(collection.data(), q, voxels, FaceCount * Channels); });
   }
 
   /**

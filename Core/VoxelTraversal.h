@@ -10,12 +10,14 @@
 
 #include "CubeTables.h"
 
+#include <algorithm>
 #include <array>
 #include <climits>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <cstring>
+#include <utility>
 
 namespace globalcube
 {
@@ -69,16 +71,22 @@ struct RayResult
   long Steps;
 };
 
+/// Steps ahead of the walk at which WalkRay announces the voxel it will visit.
+constexpr int WalkLookahead = 6;
+
 /**
  * Walk the ray of pixel @p k from receiver @p ijk (voxel index @p receiver) through the voxels it
  * crosses, in order: @p visit(q, chord, share) gets each voxel's index, its chord and the weights
  * of the source faces the ray enters it by (PixelWalk::EntryShare), and returns false to stop.
- * Returns the number of voxels visited.
+ * @p ahead(q) gets, before each visit, the index the ray reaches WalkLookahead steps later if it
+ * stays in the grid's rows (it may lie outside the grid), so that the caller can fetch that
+ * voxel's data early: the steps' addresses follow no stride a cache predicts. Returns the number
+ * of voxels visited.
  */
-template <class Visit>
+template <class Visit, class Ahead>
 inline long WalkRay(const CubeTables& tables, int k, const PixelWalk& walk,
   const std::array<int, 3>& ijk, const std::array<int, 3>& extent, std::size_t receiver,
-  Visit&& visit)
+  Visit&& visit, Ahead&& ahead)
 {
   int remaining[3];
   for (int a = 0; a < 3; ++a)
@@ -89,9 +97,21 @@ inline long WalkRay(const CubeTables& tables, int k, const PixelWalk& walk,
   const TraversalStep* step = tables.GetTemplate(k);
   const TraversalStep* const last = step + tables.GetTemplateLength(k);
   std::ptrdiff_t q = static_cast<std::ptrdiff_t>(receiver);
+  const TraversalStep* lead = step;
+  std::ptrdiff_t leadVoxel = q;
+  for (int s = 0; s < WalkLookahead && lead != last; ++s, ++lead)
+  {
+    leadVoxel += walk.MaskStride[lead->AxisMask];
+  }
   long steps = 0;
   for (; step != last; ++step)
   {
+    if (lead != last)
+    {
+      leadVoxel += walk.MaskStride[lead->AxisMask];
+      ++lead;
+      ahead(leadVoxel);
+    }
     const std::uint32_t mask = step->AxisMask;
     remaining[0] -= static_cast<int>(mask & 1u);
     remaining[1] -= static_cast<int>((mask >> 1) & 1u);
@@ -108,6 +128,29 @@ inline long WalkRay(const CubeTables& tables, int k, const PixelWalk& walk,
     }
   }
   return steps;
+}
+
+/// WalkRay without looking ahead.
+template <class Visit>
+inline long WalkRay(const CubeTables& tables, int k, const PixelWalk& walk,
+  const std::array<int, 3>& ijk, const std::array<int, 3>& extent, std::size_t receiver,
+  Visit&& visit)
+{
+  return WalkRay(
+    tables, k, walk, ijk, extent, receiver, std::forward<Visit>(visit), [](std::ptrdiff_t) {});
+}
+
+/**
+ * Bring record @p q of @p data (@p count records of @p stride values) into the cache for writing,
+ * ahead of a walk that adds to it: WalkRay's announced voxel, clamped into the records, as it may
+ * lie outside the grid. A walk that scatters into per-voxel sums waits on those writes' cache
+ * misses otherwise; a gather's reads need no such help (they issue ahead by themselves).
+ */
+template <class T>
+inline void FetchForWriting(T* data, std::ptrdiff_t q, std::size_t count, std::size_t stride)
+{
+  const std::size_t record = std::min(static_cast<std::size_t>(q), count - 1);
+  __builtin_prefetch(data + record * stride, 1);
 }
 
 /**
