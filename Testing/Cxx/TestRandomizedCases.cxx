@@ -142,10 +142,14 @@ TEST(RandomizedCases, InvariantsHoldOnEveryCase)
       double& worst = c.Thin ? worstThinImbalance : worstImbalance;
       worst = std::max(worst, imbalance);
     }
-    // The residual does not grow (after the first sweeps, down to the single-precision floor).
-    for (std::size_t s = 2; s < first.Steps.size(); ++s)
+    // The residual does not grow over two sweeps (after the first sweeps, down to the
+    // single-precision floor). An order-preserving sweep could not raise the largest relative
+    // update even in one, but the transport balance shows each face with a share of its voxel's
+    // mean, lambda (c - c_f) Sbar, negative where c_f > c (TransportBalance.h): where light
+    // passes back and forth between two faces, one sweep may raise it a little.
+    for (std::size_t s = 3; s < first.Steps.size(); ++s)
     {
-      EXPECT_LE(first.Steps[s].MaxUpdate, first.Steps[s - 1].MaxUpdate * 1.001 + 1e-6)
+      EXPECT_LE(first.Steps[s].MaxUpdate, first.Steps[s - 2].MaxUpdate * 1.001 + 1e-6)
         << "step " << s;
     }
     // The same run twice gives the same answer; one thread the same as two (CPU).

@@ -1,10 +1,12 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // The correction tables and the traversal templates.
 #include "CubeTables.h"
+#include "VoxelTraversal.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <vector>
 
 using globalcube::CubeTables;
 
@@ -150,6 +152,44 @@ TEST_P(CubeTablesTest, TraversalChordsSumToThePathToTheBoundary)
       }
     }
   }
+}
+
+TEST_P(CubeTablesTest, AWalkAnnouncesTheVoxelItReachesLater)
+{
+  // What WalkRay announces before a visit is the voxel it visits WalkLookahead steps later,
+  // wherever the ray gets that far: a walk that fetches the announced voxel's sums early then
+  // fetches the ones it adds to.
+  const std::array<double, 3> h = GetParam();
+  const std::array<int, 3> extent = { 7, 5, 6 };
+  const CubeTables tables(4, h, extent);
+  int checked = 0;
+  for (int k = 0; k < tables.GetNumberOfPixels(); ++k)
+  {
+    const globalcube::PixelWalk walk = globalcube::MakePixelWalk(tables.GetPixel(k), extent);
+    for (const std::array<int, 3>& ijk : { std::array<int, 3>{ 0, 0, 0 },
+           std::array<int, 3>{ 3, 2, 3 }, std::array<int, 3>{ 6, 4, 5 } })
+    {
+      const std::size_t receiver = ijk[0] + extent[0] * (ijk[1] + extent[1] * ijk[2]);
+      std::vector<std::ptrdiff_t> visited;
+      std::vector<std::ptrdiff_t> announced;
+      const long steps = globalcube::WalkRay(
+        tables, k, walk, ijk, extent, receiver,
+        [&](std::ptrdiff_t q, float, const std::array<float, 3>&)
+        {
+          visited.push_back(q);
+          return true;
+        },
+        [&](std::ptrdiff_t q) { announced.push_back(q); });
+      ASSERT_EQ(steps, static_cast<long>(visited.size()));
+      for (std::size_t s = 0; s + globalcube::WalkLookahead < visited.size(); ++s)
+      {
+        ASSERT_LT(s, announced.size()) << "pixel " << k << ": no announcement before visit " << s;
+        EXPECT_EQ(announced[s], visited[s + globalcube::WalkLookahead]) << "pixel " << k;
+        ++checked;
+      }
+    }
+  }
+  EXPECT_GT(checked, 0);
 }
 
 INSTANTIATE_TEST_SUITE_P(Spacings, CubeTablesTest,
