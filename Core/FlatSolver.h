@@ -182,8 +182,8 @@ struct SolverResult
   std::vector<float> AbsorbedPowerDensity;
   std::vector<RelaxationStep> Steps;
   /// The setup's rows (RelaxationStep::Kind Setup, Balance, DirectLight) in the order they ran,
-  /// all before the first of Steps. With Steps they account for Seconds but for the analysis of
-  /// the effects.
+  /// all before the first of Steps. With Steps they account for Seconds but for the effects'
+  /// analysis and the outputs' copies around them.
   std::vector<RelaxationStep> Setup;
   /// Level m at index m; the flat solve has one level, every voxel a leaf.
   std::vector<HierarchyLevel> Hierarchy;
