@@ -1672,7 +1672,6 @@ bool DirectLight::Compute(const Progress& progress, const Distribution* processe
   this->IncidentRadiation.assign(values, 0.0f);
   this->AimedMeanShift.assign(values, 0.0f);
   this->AimedSecondDifferences.assign(3 * values, 0.0f);
-  // The lobes' two passes take as long as a sweep each, about as long as the direct passes.
   const bool lobes = this->Settings.ExactFirstScattering && FirstScattering::AnyLobe(medium);
   this->ArrivalDirection.assign(lobes ? 3 * values : 0, 0.0f);
   this->AbsorbedPower.assign(values, 0.0);
@@ -1688,6 +1687,7 @@ bool DirectLight::Compute(const Progress& progress, const Distribution* processe
   const vtkIdType first = static_cast<vtkIdType>(own.first);
   const vtkIdType last = static_cast<vtkIdType>(own.second);
   const vtkIdType batch = std::max<vtkIdType>(1, (last - first) / 32);
+  // The lobes' two passes take as long as a sweep each, about as long as the direct passes.
   const double directShare = lobes ? 0.5 : 1.0;
   const auto run = [&](ReceiverPass& pass, double from, double share)
   {
