@@ -129,6 +129,13 @@ void AddSolveCommand(CLI::App& program)
   AddSetting(*solve, "--max-iterations", filter, &Filter::SetMaximumIterations,
     filter->GetMaximumIterations(), "sweeps at most")
     ->check(AtLeast(1));
+  AddSetting(*solve, "--gather-levels", filter, &Filter::SetGatherLevels, filter->GetGatherLevels(),
+    "levels of cells a ray samples, the voxels counted (1: single-level; CPU backend)")
+    ->check(Between(limits::MinimumGatherLevels, limits::MaximumGatherLevels));
+  AddSetting(*solve, "--gather-footprint", filter, &Filter::SetGatherFootprint,
+    filter->GetGatherFootprint(),
+    "pixel footprints per coarse cell where a ray starts to sample it")
+    ->check(Between(limits::MinimumGatherFootprint, limits::MaximumGatherFootprint));
   AddChoiceOption(*solve, "--acceleration", run->TheAcceleration, "how the relaxation converges");
   AddChoiceOption(*solve, "--direct-light", run->TheDirectLight,
     "the light straight from the emitters by rays aimed at them (auto: where emission is compact)");

@@ -12,6 +12,7 @@ set(classes
   ElementTree
   FirstScattering
   FlatSolver
+  GatherPyramid
   HaarPyramid
   HierarchicalSolver
   Medium
@@ -32,6 +33,7 @@ set(private_headers
   Discretisation.h
   FaceSlots.h
   FixedPointSums.h
+  MultiLevelRay.h
   VoxelTraversal.h)
 
 vtk_module_add_module(GlobalCube::Core

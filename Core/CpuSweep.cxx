@@ -4,9 +4,10 @@
 #include "CellModel.h"
 #include "CubeTables.h"
 #include "FaceSlots.h"
+#include "GatherPyramid.h"
 #include "Medium.h"
+#include "MultiLevelRay.h"
 #include "TransportBalance.h"
-#include "VoxelTraversal.h"
 
 #include <vtkSMPThreadLocal.h>
 #include <vtkSMPTools.h>
@@ -27,13 +28,14 @@ public:
   /// (TransportBalance).
   SweepFunctor(const Medium& medium, const CubeTables& tables, const CellModel& cell,
     const std::vector<PixelWalk>& walks, const float* previous, const float* shown,
-    const std::size_t* receivers, SweepOutputs& outputs)
+    const CoarseView& coarse, const std::size_t* receivers, SweepOutputs& outputs)
     : TheMedium(medium)
     , Tables(tables)
     , Cell(cell)
     , Walks(walks)
     , Previous(previous)
     , Shown(shown)
+    , Coarse(coarse)
     , Receivers(receivers)
     , Outputs(outputs)
   {
@@ -73,8 +75,9 @@ public:
         this->TheMedium, static_cast<std::size_t>(p), this->Cell.GetOptions().ShadeAllFaces);
       for (int k = 0; k < pixels; ++k)
       {
-        CompositeRay<Channels>(this->Tables, k, this->Walks[k], ijk, extent,
-          static_cast<std::size_t>(p), this->TheMedium.Extinction.data(), this->Shown, ray);
+        CompositeMultiLevelRay<Channels>(this->Tables, k, this->Walks[k], ijk, extent,
+          static_cast<std::size_t>(p), this->TheMedium.Extinction.data(), this->Shown, this->Coarse,
+          ray);
         raySteps += ray.Steps;
         for (int c = 0; c < Channels; ++c)
         {
@@ -177,8 +180,9 @@ private:
       }
       const std::ptrdiff_t n = p + (pixel.Direction[a] > 0.0 ? 1 : -1) * stride[a];
       RayResult<Channels> beyond;
-      CompositeRay<Channels>(this->Tables, k, this->Walks[k], NeighbourAlong(pixel, a, ijk), extent,
-        static_cast<std::size_t>(n), this->TheMedium.Extinction.data(), this->Shown, beyond);
+      CompositeMultiLevelRay<Channels>(this->Tables, k, this->Walks[k],
+        NeighbourAlong(pixel, a, ijk), extent, static_cast<std::size_t>(n),
+        this->TheMedium.Extinction.data(), this->Shown, this->Coarse, beyond);
       steps += beyond.Steps;
       const float* sigma = this->TheMedium.Extinction.data() + n * Channels;
       const float* shown = this->Shown + (n * FaceCount + pixel.SourceFace[a]) * Channels;
@@ -198,6 +202,7 @@ private:
   const std::vector<PixelWalk>& Walks;
   const float* Previous;
   const float* Shown;
+  const CoarseView Coarse;
   const std::size_t* Receivers; ///< null: receiver r is voxel r
   SweepOutputs& Outputs;
   vtkSMPThreadLocal<std::vector<float>> Radiance;
@@ -228,6 +233,10 @@ public:
   {
     this->Input = faces;
     this->Context.Balance.Show(this->Input, this->Shown);
+    if (this->Context.Pyramid)
+    {
+      this->Context.Pyramid->Show(this->Shown.data(), this->CoarseRadiance);
+    }
   }
   void SetReceivers(const std::vector<std::size_t>& receivers) override
   {
@@ -238,6 +247,7 @@ public:
   {
     SweepFunctor<Channels> functor(this->Context.TheMedium, this->Context.Tables,
       this->Context.Cell, this->Walks, this->Input.data(), this->Shown.data(),
+      { this->Context.Pyramid, &this->CoarseRadiance },
       this->Receivers.empty() ? nullptr : this->Receivers.data(), this->Outputs);
     const vtkIdType count =
       this->Receivers.empty() ? this->Voxels : static_cast<vtkIdType>(this->Receivers.size());
@@ -280,6 +290,7 @@ private:
   std::vector<std::size_t> Receivers; ///< empty: every voxel
   std::vector<float> Input;
   std::vector<float> Shown; ///< Input as the gathers see it (TransportBalance)
+  GatherPyramid::Radiance CoarseRadiance; ///< Shown as the coarse levels show it
   SweepOutputs Outputs;
 };
 } // namespace

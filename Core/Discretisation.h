@@ -8,6 +8,9 @@
  * With the direct light (DirectLight.h) the operator relaxes the scattered light only: it runs on
  * the medium without its Source (TheMedium), the direct pass on the medium with it (Emitting), and
  * the operator adds the direct light's first-collision source to every sweep.
+ *
+ * With a schedule of more than one level the gather is multi-level (GatherPyramid.h): the
+ * operator, its transport balance and its estimated work use the pyramid's coarse levels.
  */
 #ifndef globalcube_Discretisation_h
 #define globalcube_Discretisation_h
@@ -22,6 +25,7 @@
 #include "Effects.h"
 #include "FirstScattering.h"
 #include "FlatSolver.h"
+#include "GatherPyramid.h"
 #include "Medium.h"
 #include "PhaseTables.h"
 #include "SweepOperator.h"
@@ -43,7 +47,8 @@ namespace globalcube
 struct Discretisation
 {
   Discretisation(const Medium& medium, int frameBufferSize,
-    const CellModelOptions& options = CellModelOptions(), bool directLight = false)
+    const CellModelOptions& options = CellModelOptions(), bool directLight = false,
+    const GatherSchedule& gather = GatherSchedule())
     : ScatteringMedium(directLight ? std::make_unique<Medium>(WithoutSource(medium)) : nullptr)
     , TheMedium(directLight ? *this->ScatteringMedium : medium)
     , Emitting(medium)
@@ -52,9 +57,17 @@ struct Discretisation
     , Cell(Tables, &Phase, options)
   {
     this->Phase.Prepare(medium.Anisotropy);
+    if (gather.Levels > 1)
+    {
+      this->Pyramid = std::make_unique<GatherPyramid>(this->TheMedium, frameBufferSize, gather);
+    }
     for (int k = 0; k < this->Tables.GetNumberOfPixels(); ++k)
     {
       this->StepsPerReceiver += 1.0 + 0.5 * this->Tables.GetTemplateLength(k);
+    }
+    if (this->Pyramid && this->Pyramid->GetNumberOfLevels() > 0)
+    {
+      this->StepsPerReceiver = this->EstimateMultiLevelSteps();
     }
   }
   Discretisation(const Discretisation&) = delete;
@@ -78,13 +91,13 @@ struct Discretisation
     { return [&progress, from, share](double f) { return !progress || progress(from + share * f); }; };
     const Clock::time_point balanceStart = Clock::now();
     if (!BalanceTransport(this->TheMedium, this->Tables, this->Cell, part(0.0, balanceShare),
-          this->Balance, divided))
+          this->Balance, divided, this->Pyramid.get()))
     {
       return false;
     }
     this->BalanceSeconds = std::chrono::duration<double>(Clock::now() - balanceStart).count();
     const SweepContext context = { this->TheMedium, this->Tables, this->Phase, this->Cell,
-      this->Balance };
+      this->Balance, this->Pyramid.get() };
     this->Operator = MakeAgreed(backend, context, divided);
     if (this->ScatteringMedium)
     {
@@ -248,6 +261,7 @@ private:
   using Clock = std::chrono::steady_clock;
   double StepsPerReceiver = 0.0; ///< the voxel steps expected of one receiver's rays
   double BalanceSeconds = 0.0;   ///< MakeOperator's backward pass
+  std::unique_ptr<GatherPyramid> Pyramid; ///< null: the gather is single-level
   TransportBalance Balance;
   std::unique_ptr<DirectLight> Direct;
   std::unique_ptr<SweepOperator> Operator;
@@ -287,6 +301,36 @@ private:
       throw std::runtime_error(failure);
     }
     return made;
+  }
+
+  /**
+   * The steps of one receiver's multi-level rays: each pixel's template to the near field (at
+   * most), then, per coarse level, the cells of its distances along half the grid's diagonal.
+   */
+  double EstimateMultiLevelSteps() const
+  {
+    const std::array<int, 3>& e = this->TheMedium.GetExtent();
+    const std::array<double, 3>& h = this->TheMedium.GetSpacing();
+    const double reach = 0.5 *
+      std::sqrt(std::pow(e[0] * h[0], 2) + std::pow(e[1] * h[1], 2) + std::pow(e[2] * h[2], 2));
+    const double edge = std::max(h[0], std::max(h[1], h[2]));
+    const double nearField = this->Pyramid->GetLevel(1).Start;
+    double cells = 0.0;
+    for (int m = 1; m <= this->Pyramid->GetNumberOfLevels(); ++m)
+    {
+      const GatherPyramid::Level& level = this->Pyramid->GetLevel(m);
+      const double end =
+        m < this->Pyramid->GetNumberOfLevels() ? this->Pyramid->GetLevel(m + 1).Start : reach;
+      const double length = std::max(0.0, std::min(end, reach) - level.Start);
+      cells += length / (level.Scale * edge);
+    }
+    double steps = 0.0;
+    for (int k = 0; k < this->Tables.GetNumberOfPixels(); ++k)
+    {
+      const double fine = 0.5 * this->Tables.GetTemplateLength(k);
+      steps += 1.0 + std::min(fine, nearField / edge) + cells;
+    }
+    return steps;
   }
 
   static Medium WithoutSource(const Medium& medium)

@@ -4,6 +4,7 @@
 #include "DiffusionPreconditioner.h"
 #include "Discretisation.h"
 #include "Effects.h"
+#include "GatherPyramid.h"
 #include "ProgressPlan.h"
 #include "Relaxation.h"
 #include "TransportBalance.h"
@@ -104,7 +105,7 @@ public:
     , Settings(settings)
     , Factory(factory)
     , Grid(medium, settings.FrameBufferSize, CellOptions(settings),
-        UsesDirectLight(settings, AnalyseEffects(medium)))
+        UsesDirectLight(settings, AnalyseEffects(medium)), settings.GetGatherSchedule())
     , Plan(progress)
     , Contraction(Relaxation::ExpectContraction(settings, medium))
   {
@@ -492,9 +493,11 @@ std::size_t FlatSolver::EstimateMemory(const Medium& medium, const SolverSetting
     + templateSteps * sizeof(TraversalStep) + pixels * (sizeof(CubePixel) + sizeof(PixelWalk)) +
     threads * pixels * medium.GetNumberOfChannels() * 5 * sizeof(float) +
     EstimateTransportBalanceMemory(values * FaceCount, balanceThreads) +
-    (UsesDirectLight(settings, AnalyseEffects(medium))
-        ? DirectLight::EstimateMemory(medium) + values * 3 * sizeof(float) // + the medium without Source
-        : 0);
+    // The coarse levels, and the backward pass's sums of their radiances per thread.
+    GatherPyramid::EstimateMemory(medium, settings.GetGatherSchedule()) * (1 + balanceThreads) +
+    (UsesDirectLight(settings, AnalyseEffects(medium)) ? DirectLight::EstimateMemory(medium) +
+          values * 3 * sizeof(float) // + the medium without Source
+                                                       : 0);
 }
 
 } // namespace globalcube

@@ -8,6 +8,7 @@
 #ifndef globalcube_FlatSolver_h
 #define globalcube_FlatSolver_h
 
+#include "GatherPyramid.h"
 #include "Medium.h"
 #include "Settings.h"
 #include "SweepOperator.h"
@@ -38,6 +39,11 @@ struct SolverSettings
   int KrylovDimension = defaults::KrylovDimension;
   using DirectLightingType = globalcube::DirectLighting;
   DirectLightingType DirectLight = DirectLightingType::Auto;
+
+  /// The multi-level gather (GatherPyramid.h): levels of cells a ray samples, the voxels counted
+  /// (1: single-level), and the pixel footprints per coarse cell where it starts sampling one.
+  int GatherLevels = defaults::GatherLevels;
+  double GatherFootprint = defaults::GatherFootprint;
 
   /// The hierarchy (HierarchicalSolver.h): levels M above the voxels; 0 is the flat solve.
   int HierarchyLevels = defaults::HierarchyLevels;
@@ -80,6 +86,15 @@ struct SolverSettings
   /// Where only scattering voxels relax: also gather G in empty voxels (sigma_t = 0) at the end.
   /// Off, their IncidentRadiation is not computed (0; SolverResult::IncidentRadiationComputed).
   bool IncidentRadiationEverywhere = true;
+
+  /// The multi-level gather's schedule.
+  GatherSchedule GetGatherSchedule() const
+  {
+    GatherSchedule schedule;
+    schedule.Levels = this->GatherLevels;
+    schedule.Footprint = this->GatherFootprint;
+    return schedule;
+  }
 
   /// The R of level @p level.
   int GetLevelFrameBufferSize(int level) const

@@ -66,8 +66,9 @@ LevelDiscretisations Discretise(const MediumHierarchy& media, const SolverSettin
   const bool directLight = UsesDirectLight(settings, AnalyseEffects(media.GetMedium(0)));
   for (int m = 0; m <= media.GetNumberOfLevels(); ++m)
   {
-    levels.push_back(std::make_unique<LevelDiscretisation>(
-      media.GetMedium(m), settings.GetLevelFrameBufferSize(m), CellModelOptions(), directLight));
+    levels.push_back(
+      std::make_unique<LevelDiscretisation>(media.GetMedium(m), settings.GetLevelFrameBufferSize(m),
+        CellModelOptions(), directLight, settings.GetGatherSchedule()));
   }
   return levels;
 }

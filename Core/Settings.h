@@ -183,6 +183,12 @@ constexpr int MaximumFrameBufferSize = 1024;
 /// Final gathers after a hierarchical run.
 constexpr int MinimumFinalGathers = 1;
 constexpr int MaximumFinalGathers = 100;
+/// Levels of cells the multi-level gather samples, the voxels counted (GatherPyramid.h).
+constexpr int MinimumGatherLevels = 1;
+constexpr int MaximumGatherLevels = 16;
+/// Pixel footprints per coarse cell where a ray starts to sample it.
+constexpr double MinimumGatherFootprint = 0.25;
+constexpr double MaximumGatherFootprint = 64.0;
 /// Voxels along an axis of a procedural scene.
 constexpr int MaximumSceneSize = 1024;
 } // namespace limits
@@ -199,6 +205,8 @@ constexpr double OpacityThreshold = 0.05;
 constexpr double RadiosityThreshold = 0.05;
 constexpr int FinalGathers = 2;
 constexpr int KrylovDimension = 20;
+constexpr int GatherLevels = 1;
+constexpr double GatherFootprint = 4.0;
 } // namespace defaults
 
 } // namespace globalcube

@@ -22,6 +22,7 @@ namespace globalcube
 {
 class CellModel;
 class CubeTables;
+class GatherPyramid;
 class Medium;
 class PhaseTables;
 struct TransportBalance;
@@ -107,9 +108,11 @@ inline double RelativeIncidentChange(const std::vector<float>& before, const std
   return tally.GetRelativeIncidentChange();
 }
 
-/// What every operator is built from: the medium and the tables of the discretisation, and the
+/// What every operator is built from: the medium and the tables of the discretisation, the
 /// correction that makes its gather conservative (the gathers see the faces times
-/// Balance.Correction; the escaped power is Balance.EscapedPower of the new faces).
+/// Balance.Correction; the escaped power is Balance.EscapedPower of the new faces), and the
+/// coarse levels of a multi-level gather (null: single-level; the balance is then that of the
+/// multi-level gather).
 struct SweepContext
 {
   const Medium& TheMedium;
@@ -117,6 +120,7 @@ struct SweepContext
   const PhaseTables& Phase;
   const CellModel& Cell;
   const TransportBalance& Balance;
+  const GatherPyramid* Pyramid = nullptr;
 };
 
 class SweepOperator

@@ -6,8 +6,9 @@
 #include "CubeTables.h"
 #include "Distribution.h"
 #include "FaceSlots.h"
+#include "GatherPyramid.h"
 #include "Medium.h"
-#include "VoxelTraversal.h"
+#include "MultiLevelRay.h"
 
 #include <vtkSMPThreadLocal.h>
 #include <vtkSMPTools.h>
@@ -27,27 +28,35 @@ namespace
  * the sweep's formulas has its mirror here:
  *
  *   collided = sum_k w_k sum_a share_a (P_u L_k + (1 - P_u) L_k,a),
- *   L_k      = sum_steps tau (1 - t) sum_b EntryShare_b S_q,SourceFace_b       (CompositeRay),
+ *   L_k      = sum_steps tau (1 - t) sum_b EntryShare_b S_q,SourceFace_b  (CompositeMultiLevelRay),
  *   L_k,a    = L_k | 0 (vacuum) | (1 - t_n) S_n,SourceFace_a + t_n L^n_k        (FaceSlots.h).
  *
  * The light leaving face f along pixel k escapes with the mirror of the same blend,
  * P_u T_k + (1 - P_u) T_k,a: the part born in the volume along the centre ray, the part leaving
  * at the face through the face's slot (T_k,a = T_k where the slot sees the centre ray, 1 through
- * the grid's boundary, t_n T^n_k past a neighbour).
+ * the grid's boundary, t_n T^n_k past a neighbour). Beyond a multi-level gather's near field the
+ * steps are coarse cells, whose radiances M_f get the weights, and GatherPyramid::ShowTransposed
+ * passes those on to the voxels' faces.
  */
 template <int Channels>
 class BackwardGather
 {
 public:
   BackwardGather(const Medium& medium, const CubeTables& tables, const CellModel& cell,
-    std::vector<double>& escape, std::vector<float>& work)
+    const GatherPyramid* pyramid, std::vector<double>& escape, std::vector<float>& work)
     : TheMedium(medium)
     , Tables(tables)
     , Cell(cell)
+    , Pyramid(pyramid && pyramid->GetNumberOfLevels() > 0 ? pyramid : nullptr)
     , Escape(escape)
     , Work(work)
     , Total(escape.size(), 0)
   {
+    for (int m = 1; this->Pyramid && m <= this->Pyramid->GetNumberOfLevels(); ++m)
+    {
+      this->CoarseTotal.emplace_back(
+        this->Pyramid->GetLevel(m).GetNumberOfCells() * FaceCount * Channels, 0);
+    }
     // The unit: 2^-58 of pi times a voxel's surface, the largest cross-section a voxel has
     // (Cauchy), about the resolution of a double there. A face's collection is about its own
     // cross-section (the corrections c_f are near 1, TransportCorrection), far below the 2^63
@@ -64,6 +73,12 @@ public:
   void Initialize()
   {
     this->Collection.Local().assign(this->Escape.size(), 0);
+    std::vector<std::vector<std::int64_t>>& coarse = this->CoarseCollection.Local();
+    coarse.resize(this->CoarseTotal.size());
+    for (std::size_t m = 0; m < coarse.size(); ++m)
+    {
+      coarse[m].assign(this->CoarseTotal[m].size(), 0);
+    }
     this->Weights.Local().assign(
       static_cast<std::size_t>(this->Tables.GetNumberOfPixels()) * Channels, 0.0);
   }
@@ -121,18 +136,47 @@ public:
       }
       std::vector<std::int64_t>().swap(local);
     }
+    for (std::vector<std::vector<std::int64_t>>& local : this->CoarseCollection)
+    {
+      for (std::size_t m = 0; m < local.size(); ++m)
+      {
+        for (std::size_t n = 0; n < local[m].size(); ++n)
+        {
+          this->CoarseTotal[m][n] += local[m][n];
+        }
+      }
+      std::vector<std::vector<std::int64_t>>().swap(local);
+    }
   }
 
   /// The collection cross-sections of every batch (of every process's, with @p processes).
   void TakeCollection(std::vector<double>& collection, const Distribution* processes)
   {
+    const auto toCrossSections = [this](const std::vector<std::int64_t>& quanta)
+    {
+      std::vector<double> crossSections(quanta.size());
+      std::transform(quanta.begin(), quanta.end(), crossSections.begin(),
+        [this](std::int64_t units) { return static_cast<double>(units) * this->Quantum; });
+      return crossSections;
+    };
     if (processes)
     {
       processes->AllReduceSum(this->Total);
+      for (std::vector<std::int64_t>& level : this->CoarseTotal)
+      {
+        processes->AllReduceSum(level);
+      }
     }
-    collection.resize(this->Total.size());
-    std::transform(this->Total.begin(), this->Total.end(), collection.begin(),
-      [this](std::int64_t quanta) { return static_cast<double>(quanta) * this->Quantum; });
+    collection = toCrossSections(this->Total);
+    if (this->Pyramid)
+    {
+      std::vector<std::vector<double>> coarse;
+      for (const std::vector<std::int64_t>& level : this->CoarseTotal)
+      {
+        coarse.push_back(toCrossSections(level));
+      }
+      this->Pyramid->ShowTransposed(coarse, collection);
+    }
   }
 
 private:
@@ -202,18 +246,21 @@ private:
    * ray's transmittance to the boundary. @p walked counts the ray and its steps.
    */
   void ScatterRay(int k, const std::array<int, 3>& ijk, std::size_t start, const double* weight,
-    std::vector<std::int64_t>& collection, float* transmittance, std::size_t& walked) const
+    std::vector<std::int64_t>& collection, float* transmittance, std::size_t& walked)
   {
     ++walked;
     const CubePixel& pixel = this->Tables.GetPixel(k);
     const float* extinction = this->TheMedium.Extinction.data();
     const std::size_t voxels = this->TheMedium.GetNumberOfVoxels();
+    const float cellShare[3] = { static_cast<float>(pixel.FaceShare[0]),
+      static_cast<float>(pixel.FaceShare[1]), static_cast<float>(pixel.FaceShare[2]) };
+    std::vector<std::vector<std::int64_t>>& coarse = this->CoarseCollection.Local();
     for (int c = 0; c < Channels; ++c)
     {
       transmittance[c] = 1.0f;
     }
-    WalkRay(
-      this->Tables, k, this->Walks[k], ijk, this->TheMedium.GetExtent(), start,
+    WalkLevels(
+      this->Tables, k, this->Walks[k], ijk, this->TheMedium.GetExtent(), start, this->Pyramid,
       [&](std::ptrdiff_t q, float chord, const std::array<float, 3>& share)
       {
         ++walked;
@@ -228,6 +275,34 @@ private:
             {
               collection[(q * FaceCount + pixel.SourceFace[b]) * Channels + c] +=
                 this->Quanta(composited * share[b]);
+            }
+          }
+          transmittance[c] *= through;
+          blocked = blocked && transmittance[c] == 0.0f;
+        }
+        return !blocked;
+      },
+      [&](int m, std::ptrdiff_t cell, float chord)
+      {
+        ++walked;
+        const float* kappa = this->Pyramid->GetLevel(m).Depth.data() + cell * 3 * Channels;
+        std::int64_t* sums = coarse[static_cast<std::size_t>(m - 1)].data() +
+          static_cast<std::size_t>(cell) * FaceCount * Channels;
+        bool blocked = true;
+        for (int c = 0; c < Channels; ++c)
+        {
+          float depth = 0.0f;
+          for (int a = 0; a < 3; ++a)
+          {
+            depth += cellShare[a] != 0.0f ? cellShare[a] * kappa[a * Channels + c] : 0.0f;
+          }
+          const float through = ExpNegative(depth * chord);
+          const double composited = weight[c] * transmittance[c] * (1.0f - through);
+          for (int a = 0; a < 3; ++a)
+          {
+            if (cellShare[a] != 0.0f)
+            {
+              sums[pixel.SourceFace[a] * Channels + c] += this->Quanta(composited * cellShare[a]);
             }
           }
           transmittance[c] *= through;
@@ -252,25 +327,29 @@ private:
   const Medium& TheMedium;
   const CubeTables& Tables;
   const CellModel& Cell;
+  const GatherPyramid* Pyramid; ///< null: the gather is single-level
   std::vector<double>& Escape;
   std::vector<float>& Work;
   std::vector<PixelWalk> Walks;
   double Quantum = 0.0; ///< the cross-section of one fixed-point unit
   double UnitsPerCrossSection = 0.0;
   std::vector<std::int64_t> Total; ///< the collections of the batches done, in quanta
+  /// The same of the coarse levels' radiances (index m - 1).
+  std::vector<std::vector<std::int64_t>> CoarseTotal;
   vtkSMPThreadLocal<std::vector<std::int64_t>> Collection;
+  vtkSMPThreadLocal<std::vector<std::vector<std::int64_t>>> CoarseCollection;
   vtkSMPThreadLocal<std::vector<double>> Weights;
 };
 
 template <int Channels>
 bool Backwards(const Medium& medium, const CubeTables& tables, const CellModel& cell,
-  std::vector<double>& collection, std::vector<double>& escape, std::vector<float>& work,
-  const BalanceProgress& progress, const Distribution* processes)
+  const GatherPyramid* pyramid, std::vector<double>& collection, std::vector<double>& escape,
+  std::vector<float>& work, const BalanceProgress& progress, const Distribution* processes)
 {
   const std::size_t voxels = medium.GetNumberOfVoxels();
   escape.assign(voxels * FaceCount * Channels, 0.0);
   work.assign(voxels, 0.0f);
-  BackwardGather<Channels> backward(medium, tables, cell, escape, work);
+  BackwardGather<Channels> backward(medium, tables, cell, pyramid, escape, work);
   const std::pair<std::size_t, std::size_t> own = OwnShare(processes, voxels);
   const std::size_t receivers = own.second - own.first;
   const std::size_t batch = ReceiverBatch(receivers, tables.GetNumberOfPixels());
@@ -342,32 +421,36 @@ void TransportBalance::EscapedPower(
 
 bool GatherBackwards(const Medium& medium, const CubeTables& tables, const CellModel& cell,
   std::vector<double>& collection, std::vector<double>& escape, const BalanceProgress& progress,
-  const Distribution* processes, std::vector<float>* work)
+  const Distribution* processes, std::vector<float>* work, const GatherPyramid* pyramid)
 {
   std::vector<float> unused;
   std::vector<float>& walked = work ? *work : unused;
   if (medium.GetNumberOfChannels() == 3)
   {
-    return Backwards<3>(medium, tables, cell, collection, escape, walked, progress, processes);
+    return Backwards<3>(
+      medium, tables, cell, pyramid, collection, escape, walked, progress, processes);
   }
-  return Backwards<1>(medium, tables, cell, collection, escape, walked, progress, processes);
+  return Backwards<1>(
+    medium, tables, cell, pyramid, collection, escape, walked, progress, processes);
 }
 
-TransportBalance BalanceTransport(
-  const Medium& medium, const CubeTables& tables, const CellModel& cell)
+TransportBalance BalanceTransport(const Medium& medium, const CubeTables& tables,
+  const CellModel& cell, const GatherPyramid* pyramid)
 {
   TransportBalance balance;
-  BalanceTransport(medium, tables, cell, BalanceProgress(), balance);
+  BalanceTransport(medium, tables, cell, BalanceProgress(), balance, nullptr, pyramid);
   return balance;
 }
 
 bool BalanceTransport(const Medium& medium, const CubeTables& tables, const CellModel& cell,
-  const BalanceProgress& progress, TransportBalance& balance, const Distribution* processes)
+  const BalanceProgress& progress, TransportBalance& balance, const Distribution* processes,
+  const GatherPyramid* pyramid)
 {
   std::vector<double> collection;
   std::vector<double> escape;
   std::vector<float> work;
-  if (!GatherBackwards(medium, tables, cell, collection, escape, progress, processes, &work))
+  if (!GatherBackwards(
+        medium, tables, cell, collection, escape, progress, processes, &work, pyramid))
   {
     return false;
   }

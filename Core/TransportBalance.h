@@ -36,6 +36,7 @@ namespace globalcube
 class CellModel;
 class CubeTables;
 class Distribution;
+class GatherPyramid;
 class Medium;
 
 struct TransportBalance
@@ -76,22 +77,24 @@ using BalanceProgress = std::function<bool(double)>;
  * aborted the pass (the outputs are then incomplete). With @p processes, each process walks its
  * share of the receivers (OwnShare) and every process gets the sums of all, the same as one
  * process's to the bit (fixed-point sums); @p progress must then not abort. @p work, where
- * given, gets TransportBalance::GatherWork.
+ * given, gets TransportBalance::GatherWork. With @p pyramid, the gather is multi-level
+ * (MultiLevelRay.h).
  */
 bool GatherBackwards(const Medium& medium, const CubeTables& tables, const CellModel& cell,
   std::vector<double>& collection, std::vector<double>& escape,
   const BalanceProgress& progress = BalanceProgress(), const Distribution* processes = nullptr,
-  std::vector<float>* work = nullptr);
+  std::vector<float>* work = nullptr, const GatherPyramid* pyramid = nullptr);
 
-/// The correction of the sweeps on @p medium with @p tables and @p cell (GatherBackwards).
-TransportBalance BalanceTransport(
-  const Medium& medium, const CubeTables& tables, const CellModel& cell);
+/// The correction of the sweeps on @p medium with @p tables and @p cell, multi-level with
+/// @p pyramid (GatherBackwards).
+TransportBalance BalanceTransport(const Medium& medium, const CubeTables& tables,
+  const CellModel& cell, const GatherPyramid* pyramid = nullptr);
 /// The same into @p balance, reporting the backward pass to @p progress; false when it aborted
 /// (@p balance is then unspecified). The backward pass divided among @p processes as in
 /// GatherBackwards.
 bool BalanceTransport(const Medium& medium, const CubeTables& tables, const CellModel& cell,
   const BalanceProgress& progress, TransportBalance& balance,
-  const Distribution* processes = nullptr);
+  const Distribution* processes = nullptr, const GatherPyramid* pyramid = nullptr);
 
 /// Bytes BalanceTransport and its result take for @p values face values on @p threads threads.
 std::size_t EstimateTransportBalanceMemory(std::size_t faceValues, std::size_t threads);

@@ -56,6 +56,8 @@ struct PixelWalk
 {
   std::array<std::ptrdiff_t, 8> MaskStride; ///< linear index change for each axis mask
   std::array<int, 3> Sign;                  ///< -1, 0, +1: direction of travel per axis
+  /// 1 / the pixel's direction, per axis (infinite along a zero component).
+  std::array<double, 3> InverseDirection;
   /// For each axis mask, the weight of each axis's source face: the ray enters a voxel through the
   /// faces it crosses, and light from that voxel reaches the receiver through those faces. Over the
   /// many rays that hit a voxel this realises the projected-area weighting of eq. 30.
@@ -153,45 +155,6 @@ inline void FetchForWriting(T* data, std::ptrdiff_t q, std::size_t count, std::s
   __builtin_prefetch(data + record * stride, 1);
 }
 
-/**
- * Composite the ray of pixel @p k from receiver @p ijk. @p extinction[q * Channels + c] is sigma_t,
- * @p faces[(q * FaceCount + f) * Channels + c] the face radiances the gather sees.
- * Each voxel q crossed with chord s shows the face (or, through an edge or corner, the faces) the
- * ray enters it by -- the faces that look back at the receiver, eq. 30 -- and adds it with weight
- * (1 - exp(-sigma s)) times the transmittance so far.
- */
-template <int Channels>
-inline void CompositeRay(const CubeTables& tables, int k, const PixelWalk& walk,
-  const std::array<int, 3>& ijk, const std::array<int, 3>& extent, std::size_t receiver,
-  const float* extinction, const float* faces, RayResult<Channels>& ray)
-{
-  const CubePixel& pixel = tables.GetPixel(k);
-  const int faceOffset[3] = { pixel.SourceFace[0] * Channels, pixel.SourceFace[1] * Channels,
-    pixel.SourceFace[2] * Channels };
-  for (int c = 0; c < Channels; ++c)
-  {
-    ray.Radiance[c] = 0.0f;
-    ray.Transmittance[c] = 1.0f;
-  }
-  ray.Steps = WalkRay(tables, k, walk, ijk, extent, receiver,
-    [&](std::ptrdiff_t q, float chord, const std::array<float, 3>& share)
-    {
-      const float* sigma = extinction + q * Channels;
-      const float* face = faces + q * FaceCount * Channels;
-      bool blocked = true;
-      for (int c = 0; c < Channels; ++c)
-      {
-        const float transmittance = ExpNegative(sigma[c] * chord);
-        const float shown = share[0] * face[faceOffset[0] + c] +
-          share[1] * face[faceOffset[1] + c] + share[2] * face[faceOffset[2] + c];
-        ray.Radiance[c] += ray.Transmittance[c] * (1.0f - transmittance) * shown;
-        ray.Transmittance[c] *= transmittance;
-        blocked = blocked && ray.Transmittance[c] == 0.0f;
-      }
-      return !blocked;
-    });
-}
-
 /// The walk of pixel @p pixel on a grid of @p extent voxels.
 inline PixelWalk MakePixelWalk(const CubePixel& pixel, const std::array<int, 3>& extent)
 {
@@ -201,6 +164,7 @@ inline PixelWalk MakePixelWalk(const CubePixel& pixel, const std::array<int, 3>&
   for (int a = 0; a < 3; ++a)
   {
     walk.Sign[a] = pixel.Direction[a] > 0.0 ? 1 : (pixel.Direction[a] < 0.0 ? -1 : 0);
+    walk.InverseDirection[a] = 1.0 / pixel.Direction[a];
   }
   for (std::uint32_t mask = 0; mask < 8; ++mask)
   {

@@ -91,6 +91,14 @@ struct vtkGlobalCubeRadiosity::PreviousOutputs
 
 namespace
 {
+/// @p value as a sentence writes it (0.25, 64).
+std::string FormatLimit(double value)
+{
+  std::ostringstream text;
+  text << value;
+  return text.str();
+}
+
 const char* const FaceNames[globalcube::FaceCount] = { "-X", "+X", "-Y", "+Y", "-Z", "+Z" };
 
 bool SameMedium(const globalcube::Medium& a, const globalcube::Medium& b)
@@ -308,6 +316,15 @@ std::string vtkGlobalCubeRadiosity::CheckProperties() const
            this->FinalGathers >= MinimumFinalGathers && this->FinalGathers <= MaximumFinalGathers,
            "between " + std::to_string(MinimumFinalGathers) + " and " +
              std::to_string(MaximumFinalGathers)),
+         RangeProblem("GatherLevels", this->GatherLevels,
+           this->GatherLevels >= MinimumGatherLevels && this->GatherLevels <= MaximumGatherLevels,
+           "between " + std::to_string(MinimumGatherLevels) + " and " +
+             std::to_string(MaximumGatherLevels)),
+         RangeProblem("GatherFootprint", this->GatherFootprint,
+           this->GatherFootprint >= MinimumGatherFootprint &&
+             this->GatherFootprint <= MaximumGatherFootprint,
+           "between " + FormatLimit(MinimumGatherFootprint) + " and " +
+             FormatLimit(MaximumGatherFootprint)),
          RangeProblem("MemoryLimit", this->MemoryLimit, finiteNonNegative(this->MemoryLimit),
            "finite and >= 0 (0: the available memory)"),
          ChoiceProblem<globalcube::Accuracy>("Accuracy", this->Accuracy),
@@ -429,6 +446,8 @@ globalcube::SolverSettings vtkGlobalCubeRadiosity::MakeSettings(
   settings.RadiosityThreshold = this->RadiosityThreshold;
   settings.LevelFrameBufferSizes = this->LevelFrameBufferSizes;
   settings.FinalGathers = this->FinalGathers;
+  settings.GatherLevels = this->GatherLevels;
+  settings.GatherFootprint = this->GatherFootprint;
   settings.IncidentRadiationEverywhere = this->IncidentRadiationEverywhere != 0;
   return globalcube::ApplyAccuracy(
     static_cast<globalcube::Accuracy>(this->Accuracy), medium, settings);
@@ -479,6 +498,17 @@ std::string vtkGlobalCubeRadiosity::ChooseBackend(const globalcube::Medium& medi
 {
   if (this->Backend == CPU)
   {
+    return std::string();
+  }
+  if (settings.GatherLevels > 1)
+  {
+    const std::string singleLevel = "the OpenGL backend gathers a single level (GatherLevels 1); "
+                                    "the CPU backend runs the multi-level gather";
+    if (this->Backend == OPENGL)
+    {
+      return "Backend OpenGL: " + singleLevel;
+    }
+    choice.Note = "Auto: " + singleLevel;
     return std::string();
   }
   if (!this->SweepBackend)
@@ -559,6 +589,8 @@ vtkGlobalCubeSummary vtkGlobalCubeRadiosity::MakeSummary(const globalcube::Solve
   summary.Effects = result.Effects;
   summary.Accuracy = globalcube::GetChoiceToken(static_cast<globalcube::Accuracy>(this->Accuracy));
   summary.FrameBufferSize = settings.FrameBufferSize;
+  summary.GatherLevels = settings.GatherLevels;
+  summary.GatherFootprint = settings.GatherFootprint;
   summary.ConvergenceTolerance = settings.ConvergenceTolerance;
   summary.Processes = settings.Processes ? settings.Processes->GetNumberOfProcesses() : 1;
   summary.SetFromResult(result);
@@ -612,6 +644,8 @@ void vtkGlobalCubeRadiosity::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "EmissionThreshold: " << this->EmissionThreshold << "\n";
   os << indent << "OpacityThreshold: " << this->OpacityThreshold << "\n";
   os << indent << "RadiosityThreshold: " << this->RadiosityThreshold << "\n";
+  os << indent << "GatherLevels: " << this->GatherLevels << "\n";
+  os << indent << "GatherFootprint: " << this->GatherFootprint << "\n";
   os << indent << "FinalGathers: " << this->FinalGathers << "\n";
   os << indent << "LevelFrameBufferSizes:";
   for (int size : this->LevelFrameBufferSizes)

@@ -235,6 +235,23 @@ public:
 
   ///@{
   /**
+   * The multi-level gather (CPU backend; docs/method.md §2b): beyond a near field a pixel's ray
+   * samples cells of 2^m voxels, coarser with distance, whose transmittance and radiance are
+   * pre-integrated along the six directions of the cube's faces, so that its steps grow with the
+   * logarithm of the grid's size. GatherLevels counts the levels of cells a ray samples, the
+   * voxels included: 1 (the default) is the single-level gather; 1 to 16.
+   * GatherFootprint: a ray samples level m from the distance at which a pixel is 2^m /
+   * GatherFootprint voxels wide; larger is faster and coarser (docs/benchmarks.md). 0.25 to 64;
+   * default 4.
+   */
+  vtkSetMacro(GatherLevels, int);
+  vtkGetMacro(GatherLevels, int);
+  vtkSetMacro(GatherFootprint, double);
+  vtkGetMacro(GatherFootprint, double);
+  ///@}
+
+  ///@{
+  /**
    * FrameBufferSize of the elements of level @p level (0: the voxels, where FrameBufferSize
    * applies unless set here). Unset levels (or 0) use FrameBufferSize / 2^level, at least 2:
    * a coarse element sees a coarse scene (the paper: 64, 32, 16).
@@ -298,7 +315,8 @@ public:
   ///@{
   /**
    * The names of the choices of Backend, Device, Acceleration and Accuracy ("OpenGL"; nullptr
-   * for a number that is no choice), and the limits of FrameBufferSize and FinalGathers: the
+   * for a number that is no choice), and the limits of FrameBufferSize, FinalGathers,
+   * GatherLevels and GatherFootprint: the
    * vocabulary of Settings.h, which the ParaView panel's XML is tested against.
    */
   static const char* GetBackendName(int backend);
@@ -308,6 +326,8 @@ public:
   static const char* GetAccuracyName(int accuracy);
   static int GetMaximumFrameBufferSize() { return globalcube::limits::MaximumFrameBufferSize; }
   static int GetMaximumFinalGathers() { return globalcube::limits::MaximumFinalGathers; }
+  static int GetMaximumGatherLevels() { return globalcube::limits::MaximumGatherLevels; }
+  static double GetMaximumGatherFootprint() { return globalcube::limits::MaximumGatherFootprint; }
   ///@}
 
 protected:
@@ -331,6 +351,8 @@ protected:
   double OpacityThreshold = globalcube::defaults::OpacityThreshold;
   double RadiosityThreshold = globalcube::defaults::RadiosityThreshold;
   int FinalGathers = globalcube::defaults::FinalGathers;
+  int GatherLevels = globalcube::defaults::GatherLevels;
+  double GatherFootprint = globalcube::defaults::GatherFootprint;
   int Accuracy = CUSTOM;
   vtkTypeBool IncidentRadiationEverywhere = 1;
 

@@ -85,6 +85,11 @@ void vtkGlobalCubeSummary::AddToFieldData(vtkFieldData* data) const
   AddString(data, "Effects", this->Effects);
   AddString(data, "Accuracy", this->Accuracy);
   AddNumbers(data, "FrameBufferSize", { static_cast<double>(this->FrameBufferSize) });
+  AddNumbers(data, "GatherLevels", { static_cast<double>(this->GatherLevels) });
+  if (this->GatherLevels > 1)
+  {
+    AddNumbers(data, "GatherFootprint", { this->GatherFootprint });
+  }
   AddNumbers(data, "ConvergenceTolerance", { this->ConvergenceTolerance });
   AddNumbers(data, "Processes", { static_cast<double>(this->Processes) });
   if (!this->LeavesPerLevel.empty())

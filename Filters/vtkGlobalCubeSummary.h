@@ -24,6 +24,10 @@ struct vtkGlobalCubeSummary
   std::string Effects;
   std::string Accuracy; ///< the preset's name ("custom": the properties as set)
   int FrameBufferSize = 0;
+  /// The multi-level gather's settings (GatherPyramid.h; the footprint recorded where
+  /// GatherLevels > 1).
+  int GatherLevels = 1;
+  double GatherFootprint = 0.0;
   /// The processes the sweeps were divided among (DistributedSweep.h).
   int Processes = 1;
   double ConvergenceTolerance = 0.0;

@@ -129,6 +129,17 @@
           <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Accuracy" value="0" />
         </Hints>
       </IntVectorProperty>
+      <IntVectorProperty name="GatherLevels" command="SetGatherLevels" number_of_elements="1" default_values="1" panel_visibility="advanced">
+        <IntRangeDomain name="range" min="1" max="16" />
+        <Documentation>Levels of cells a pixel's ray samples, the voxels counted (CPU backend). Beyond a near field the ray samples cells of 2^m voxels, coarser with distance, whose transmittance and radiance are pre-integrated along the six directions of the cube's faces: its steps grow with the logarithm of the grid's size. 1: every ray samples the voxels (the single-level gather).</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="GatherFootprint" command="SetGatherFootprint" number_of_elements="1" default_values="4" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0.25" max="64" />
+        <Documentation>With GatherLevels above 1: a ray samples cells of 2^m voxels from the distance at which a pixel of the cube is 2^m / GatherFootprint voxels wide. Larger is faster and coarser (what it costs in accuracy: docs/benchmarks.md).</Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="GatherLevels" value="1" inverse="1" />
+        </Hints>
+      </DoubleVectorProperty>
       <DoubleVectorProperty name="Albedo" command="SetAlbedo" number_of_elements="1" default_values="0.5">
         <DoubleRangeDomain name="range" min="0" max="1" />
         <Documentation>Single-scattering albedo where no Albedo array is selected.</Documentation>
@@ -207,6 +218,8 @@
         <Property name="MaximumIterations" />
         <Property name="Acceleration" />
         <Property name="DirectLight" />
+        <Property name="GatherLevels" />
+        <Property name="GatherFootprint" />
       </PropertyGroup>
       <PropertyGroup label="Hierarchy">
         <Property name="HierarchyLevels" />

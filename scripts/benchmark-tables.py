@@ -109,6 +109,20 @@ def flat(name):
                      "balance s", "peak MiB"], rows, ["--:"] * 9)
 
 
+def scale(name):
+    def error(value):
+        return "" if value in ("", "nan") else percent(number(value))
+    rows = [
+        [r["scene"], r["size"], r["gather"], decimals(3)(r["seconds_per_step"]),
+         significant(4)(r["rays_per_step"]), decimals(1)(r["steps_per_ray"]),
+         significant(4)(r["rays_per_second"]), decimals(3)(r["balance_seconds"]),
+         decimals(1)(r["peak_mib"]), error(r["g_error_rms"]), error(r["g_error_max"])]
+        for r in read(name)
+    ]
+    return markdown(["scene", "size", "gather", "s/step", "rays/step", "steps/ray", "rays/s", "balance s",
+                     "peak MiB", "G error (eq. 35)", "G max error"], rows, [":--", "--:", ":--"] + ["--:"] * 8)
+
+
 def backends(name):
     data = read(name)
     devices = {r["backend"]: r["device"] for r in data}
@@ -404,6 +418,7 @@ def effects_tests(name):
 
 KINDS = {
     "flat": flat,
+    "scale": scale,
     "backends": backends,
     "threshold": threshold,
     "framebuffer": framebuffer,

@@ -17,6 +17,7 @@ add_executable(globalcube-bench
   MonteCarloStudy.cxx
   MpiStudy.cxx
   RayMarchLimit.cxx
+  ScaleStudy.cxx
   Study.cxx
   StudyOptions.cxx
   SweepStudies.cxx

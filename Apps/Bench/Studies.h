@@ -12,7 +12,8 @@
  * - `effects` (EffectsStudy.cxx): each shortcut of the effects analysis against the full model;
  * - `montecarlo` (MonteCarloStudy.cxx): the global cube against the Monte Carlo walk, in error
  *   and time;
- * - `mpi` (MpiStudy.cxx): strong scaling of the run divided among MPI ranks.
+ * - `mpi` (MpiStudy.cxx): strong scaling of the run divided among MPI ranks;
+ * - `scale` (ScaleStudy.cxx): the single-level and the multi-level gather as the grid grows.
  */
 #ifndef globalcube_bench_Studies_h
 #define globalcube_bench_Studies_h
@@ -31,6 +32,7 @@ void AddAccuracyStudy(CLI::App& program);
 void AddEffectsStudy(CLI::App& program);
 void AddMonteCarloStudy(CLI::App& program);
 void AddMpiStudy(CLI::App& program);
+void AddScaleStudy(CLI::App& program);
 
 } // namespace bench
 } // namespace globalcube

@@ -27,5 +27,6 @@ int main(int argc, char* argv[])
   bench::AddEffectsStudy(program);
   bench::AddMonteCarloStudy(program);
   bench::AddMpiStudy(program);
+  bench::AddScaleStudy(program);
   return cli::RunCommandLine(program, argc, argv);
 }

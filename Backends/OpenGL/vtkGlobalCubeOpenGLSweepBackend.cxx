@@ -953,6 +953,10 @@ std::unique_ptr<globalcube::SweepOperator> vtkGlobalCubeOpenGLSweepBackend::Crea
   {
     throw std::runtime_error(unsupported);
   }
+  if (context.Pyramid)
+  {
+    throw std::runtime_error("the OpenGL backend gathers a single level: GatherLevels must be 1");
+  }
   return std::unique_ptr<globalcube::SweepOperator>(new GpuSweep(
     this->Window, this->Description, context, static_cast<std::size_t>(this->AtlasMemory) << 20));
 }

@@ -4,7 +4,8 @@ set(_gc_physics_tests
   TestReferenceSolutions
   TestInvariants)
 foreach (_gc_test IN LISTS _gc_physics_tests ITEMS TestHierarchicalSolver TestHardCases
-    TestRandomizedCases TestRadiosityProgress TestSmallSources TestMonteCarloAgreement)
+    TestRandomizedCases TestRadiosityProgress TestSmallSources TestMonteCarloAgreement
+    TestMultiLevelGather)
   _gc_add_gtest(${_gc_test} LIBRARIES GlobalCube::Core GlobalCube::Filters VTK::CommonCore
     VTK::CommonDataModel VTK::CommonExecutionModel)
   vtk_module_autoinit(TARGETS ${_gc_test} MODULES GlobalCube::Filters GlobalCube::BackendOpenGL)
@@ -29,6 +30,8 @@ _gc_discover_tests(TestHierarchicalSolver SUFFIX .OpenGL TIMEOUT 900 LABEL openg
 _gc_discover_tests(TestSmallSources TIMEOUT 900 LABEL physics)
 _gc_discover_tests(TestSmallSources SUFFIX .OpenGL TIMEOUT 900 LABEL opengl HEADLESS
   ENVIRONMENT GLOBALCUBE_TEST_BACKEND=opengl)
+# The multi-level gather (CPU backend).
+_gc_discover_tests(TestMultiLevelGather TIMEOUT 900 LABEL physics)
 # The global cube against the Monte Carlo walk of the same medium, on both backends.
 _gc_discover_tests(TestMonteCarloAgreement TIMEOUT 900 LABEL physics)
 _gc_discover_tests(TestMonteCarloAgreement SUFFIX .OpenGL TIMEOUT 900 LABEL opengl HEADLESS

@@ -24,7 +24,7 @@ def parse(text, kind):
 # Names of the settings whose choices the filter names (vtkGlobalCubeRadiosity.Get<Setting>Name).
 NAMED_CHOICES = {"Backend", "Device", "Acceleration", "DirectLight", "Accuracy"}
 # Ranges that are limits of Settings.h (vtkGlobalCubeRadiosity.GetMaximum<Property>).
-LIMITED = {"FrameBufferSize", "FinalGathers"}
+LIMITED = {"FrameBufferSize", "FinalGathers", "GatherLevels", "GatherFootprint"}
 
 tree = ElementTree.parse(sys.argv[1])
 for proxy in tree.iter("SourceProxy"):
@@ -52,10 +52,10 @@ for proxy in tree.iter("SourceProxy"):
             check(entries == expected,
                   "%s: the panel lists %s, the settings %s" % (name, entries, expected))
         if name in LIMITED:
-            limits = element.find("IntRangeDomain")
+            limits = element.find("IntRangeDomain" if kind is int else "DoubleRangeDomain")
             maximum = getattr(type(algorithm), "GetMaximum%s" % name)()
-            check(limits is not None and int(limits.get("max")) == maximum,
-                  "%s: the panel's maximum is not the settings' %d" % (name, maximum))
+            check(limits is not None and kind(limits.get("max")) == maximum,
+                  "%s: the panel's maximum is not the settings' %s" % (name, maximum))
 
 # Every enumeration of the filter's panel is one of the named settings (no hand-kept list).
 radiosity = next(p for p in tree.iter("SourceProxy") if p.get("name") == "GlobalCubeRadiosity")

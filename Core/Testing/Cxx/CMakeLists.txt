@@ -1,10 +1,10 @@
 # Unit tests of the core (GoogleTest alone, no pipeline, no OpenGL): tables, cell model, medium,
 # Haar pyramid, the hierarchy's element tree and oracles, Monte Carlo, the conservative gather,
 # the effects analysis, the progress of a run, the direct light and its first scattering, the
-# voxel means of G.
+# voxel means of G, the multi-level gather's coarse levels and rays.
 foreach (test IN ITEMS TestCubeTables TestCellModel TestMedium TestMonteCarlo TestHaarPyramid
     TestElementTree TestRefinementOracles TestTransportBalance TestEffects TestProgressPlan
-    TestDirectLight TestFirstScattering TestVoxelMeans)
+    TestDirectLight TestFirstScattering TestVoxelMeans TestGatherPyramid)
   _gc_add_gtest(${test} LIBRARIES GlobalCube::Core)
   _gc_discover_tests(${test} TIMEOUT 900)
 endforeach ()
