@@ -61,13 +61,16 @@ struct Discretisation
     {
       this->Pyramid = std::make_unique<GatherPyramid>(this->TheMedium, frameBufferSize, gather);
     }
-    for (int k = 0; k < this->Tables.GetNumberOfPixels(); ++k)
-    {
-      this->StepsPerReceiver += 1.0 + 0.5 * this->Tables.GetTemplateLength(k);
-    }
     if (this->Pyramid && this->Pyramid->GetNumberOfLevels() > 0)
     {
       this->StepsPerReceiver = this->EstimateMultiLevelSteps();
+    }
+    else
+    {
+      for (int k = 0; k < this->Tables.GetNumberOfPixels(); ++k)
+      {
+        this->StepsPerReceiver += 1.0 + 0.5 * this->Tables.GetTemplateLength(k);
+      }
     }
   }
   Discretisation(const Discretisation&) = delete;

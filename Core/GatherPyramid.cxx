@@ -126,8 +126,6 @@ GatherPyramid::GatherPyramid(const Medium& medium, int resolution, const GatherS
     }
     kinds[v] = blocks ? Blocks : Clear;
   }
-  std::array<int, 3> childExtent = this->VoxelExtent;
-  int childScale = 1;
   for (int m = 1; m <= levels; ++m)
   {
     Level level;
@@ -144,7 +142,8 @@ GatherPyramid::GatherPyramid(const Medium& medium, int resolution, const GatherS
     const std::size_t cells = level.GetNumberOfCells();
     level.Opacity.assign(cells * 3 * channels, 0.0);
     std::vector<std::uint8_t> parentKinds(cells, 0);
-    ForEachColumn(level.Extent, childExtent, childScale, this->VoxelExtent,
+    const Level& child = this->GetLevel(m - 1);
+    ForEachColumn(level.Extent, child.Extent, child.Scale, this->VoxelExtent,
       [&](std::size_t parent, int a, std::ptrdiff_t front, std::ptrdiff_t back, double weight)
       {
         // Every child is in one column along x.
@@ -188,8 +187,6 @@ GatherPyramid::GatherPyramid(const Medium& medium, int resolution, const GatherS
     std::transform(parentKinds.begin(), parentKinds.end(), level.Split.begin(),
       [](std::uint8_t kind) { return kind == (Blocks | Clear) ? 1 : 0; });
     kinds = std::move(parentKinds);
-    childExtent = level.Extent;
-    childScale = level.Scale;
     this->Levels.push_back(std::move(level));
   }
 }
@@ -205,62 +202,71 @@ double GatherPyramid::ChildOpacity(int m, std::ptrdiff_t child, int a, int c) co
   return this->GetLevel(m).Opacity[(static_cast<std::size_t>(child) * 3 + a) * channels + c];
 }
 
+template <class Composite>
+void GatherPyramid::ForEachComposite(int m, Composite&& composite) const
+{
+  const Level& child = this->GetLevel(m - 1);
+  ForEachColumn(this->GetLevel(m).Extent, child.Extent, child.Scale, this->VoxelExtent,
+    [&](std::size_t parent, int a, std::ptrdiff_t front, std::ptrdiff_t back, double weight)
+    {
+      for (int c = 0; c < this->Channels; ++c)
+      {
+        const double frontOpacity = this->ChildOpacity(m - 1, front, a, c);
+        const double backOpacity = back < 0 ? 0.0 : this->ChildOpacity(m - 1, back, a, c);
+        for (int side = 0; side < 2; ++side)
+        {
+          // Face 2a is seen by rays travelling towards +a: the lower child is in front.
+          const bool backFirst = side == 1 && back >= 0;
+          composite(parent, 2 * a + side, c, weight, backFirst ? back : front,
+            backFirst ? backOpacity : frontOpacity, backFirst ? front : back,
+            backFirst ? frontOpacity : backOpacity);
+        }
+      }
+    });
+}
+
+double GatherPyramid::FaceOpacity(int m, std::size_t n) const
+{
+  // n = (cell * FaceCount + f) * channels + c; the opacity of f's axis.
+  const std::size_t channels = static_cast<std::size_t>(this->Channels);
+  const std::size_t cell = n / (FaceCount * channels);
+  const int axis = static_cast<int>(n / channels % FaceCount) / 2;
+  return this->GetLevel(m).Opacity[(cell * 3 + axis) * channels + n % channels];
+}
+
 void GatherPyramid::Show(const float* shown, Radiance& radiance) const
 {
   const std::size_t channels = static_cast<std::size_t>(this->Channels);
   radiance.resize(static_cast<std::size_t>(this->GetNumberOfLevels()));
-  std::array<int, 3> childExtent = this->VoxelExtent;
-  int childScale = 1;
   // Level m composites the light L_f of level m - 1 (of the voxels: (1 - T_a) S_f); every level
   // holds L_f until the next is built from it, then M_f = L_f / (1 - T_a).
   for (int m = 1; m <= this->GetNumberOfLevels(); ++m)
   {
-    const Level& level = this->GetLevel(m);
     std::vector<float>& light = radiance[static_cast<std::size_t>(m - 1)];
-    light.assign(level.GetNumberOfCells() * FaceCount * channels, 0.0f);
+    light.assign(this->GetLevel(m).GetNumberOfCells() * FaceCount * channels, 0.0f);
     const auto childLight = [&](std::ptrdiff_t child, int f, int c, double opacity) -> double
     {
       const std::size_t n = (static_cast<std::size_t>(child) * FaceCount + f) * channels + c;
       return m == 1 ? opacity * shown[n] : radiance[static_cast<std::size_t>(m - 2)][n];
     };
-    ForEachColumn(level.Extent, childExtent, childScale, this->VoxelExtent,
-      [&](std::size_t parent, int a, std::ptrdiff_t front, std::ptrdiff_t back, double weight)
+    this->ForEachComposite(m,
+      [&](std::size_t parent, int f, int c, double weight, std::ptrdiff_t near, double nearOpacity,
+        std::ptrdiff_t far, double farOpacity)
       {
-        for (int c = 0; c < this->Channels; ++c)
+        double column = childLight(near, f, c, nearOpacity);
+        if (far >= 0)
         {
-          const double frontOpacity = this->ChildOpacity(m - 1, front, a, c);
-          const double backOpacity = back < 0 ? 0.0 : this->ChildOpacity(m - 1, back, a, c);
-          for (int side = 0; side < 2; ++side)
-          {
-            // Face 2a is seen by rays travelling towards +a: the lower child is in front.
-            const int f = 2 * a + side;
-            const bool backFirst = side == 1 && back >= 0;
-            const std::ptrdiff_t near = backFirst ? back : front;
-            const double nearOpacity = backFirst ? backOpacity : frontOpacity;
-            double column = childLight(near, f, c, nearOpacity);
-            if (back >= 0)
-            {
-              const std::ptrdiff_t far = backFirst ? front : back;
-              column +=
-                (1.0 - nearOpacity) * childLight(far, f, c, backFirst ? frontOpacity : backOpacity);
-            }
-            light[(parent * FaceCount + f) * channels + c] += static_cast<float>(weight * column);
-          }
+          column += (1.0 - nearOpacity) * childLight(far, f, c, farOpacity);
         }
+        light[(parent * FaceCount + f) * channels + c] += static_cast<float>(weight * column);
       });
-    childExtent = level.Extent;
-    childScale = level.Scale;
   }
   for (int m = 1; m <= this->GetNumberOfLevels(); ++m)
   {
-    const Level& level = this->GetLevel(m);
     std::vector<float>& light = radiance[static_cast<std::size_t>(m - 1)];
     for (std::size_t n = 0; n < light.size(); ++n)
     {
-      // n = (cell * FaceCount + f) * channels + c; the opacity of f's axis.
-      const std::size_t cell = n / (FaceCount * channels);
-      const int axis = static_cast<int>(n / channels % FaceCount) / 2;
-      const double opacity = level.Opacity[(cell * 3 + axis) * channels + n % channels];
+      const double opacity = this->FaceOpacity(m, n);
       light[n] = opacity > 0.0 ? static_cast<float>(light[n] / opacity) : 0.0f;
     }
   }
@@ -275,57 +281,40 @@ void GatherPyramid::ShowTransposed(
   std::vector<double> above;
   for (int m = this->GetNumberOfLevels(); m >= 1; --m)
   {
-    const Level& level = this->GetLevel(m);
     const std::vector<double>& own = weights[static_cast<std::size_t>(m - 1)];
     std::vector<double> light(own.size(), 0.0);
     for (std::size_t n = 0; n < own.size(); ++n)
     {
-      const std::size_t cell = n / (FaceCount * channels);
-      const int axis = static_cast<int>(n / channels % FaceCount) / 2;
-      const double opacity = level.Opacity[(cell * 3 + axis) * channels + n % channels];
+      const double opacity = this->FaceOpacity(m, n);
       light[n] = (opacity > 0.0 ? own[n] / opacity : 0.0) + (above.empty() ? 0.0 : above[n]);
     }
-    const std::array<int, 3> childExtent =
-      m == 1 ? this->VoxelExtent : this->GetLevel(m - 1).Extent;
-    const int childScale = m == 1 ? 1 : this->GetLevel(m - 1).Scale;
     std::vector<double> below;
     if (m > 1)
     {
       below.assign(this->GetLevel(m - 1).GetNumberOfCells() * FaceCount * channels, 0.0);
     }
-    ForEachColumn(level.Extent, childExtent, childScale, this->VoxelExtent,
-      [&](std::size_t parent, int a, std::ptrdiff_t front, std::ptrdiff_t back, double weight)
+    // The transpose of childLight in Show: the voxels' light is (1 - T_a) S_f.
+    const auto add = [&](std::ptrdiff_t child, int f, int c, double opacity, double value)
+    {
+      const std::size_t n = (static_cast<std::size_t>(child) * FaceCount + f) * channels + c;
+      if (m == 1)
       {
-        for (int c = 0; c < this->Channels; ++c)
+        collection[n] += opacity * value;
+      }
+      else
+      {
+        below[n] += value;
+      }
+    };
+    this->ForEachComposite(m,
+      [&](std::size_t parent, int f, int c, double weight, std::ptrdiff_t near, double nearOpacity,
+        std::ptrdiff_t far, double farOpacity)
+      {
+        const double seen = weight * light[(parent * FaceCount + f) * channels + c];
+        add(near, f, c, nearOpacity, seen);
+        if (far >= 0)
         {
-          const double frontOpacity = this->ChildOpacity(m - 1, front, a, c);
-          const double backOpacity = back < 0 ? 0.0 : this->ChildOpacity(m - 1, back, a, c);
-          for (int side = 0; side < 2; ++side)
-          {
-            const int f = 2 * a + side;
-            const double seen = weight * light[(parent * FaceCount + f) * channels + c];
-            const bool backFirst = side == 1 && back >= 0;
-            const auto add = [&](std::ptrdiff_t child, double childOpacity, double value)
-            {
-              const std::size_t n =
-                (static_cast<std::size_t>(child) * FaceCount + f) * channels + c;
-              if (m == 1)
-              {
-                collection[n] += childOpacity * value;
-              }
-              else
-              {
-                below[n] += value;
-              }
-            };
-            add(backFirst ? back : front, backFirst ? backOpacity : frontOpacity, seen);
-            if (back >= 0)
-            {
-              const double nearOpacity = backFirst ? backOpacity : frontOpacity;
-              add(backFirst ? front : back, backFirst ? frontOpacity : backOpacity,
-                (1.0 - nearOpacity) * seen);
-            }
-          }
+          add(far, f, c, farOpacity, (1.0 - nearOpacity) * seen);
         }
       });
     above = std::move(below);

@@ -119,6 +119,17 @@ public:
 private:
   /// The opacity 1 - T_a of child @p child (of level @p m, voxel where m is 0) along axis @p a.
   double ChildOpacity(int m, std::ptrdiff_t child, int a, int c) const;
+  /// The opacity of face value @p n's axis on level @p m ((cell * 6 + f) * channels + c).
+  double FaceOpacity(int m, std::size_t n) const;
+  /**
+   * Calls @p composite(parent, f, c, weight, near, nearOpacity, far, farOpacity) for every cell
+   * of level @p m, face f, channel c and column of its children along f's axis: the column's share
+   * of the cell's cross-section, its child nearer a viewer on f's side and the one behind it (-1
+   * where there is none), with their opacities along the axis. Show composites these pairs,
+   * ShowTransposed walks them backwards.
+   */
+  template <class Composite>
+  void ForEachComposite(int m, Composite&& composite) const;
 
   const Medium& TheMedium;
   int Channels = 1;

@@ -98,93 +98,158 @@ inline std::uint32_t EnteredAxes(const CoarseRay& ray, const GatherPyramid::Leve
   return mask;
 }
 
+/// The state of a walk through the cells of one level: a 3D DDA along a CoarseRay.
+struct CellWalk
+{
+  int At[3];       ///< the cell's index along each axis
+  double Next[3];  ///< the distance at which the ray leaves it across each axis
+  double Delta[3]; ///< a cell's length along the ray across each axis
+  std::ptrdiff_t Cell = 0;
+
+  /// The cell of @p level that holds @p ray's point at distance @p t; false where that lies on
+  /// the grid's boundary (no cell).
+  bool Start(
+    const GatherPyramid::Level& level, const CoarseRay& ray, const PixelWalk& walk, double t)
+  {
+    constexpr double Never = std::numeric_limits<double>::infinity();
+    this->Cell = 0;
+    for (int a = 0; a < 3; ++a)
+    {
+      this->At[a] = ray.CellAlong(a, t, level.InverseSize[a]);
+      if (this->At[a] < 0 || this->At[a] >= level.Extent[a])
+      {
+        return false;
+      }
+      this->Cell += this->At[a] * level.Stride[a];
+      const int sign = walk.Sign[a];
+      this->Next[a] = sign == 0
+        ? Never
+        : ray.Reach(a, (sign > 0 ? this->At[a] + 1 : this->At[a]) * level.Size[a]);
+      this->Delta[a] = sign == 0 ? Never : level.Size[a] * std::fabs(ray.Inverse[a]);
+    }
+    return true;
+  }
+
+  double Exit() const { return std::min(this->Next[0], std::min(this->Next[1], this->Next[2])); }
+
+  /**
+   * Step into the next cell, across the axes whose boundary the ray reaches at @p exit (Exit),
+   * which @p entered gets; false where the ray leaves the grid there (round-off may put the
+   * grid's boundary a little behind the last cell's). @p intoParent gets whether the ray enters
+   * a new cell of the level above.
+   */
+  bool Cross(const GatherPyramid::Level& level, const PixelWalk& walk, double exit,
+    std::uint32_t& entered, bool& intoParent)
+  {
+    entered = 0;
+    intoParent = false;
+    for (int a = 0; a < 3; ++a)
+    {
+      if (this->Next[a] <= exit)
+      {
+        const int sign = walk.Sign[a];
+        entered |= 1u << a;
+        this->At[a] += sign;
+        if (this->At[a] < 0 || this->At[a] >= level.Extent[a])
+        {
+          return false;
+        }
+        this->Cell += sign * level.Stride[a];
+        this->Next[a] += this->Delta[a];
+        intoParent = intoParent || (this->At[a] & 1) == (sign > 0 ? 0 : 1);
+      }
+    }
+    return true;
+  }
+
+  /// The same ray's walk through the cells of @p parent, the level above, from where it is.
+  void Up(const GatherPyramid::Level& parent, const PixelWalk& walk)
+  {
+    this->Cell = 0;
+    for (int a = 0; a < 3; ++a)
+    {
+      // The parent's boundary ahead is the child's where the child is the parent's far half.
+      const bool farHalf = (this->At[a] & 1) == (walk.Sign[a] > 0 ? 1 : 0);
+      this->Next[a] += walk.Sign[a] != 0 && !farHalf ? this->Delta[a] : 0.0;
+      this->Delta[a] *= 2.0;
+      this->At[a] >>= 1;
+      this->Cell += this->At[a] * parent.Stride[a];
+    }
+  }
+};
+
+template <class VisitVoxel, class VisitCell>
+bool WalkSpan(const GatherPyramid& pyramid, const PixelWalk& walk, const CoarseRay& ray, int m,
+  double t, double end, std::uint32_t entered, VisitVoxel& visitVoxel, VisitCell& visitCell,
+  long& steps);
+
+/**
+ * Visit cell @p cell of level @p m (0: a voxel) from distance @p t to @p stop, where @p ray
+ * enters it across the axes @p entered (or UnknownAxes): a voxel by @p visitVoxel(q, chord,
+ * share) (WalkRay's, with the shares of the faces it enters by), a split cell as its children
+ * (WalkSpan), a coarse cell by @p visitCell(m, cell, chord). Counts the visits in @p steps;
+ * returns false where a visit stopped the walk.
+ */
+template <class VisitVoxel, class VisitCell>
+bool VisitLevelCell(const GatherPyramid& pyramid, const PixelWalk& walk, const CoarseRay& ray,
+  int m, std::ptrdiff_t cell, double t, double stop, std::uint32_t entered, VisitVoxel& visitVoxel,
+  VisitCell& visitCell, long& steps)
+{
+  const GatherPyramid::Level& level = pyramid.GetLevel(m);
+  if (m == 0)
+  {
+    ++steps;
+    entered = entered == UnknownAxes ? EnteredAxes(ray, level, t) : entered;
+    return visitVoxel(cell, static_cast<float>(stop - t), walk.EntryShare[entered]);
+  }
+  if (level.Split[static_cast<std::size_t>(cell)])
+  {
+    return WalkSpan(pyramid, walk, ray, m - 1, t, stop, entered, visitVoxel, visitCell, steps);
+  }
+  ++steps;
+  return visitCell(m, cell, static_cast<float>(stop - t));
+}
+
 /**
  * Walk @p ray through the cells of level @p m (0: the voxels) of @p pyramid from distance @p t,
- * where it enters a cell across the axes @p entered (or UnknownAxes), to distance @p end: a split
- * cell as its
- * children, a voxel by @p visitVoxel(q, chord, share) (WalkRay's, with the shares of the faces it
- * enters by), a coarse cell by @p visitCell(m, cell, chord). Counts the visits in @p steps;
- * returns false where a visit stopped the walk.
+ * where it enters a cell across the axes @p entered (or UnknownAxes), to distance @p end, each
+ * cell as VisitLevelCell does. Returns false where a visit stopped the walk.
  */
 template <class VisitVoxel, class VisitCell>
 bool WalkSpan(const GatherPyramid& pyramid, const PixelWalk& walk, const CoarseRay& ray, int m,
   double t, double end, std::uint32_t entered, VisitVoxel& visitVoxel, VisitCell& visitCell,
   long& steps)
 {
-  constexpr double Never = std::numeric_limits<double>::infinity();
   const GatherPyramid::Level& level = pyramid.GetLevel(m);
-  int at[3];
-  double next[3];
-  double delta[3];
-  std::ptrdiff_t cell = 0;
-  for (int a = 0; a < 3; ++a)
+  CellWalk cells;
+  if (!cells.Start(level, ray, walk, t))
   {
-    at[a] = ray.CellAlong(a, t, level.InverseSize[a]);
-    if (at[a] < 0 || at[a] >= level.Extent[a])
-    {
-      return true; // on the grid's boundary
-    }
-    cell += at[a] * level.Stride[a];
-    const int sign = walk.Sign[a];
-    next[a] = sign == 0 ? Never : ray.Reach(a, (sign > 0 ? at[a] + 1 : at[a]) * level.Size[a]);
-    delta[a] = sign == 0 ? Never : level.Size[a] * std::fabs(ray.Inverse[a]);
+    return true; // on the grid's boundary
   }
   for (;;)
   {
-    const double exit = std::min(next[0], std::min(next[1], next[2]));
+    const double exit = cells.Exit();
     const double stop = std::min(exit, end);
-    if (stop > t)
+    if (stop > t &&
+      !VisitLevelCell(
+        pyramid, walk, ray, m, cells.Cell, t, stop, entered, visitVoxel, visitCell, steps))
     {
-      bool going;
-      if (m == 0)
-      {
-        ++steps;
-        entered = entered == UnknownAxes ? EnteredAxes(ray, level, t) : entered;
-        going = visitVoxel(cell, static_cast<float>(stop - t), walk.EntryShare[entered]);
-      }
-      else if (level.Split[static_cast<std::size_t>(cell)])
-      {
-        going = WalkSpan(pyramid, walk, ray, m - 1, t, stop, entered, visitVoxel, visitCell, steps);
-      }
-      else
-      {
-        ++steps;
-        going = visitCell(m, cell, static_cast<float>(stop - t));
-      }
-      if (!going)
-      {
-        return false;
-      }
+      return false;
     }
     t = stop;
-    if (exit >= end)
+    bool intoParent = false;
+    if (exit >= end || !cells.Cross(level, walk, exit, entered, intoParent))
     {
       return true;
-    }
-    entered = 0;
-    for (int a = 0; a < 3; ++a)
-    {
-      if (next[a] <= exit)
-      {
-        entered |= 1u << a;
-        at[a] += walk.Sign[a];
-        // Round-off may put the grid's boundary a little behind the last cell's.
-        if (at[a] < 0 || at[a] >= level.Extent[a])
-        {
-          return true;
-        }
-        cell += walk.Sign[a] * level.Stride[a];
-        next[a] += delta[a];
-      }
     }
   }
 }
 
 /**
  * Walk the coarse levels of @p pyramid along @p ray from distance @p from on (a boundary of a
- * level-1 cell), visiting as WalkSpan does; level m goes on until the ray, beyond the distance
- * level m + 1 starts at, enters a new level-(m + 1) cell, and level m + 1 goes on from there.
- * Returns the voxels and cells visited.
+ * level-1 cell), visiting as VisitLevelCell does; level m goes on until the ray, beyond the
+ * distance level m + 1 starts at, enters a new level-(m + 1) cell, and level m + 1 goes on from
+ * there. Returns the voxels and cells visited.
  */
 template <class VisitVoxel, class VisitCell>
 long WalkCells(const GatherPyramid& pyramid, const PixelWalk& walk, const CoarseRay& ray,
@@ -208,84 +273,35 @@ long WalkCells(const GatherPyramid& pyramid, const PixelWalk& walk, const Coarse
   const GatherPyramid::Level* level = &pyramid.GetLevel(m);
   double up = m < levels ? pyramid.GetLevel(m + 1).Start : Never;
   double t = from;
-  int at[3];
-  double next[3];
-  double delta[3];
-  std::ptrdiff_t cell = 0;
-  for (int a = 0; a < 3; ++a)
+  CellWalk cells;
+  if (!cells.Start(*level, ray, walk, t))
   {
-    at[a] = ray.CellAlong(a, t, level->InverseSize[a]);
-    if (at[a] < 0 || at[a] >= level->Extent[a])
-    {
-      return 0; // on the grid's boundary
-    }
-    cell += at[a] * level->Stride[a];
-    const int sign = walk.Sign[a];
-    next[a] = sign == 0 ? Never : ray.Reach(a, (sign > 0 ? at[a] + 1 : at[a]) * level->Size[a]);
-    delta[a] = sign == 0 ? Never : level->Size[a] * std::fabs(ray.Inverse[a]);
+    return 0; // on the grid's boundary
   }
   long steps = 0;
   std::uint32_t entered = UnknownAxes;
   for (;;)
   {
-    const double exit = std::min(next[0], std::min(next[1], next[2]));
+    const double exit = cells.Exit();
     const double stop = std::min(exit, leave);
-    if (stop > t)
-    {
-      bool going;
-      if (level->Split[static_cast<std::size_t>(cell)])
-      {
-        going = WalkSpan(pyramid, walk, ray, m - 1, t, stop, entered, visitVoxel, visitCell, steps);
-      }
-      else
-      {
-        ++steps;
-        going = visitCell(m, cell, static_cast<float>(stop - t));
-      }
-      if (!going)
-      {
-        return steps;
-      }
-    }
-    t = stop;
-    if (exit >= leave)
+    if (stop > t &&
+      !VisitLevelCell(
+        pyramid, walk, ray, m, cells.Cell, t, stop, entered, visitVoxel, visitCell, steps))
     {
       return steps;
     }
-    entered = 0;
-    bool intoParent = false; // whether the ray enters a new cell of level m + 1
-    for (int a = 0; a < 3; ++a)
+    t = stop;
+    bool intoParent = false;
+    if (exit >= leave || !cells.Cross(*level, walk, exit, entered, intoParent))
     {
-      if (next[a] <= exit)
-      {
-        const int sign = walk.Sign[a];
-        entered |= 1u << a;
-        at[a] += sign;
-        // Round-off may put the grid's boundary a little behind the last cell's.
-        if (at[a] < 0 || at[a] >= level->Extent[a])
-        {
-          return steps;
-        }
-        cell += sign * level->Stride[a];
-        next[a] += delta[a];
-        intoParent = intoParent || (at[a] & 1) == (sign > 0 ? 0 : 1);
-      }
+      return steps;
     }
     if (intoParent && t >= up)
     {
-      // The parent's boundary ahead is the child's where the child is the parent's far half.
       ++m;
       level = &pyramid.GetLevel(m);
       up = m < levels ? pyramid.GetLevel(m + 1).Start : Never;
-      cell = 0;
-      for (int a = 0; a < 3; ++a)
-      {
-        const bool farHalf = (at[a] & 1) == (walk.Sign[a] > 0 ? 1 : 0);
-        next[a] += walk.Sign[a] != 0 && !farHalf ? delta[a] : 0.0;
-        delta[a] *= 2.0;
-        at[a] >>= 1;
-        cell += at[a] * level->Stride[a];
-      }
+      cells.Up(*level, walk);
     }
   }
 }
