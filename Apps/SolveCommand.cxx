@@ -130,7 +130,7 @@ void AddSolveCommand(CLI::App& program)
     filter->GetMaximumIterations(), "sweeps at most")
     ->check(AtLeast(1));
   AddSetting(*solve, "--gather-levels", filter, &Filter::SetGatherLevels, filter->GetGatherLevels(),
-    "levels of cells a ray samples, the voxels counted (1: single-level; CPU backend)")
+    "levels of cells a ray samples, the voxels counted (1: single-level)")
     ->check(Between(limits::MinimumGatherLevels, limits::MaximumGatherLevels));
   AddSetting(*solve, "--gather-footprint", filter, &Filter::SetGatherFootprint,
     filter->GetGatherFootprint(),

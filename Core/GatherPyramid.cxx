@@ -115,6 +115,7 @@ GatherPyramid::GatherPyramid(const Medium& medium, int resolution, const GatherS
   constexpr std::uint8_t Blocks = 1;
   constexpr std::uint8_t Clear = 2;
   const double thinnest = std::min(this->Spacing[0], std::min(this->Spacing[1], this->Spacing[2]));
+  this->GrazingChord = GatherSchedule::GrazingChord * thinnest;
   std::vector<std::uint8_t> kinds(medium.GetNumberOfVoxels());
   for (std::size_t v = 0; v < kinds.size(); ++v)
   {

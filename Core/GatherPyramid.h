@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 /**
  * @file GatherPyramid.h
- * The coarse levels of the multi-level gather (docs/method.md §2b): beyond a near field a pixel's
+ * The coarse levels of the multi-level gather (docs/method.md §3b): beyond a near field a pixel's
  * ray samples cells of 2^m x 2^m x 2^m voxels that represent transport, not averages.
  *
  * A coarse cell is seen along the six directions of the cube's faces (the "anisotropic voxels" of
@@ -54,6 +54,16 @@ struct GatherSchedule
   static constexpr double NearestCoarse = 2.0;
   /// The optical thickness from which a voxel blocks (GatherPyramid: split cells).
   static constexpr double BlockingDepth = 1.0;
+  /**
+   * A crossing of a cell shorter than this (of the smallest voxel edge) grazes it and is not
+   * composited: a ray through a cell's edge or corner crosses its planes at one point, which a walk
+   * in float precision (the OpenGL backend's) resolves as crossings a round-off apart, and the cell
+   * between them may block. The cell the ray enters next is entered across the planes the ray is
+   * on there (OnPlane).
+   */
+  static constexpr double GrazingChord = 1e-3;
+  /// A ray's position within this (of a voxel's edge) of a voxel plane is on that plane.
+  static constexpr double OnPlane = 1e-3;
 };
 
 class GatherPyramid
@@ -99,6 +109,8 @@ public:
   int GetNumberOfChannels() const { return this->Channels; }
   const std::array<double, 3>& GetSpacing() const { return this->Spacing; }
   const std::array<int, 3>& GetVoxelExtent() const { return this->VoxelExtent; }
+  /// GatherSchedule::GrazingChord in world units.
+  double GetGrazingChord() const { return this->GrazingChord; }
 
   /// Per coarse level (index m - 1), per cell, face and channel ((cell * 6 + f) * channels + c):
   /// the radiances M_f the rays see.
@@ -135,6 +147,7 @@ private:
   int Channels = 1;
   std::array<double, 3> Spacing = { 1.0, 1.0, 1.0 };
   std::array<int, 3> VoxelExtent = { 0, 0, 0 };
+  double GrazingChord = 0.0;
   std::vector<Level> Levels; ///< the voxels first
 };
 

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 /**
  * @file MultiLevelRay.h
- * The walk of a multi-level gather's ray (docs/method.md §2b): the pixel's traversal template
+ * The walk of a multi-level gather's ray (docs/method.md §3b): the pixel's traversal template
  * through the voxels of the near field, then the cells of each coarse level of a GatherPyramid
  * over the distances its schedule gives that level, a cone-like march whose steps per ray grow
  * with the logarithm of the grid's size. The CPU sweep composites it, the transport balance
@@ -74,23 +74,21 @@ inline double LevelExit(const GatherPyramid& pyramid, int m, const CoarseRay& ra
   return CellExit(above, ray, above.Start);
 }
 
-/// The axes a ray enters a cell across where its walk has not followed them (EnteredAxes).
-constexpr std::uint32_t UnknownAxes = 8;
-
 /**
  * The axes (bit a: axis a) across which @p ray, at distance @p t on a boundary of the voxels
- * (@p voxels, level 0 of a pyramid), enters the next voxel: those whose voxel planes it is on.
+ * (@p voxels, level 0 of a pyramid), enters the next voxel: those whose voxel planes it is on
+ * (GatherSchedule::OnPlane). Found from the position, not from the walk's crossings, so that a
+ * ray through an edge or a corner enters across all its planes however round-off orders them.
  */
 inline std::uint32_t EnteredAxes(const CoarseRay& ray, const GatherPyramid::Level& voxels, double t)
 {
-  constexpr double OnPlane = 1e-6; // of a voxel's edge
   std::uint32_t mask = 0;
   for (int a = 0; a < 3; ++a)
   {
     // Positions inside the grid are not negative: the nearest plane by truncation.
     const double x = (ray.Origin[a] + t * ray.Direction[a]) * voxels.InverseSize[a];
     const double nearest = static_cast<double>(static_cast<long>(x + 0.5));
-    if (ray.Direction[a] != 0.0 && std::fabs(x - nearest) < OnPlane)
+    if (ray.Direction[a] != 0.0 && std::fabs(x - nearest) < GatherSchedule::OnPlane)
     {
       mask |= 1u << a;
     }
@@ -133,22 +131,21 @@ struct CellWalk
   double Exit() const { return std::min(this->Next[0], std::min(this->Next[1], this->Next[2])); }
 
   /**
-   * Step into the next cell, across the axes whose boundary the ray reaches at @p exit (Exit),
-   * which @p entered gets; false where the ray leaves the grid there (round-off may put the
-   * grid's boundary a little behind the last cell's). @p intoParent gets whether the ray enters
-   * a new cell of the level above.
+   * Step into the next cell, across the axes whose boundary the ray reaches by @p exit (Exit, and
+   * a walk's GatherSchedule::GrazingChord beyond: the planes of an edge or a corner are crossed
+   * together however round-off orders them); false where the ray leaves the grid there (round-off
+   * may put the grid's boundary a little behind the last cell's). @p intoParent gets whether the
+   * ray enters a new cell of the level above.
    */
-  bool Cross(const GatherPyramid::Level& level, const PixelWalk& walk, double exit,
-    std::uint32_t& entered, bool& intoParent)
+  bool Cross(
+    const GatherPyramid::Level& level, const PixelWalk& walk, double exit, bool& intoParent)
   {
-    entered = 0;
     intoParent = false;
     for (int a = 0; a < 3; ++a)
     {
       if (this->Next[a] <= exit)
       {
         const int sign = walk.Sign[a];
-        entered |= 1u << a;
         this->At[a] += sign;
         if (this->At[a] < 0 || this->At[a] >= level.Extent[a])
         {
@@ -180,45 +177,43 @@ struct CellWalk
 
 template <class VisitVoxel, class VisitCell>
 bool WalkSpan(const GatherPyramid& pyramid, const PixelWalk& walk, const CoarseRay& ray, int m,
-  double t, double end, std::uint32_t entered, VisitVoxel& visitVoxel, VisitCell& visitCell,
-  long& steps);
+  double t, double end, VisitVoxel& visitVoxel, VisitCell& visitCell, long& steps);
 
 /**
- * Visit cell @p cell of level @p m (0: a voxel) from distance @p t to @p stop, where @p ray
- * enters it across the axes @p entered (or UnknownAxes): a voxel by @p visitVoxel(q, chord,
- * share) (WalkRay's, with the shares of the faces it enters by), a split cell as its children
- * (WalkSpan), a coarse cell by @p visitCell(m, cell, chord). Counts the visits in @p steps;
- * returns false where a visit stopped the walk.
+ * Visit cell @p cell of level @p m (0: a voxel) from distance @p t to @p stop along @p ray: a
+ * voxel by @p visitVoxel(q, chord, share) (WalkRay's, with the shares of the faces it enters by,
+ * EnteredAxes), a split cell as its children (WalkSpan), a coarse cell by
+ * @p visitCell(m, cell, chord). Counts the visits in @p steps; returns false where a visit
+ * stopped the walk.
  */
 template <class VisitVoxel, class VisitCell>
 bool VisitLevelCell(const GatherPyramid& pyramid, const PixelWalk& walk, const CoarseRay& ray,
-  int m, std::ptrdiff_t cell, double t, double stop, std::uint32_t entered, VisitVoxel& visitVoxel,
-  VisitCell& visitCell, long& steps)
+  int m, std::ptrdiff_t cell, double t, double stop, VisitVoxel& visitVoxel, VisitCell& visitCell,
+  long& steps)
 {
   const GatherPyramid::Level& level = pyramid.GetLevel(m);
   if (m == 0)
   {
     ++steps;
-    entered = entered == UnknownAxes ? EnteredAxes(ray, level, t) : entered;
-    return visitVoxel(cell, static_cast<float>(stop - t), walk.EntryShare[entered]);
+    return visitVoxel(
+      cell, static_cast<float>(stop - t), walk.EntryShare[EnteredAxes(ray, level, t)]);
   }
   if (level.Split[static_cast<std::size_t>(cell)])
   {
-    return WalkSpan(pyramid, walk, ray, m - 1, t, stop, entered, visitVoxel, visitCell, steps);
+    return WalkSpan(pyramid, walk, ray, m - 1, t, stop, visitVoxel, visitCell, steps);
   }
   ++steps;
   return visitCell(m, cell, static_cast<float>(stop - t));
 }
 
 /**
- * Walk @p ray through the cells of level @p m (0: the voxels) of @p pyramid from distance @p t,
- * where it enters a cell across the axes @p entered (or UnknownAxes), to distance @p end, each
- * cell as VisitLevelCell does. Returns false where a visit stopped the walk.
+ * Walk @p ray through the cells of level @p m (0: the voxels) of @p pyramid from distance @p t
+ * to distance @p end, each cell as VisitLevelCell does but those it only grazes
+ * (GatherSchedule::GrazingChord). Returns false where a visit stopped the walk.
  */
 template <class VisitVoxel, class VisitCell>
 bool WalkSpan(const GatherPyramid& pyramid, const PixelWalk& walk, const CoarseRay& ray, int m,
-  double t, double end, std::uint32_t entered, VisitVoxel& visitVoxel, VisitCell& visitCell,
-  long& steps)
+  double t, double end, VisitVoxel& visitVoxel, VisitCell& visitCell, long& steps)
 {
   const GatherPyramid::Level& level = pyramid.GetLevel(m);
   CellWalk cells;
@@ -230,15 +225,14 @@ bool WalkSpan(const GatherPyramid& pyramid, const PixelWalk& walk, const CoarseR
   {
     const double exit = cells.Exit();
     const double stop = std::min(exit, end);
-    if (stop > t &&
-      !VisitLevelCell(
-        pyramid, walk, ray, m, cells.Cell, t, stop, entered, visitVoxel, visitCell, steps))
+    if (stop - t > pyramid.GetGrazingChord() &&
+      !VisitLevelCell(pyramid, walk, ray, m, cells.Cell, t, stop, visitVoxel, visitCell, steps))
     {
       return false;
     }
     t = stop;
     bool intoParent = false;
-    if (exit >= end || !cells.Cross(level, walk, exit, entered, intoParent))
+    if (exit >= end || !cells.Cross(level, walk, exit + pyramid.GetGrazingChord(), intoParent))
     {
       return true;
     }
@@ -247,9 +241,10 @@ bool WalkSpan(const GatherPyramid& pyramid, const PixelWalk& walk, const CoarseR
 
 /**
  * Walk the coarse levels of @p pyramid along @p ray from distance @p from on (a boundary of a
- * level-1 cell), visiting as VisitLevelCell does; level m goes on until the ray, beyond the
- * distance level m + 1 starts at, enters a new level-(m + 1) cell, and level m + 1 goes on from
- * there. Returns the voxels and cells visited.
+ * level-1 cell), visiting as VisitLevelCell does but the cells it only grazes; level m goes on
+ * until the ray, beyond the distance level m + 1 starts at, enters a new level-(m + 1) cell
+ * (counted from the first cell visited, through the cells grazed since the last), and level
+ * m + 1 goes on from there. Returns the voxels and cells visited.
  */
 template <class VisitVoxel, class VisitCell>
 long WalkCells(const GatherPyramid& pyramid, const PixelWalk& walk, const CoarseRay& ray,
@@ -279,25 +274,31 @@ long WalkCells(const GatherPyramid& pyramid, const PixelWalk& walk, const Coarse
     return 0; // on the grid's boundary
   }
   long steps = 0;
-  std::uint32_t entered = UnknownAxes;
+  bool visited = false;   // a cell of the walk
+  bool newParent = false; // entered since the last cell visited
   for (;;)
   {
     const double exit = cells.Exit();
     const double stop = std::min(exit, leave);
-    if (stop > t &&
-      !VisitLevelCell(
-        pyramid, walk, ray, m, cells.Cell, t, stop, entered, visitVoxel, visitCell, steps))
+    if (stop - t > pyramid.GetGrazingChord())
     {
-      return steps;
+      if (!VisitLevelCell(pyramid, walk, ray, m, cells.Cell, t, stop, visitVoxel, visitCell, steps))
+      {
+        return steps;
+      }
+      visited = true;
+      newParent = false;
     }
     t = stop;
     bool intoParent = false;
-    if (exit >= leave || !cells.Cross(*level, walk, exit, entered, intoParent))
+    if (exit >= leave || !cells.Cross(*level, walk, exit + pyramid.GetGrazingChord(), intoParent))
     {
       return steps;
     }
-    if (intoParent && t >= up)
+    newParent = newParent || (intoParent && visited);
+    if (newParent && t >= up)
     {
+      newParent = false;
       ++m;
       level = &pyramid.GetLevel(m);
       up = m < levels ? pyramid.GetLevel(m + 1).Start : Never;
@@ -310,7 +311,8 @@ long WalkCells(const GatherPyramid& pyramid, const PixelWalk& walk, const Coarse
  * Walk the ray of pixel @p k from receiver @p ijk (index @p receiver) as WalkRay does, where
  * @p pyramid (may be null: single-level) has coarse levels only through the near field, to its
  * LevelExit: the voxel the ray leaves it in is visited with its chord cut there (a voxel's
- * boundary, but for round-off), and WalkCells goes on from there. @p visitVoxel and @p ahead are
+ * boundary, but for round-off; not where the cut leaves it a grazing chord,
+ * GatherSchedule::GrazingChord), and WalkCells goes on from there. @p visitVoxel and @p ahead are
  * WalkRay's, @p visitCell WalkCells'. Returns the voxels and cells visited.
  */
 template <class VisitVoxel, class VisitCell, class Ahead>
@@ -328,6 +330,7 @@ long WalkLevels(const CubeTables& tables, int k, const PixelWalk& walk,
   const double nearField = LevelExit(*pyramid, 0, ray);
   double t = tables.GetReceiverExit(k);
   bool beyond = false;
+  long grazed = 0; // the voxel at the near field's end, counted by WalkRay but not visited
   const long steps = WalkRay(
     tables, k, walk, ijk, extent, receiver,
     [&](std::ptrdiff_t q, float chord, const std::array<float, 3>& share)
@@ -338,7 +341,8 @@ long WalkLevels(const CubeTables& tables, int k, const PixelWalk& walk,
         return visitVoxel(q, chord, share);
       }
       const float rest = static_cast<float>(nearField - t);
-      beyond = rest <= 0.0f || visitVoxel(q, rest, share);
+      grazed = rest <= pyramid->GetGrazingChord() ? 1 : 0;
+      beyond = grazed != 0 || visitVoxel(q, rest, share);
       return false;
     },
     ahead);
@@ -346,7 +350,7 @@ long WalkLevels(const CubeTables& tables, int k, const PixelWalk& walk,
   {
     return steps;
   }
-  return steps + WalkCells(*pyramid, walk, ray, nearField, visitVoxel, visitCell);
+  return steps - grazed + WalkCells(*pyramid, walk, ray, nearField, visitVoxel, visitCell);
 }
 
 /// What a multi-level ray composites beyond its near field: the coarse levels and the radiances

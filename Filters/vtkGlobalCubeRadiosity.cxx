@@ -500,17 +500,6 @@ std::string vtkGlobalCubeRadiosity::ChooseBackend(const globalcube::Medium& medi
   {
     return std::string();
   }
-  if (settings.GatherLevels > 1)
-  {
-    const std::string singleLevel = "the OpenGL backend gathers a single level (GatherLevels 1); "
-                                    "the CPU backend runs the multi-level gather";
-    if (this->Backend == OPENGL)
-    {
-      return "Backend OpenGL: " + singleLevel;
-    }
-    choice.Note = "Auto: " + singleLevel;
-    return std::string();
-  }
   if (!this->SweepBackend)
   {
     this->SweepBackend.TakeReference(vtkGlobalCubeSweepBackend::New());

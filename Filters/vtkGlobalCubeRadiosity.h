@@ -235,7 +235,7 @@ public:
 
   ///@{
   /**
-   * The multi-level gather (CPU backend; docs/method.md §2b): beyond a near field a pixel's ray
+   * The multi-level gather (both backends; docs/method.md §3b): beyond a near field a pixel's ray
    * samples cells of 2^m voxels, coarser with distance, whose transmittance and radiance are
    * pre-integrated along the six directions of the cube's faces, so that its steps grow with the
    * logarithm of the grid's size. GatherLevels counts the levels of cells a ray samples, the

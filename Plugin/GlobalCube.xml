@@ -131,7 +131,7 @@
       </IntVectorProperty>
       <IntVectorProperty name="GatherLevels" command="SetGatherLevels" number_of_elements="1" default_values="1" panel_visibility="advanced">
         <IntRangeDomain name="range" min="1" max="16" />
-        <Documentation>Levels of cells a pixel's ray samples, the voxels counted (CPU backend). Beyond a near field the ray samples cells of 2^m voxels, coarser with distance, whose transmittance and radiance are pre-integrated along the six directions of the cube's faces: its steps grow with the logarithm of the grid's size. 1: every ray samples the voxels (the single-level gather).</Documentation>
+        <Documentation>Levels of cells a pixel's ray samples, the voxels counted. Beyond a near field the ray samples cells of 2^m voxels, coarser with distance, whose transmittance and radiance are pre-integrated along the six directions of the cube's faces: its steps grow with the logarithm of the grid's size. 1: every ray samples the voxels (the single-level gather).</Documentation>
       </IntVectorProperty>
       <DoubleVectorProperty name="GatherFootprint" command="SetGatherFootprint" number_of_elements="1" default_values="4" panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="0.25" max="64" />

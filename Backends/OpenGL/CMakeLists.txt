@@ -15,8 +15,8 @@ vtk_object_factory_configure(
 include("${VTK_DIR}/vtkEncodeString.cmake")
 set(shader_sources)
 set(shader_headers)
-foreach (shader IN ITEMS GlobalCubeCommon CellModel ExpandFS ProjectionFS SigmaFS ReductionFS
-    MaximumFS)
+foreach (shader IN ITEMS GlobalCubeCommon CellModel ExpandFS MultiLevelRay ProjectionFS SigmaFS
+    ReductionFS MaximumFS)
   vtk_encode_string(
     INPUT         "Shaders/${shader}.glsl"
     NAME          "vtkGlobalCube${shader}"

@@ -3,6 +3,7 @@
 
 #include "CellModel.h"
 #include "CubeTables.h"
+#include "GatherPyramid.h"
 #include "Medium.h"
 #include "PhaseTables.h"
 #include "SweepOperator.h"
@@ -13,6 +14,7 @@
 #include "vtkGlobalCubeExpandFS.h"
 #include "vtkGlobalCubeGlobalCubeCommon.h"
 #include "vtkGlobalCubeMaximumFS.h"
+#include "vtkGlobalCubeMultiLevelRay.h"
 #include "vtkGlobalCubeProjectionFS.h"
 #include "vtkGlobalCubeReductionFS.h"
 #include "vtkGlobalCubeSigmaFS.h"
@@ -56,15 +58,27 @@ constexpr int TexturesPerPass = 14;
 /// Layers of the pixel-table texture (see Shaders/GlobalCubeCommon.glsl).
 constexpr int PixelLayers = 7;
 
-/// The fragment shader of a pass: VTK's declarations, the channel count, the shared code (and
-/// the cell model's for the passes that evaluate it).
-std::string PassSource(const char* pass, int channels, bool cellModel = false)
+/// The fragment shader of a pass: VTK's declarations, the channel count and @p defines, the shared
+/// code (and the cell model's for the passes that evaluate it).
+std::string PassSource(
+  const char* pass, int channels, bool cellModel = false, const std::string& defines = "")
 {
   // Bit casts (template steps) are core in GLSL 3.30; VTK declares 1.50 on a 3.2 context.
   return std::string("//VTK::System::Dec\n#extension GL_ARB_shader_bit_encoding : require\n"
                      "#define CHANNELS ") +
-    std::to_string(channels) + "\n" + vtkGlobalCubeGlobalCubeCommon +
+    std::to_string(channels) + "\n" + defines + vtkGlobalCubeGlobalCubeCommon +
     (cellModel ? vtkGlobalCubeCellModel : "") + pass;
+}
+
+/// The projection pass of a gather with @p coarseLevels coarse levels (0: single-level): the
+/// multi-level walk (MultiLevelRay.glsl) in its place in the ray's compositing.
+std::string ProjectionSource(int channels, int coarseLevels)
+{
+  std::string source = PassSource(vtkGlobalCubeProjectionFS, channels, false,
+    "#define COARSE_LEVELS " + std::to_string(coarseLevels) + "\n");
+  vtkShaderProgram::Substitute(
+    source, "//VTK::MultiLevelRay::Impl", coarseLevels > 0 ? vtkGlobalCubeMultiLevelRay : "");
+  return source;
 }
 
 int GetInteger(GLenum name)
@@ -265,7 +279,8 @@ public:
     , Resolution(context.Tables.GetResolution())
     , TileWidth(3 * Resolution)
     , TileHeight(2 * Resolution)
-    , Projection(window, PassSource(vtkGlobalCubeProjectionFS, Channels))
+    , CoarseLevels(context.Pyramid ? context.Pyramid->GetNumberOfLevels() : 0)
+    , Projection(window, ProjectionSource(Channels, CoarseLevels))
     , Reduction(window, PassSource(vtkGlobalCubeReductionFS, Channels, true))
     , Maximum(window, PassSource(vtkGlobalCubeMaximumFS, Channels))
     , Expansion(window, PassSource(vtkGlobalCubeExpandFS, Channels))
@@ -308,6 +323,10 @@ public:
     this->UploadFaceValues(context.Balance.Correction, this->Correction);
     this->UploadFaceValues(context.Balance.Coupling, this->Coupling);
     this->UploadFaceValues(context.Balance.MeanWeight, this->MeanWeight);
+    if (this->CoarseLevels > 0)
+    {
+      this->UploadCoarseDepths();
+    }
   }
 
   void LoadFaces(const std::vector<float>& faces) override
@@ -334,6 +353,10 @@ public:
     if (!this->OctantsCurrent)
     {
       this->Expand();
+      if (this->CoarseLevels > 0)
+      {
+        this->ShowCoarse();
+      }
       this->OctantsCurrent = true;
     }
 
@@ -373,24 +396,7 @@ public:
   void StoreFaces(std::vector<float>& faces) override
   {
     this->Window->MakeCurrent();
-    std::vector<float> low;
-    std::vector<float> high;
-    Download(this->Output.Low, low);
-    Download(this->Output.High, high);
-    const std::size_t voxels = this->Context.TheMedium.GetNumberOfVoxels();
-    faces.resize(voxels * FaceCount * this->Channels);
-    for (std::size_t n = 0; n < voxels; ++n)
-    {
-      for (int c = 0; c < this->Channels; ++c)
-      {
-        const std::size_t texel = this->Texel(n, c);
-        for (int f = 0; f < FaceCount; ++f)
-        {
-          faces[(n * FaceCount + f) * this->Channels + c] =
-            f < 4 ? low[texel * 4 + f] : high[texel * 4 + f - 4];
-        }
-      }
-    }
+    this->DownloadFaces(this->Output, faces);
   }
 
   void StoreOutputs(globalcube::SweepOutputs& outputs) override
@@ -426,6 +432,161 @@ public:
 
 private:
   int Layers() const { return this->Extent[2] * this->Channels; }
+
+  /// Per face values ((voxel * FaceCount + face) * channels + channel) from @p source.
+  void DownloadFaces(const FaceTextures& source, std::vector<float>& faces)
+  {
+    std::vector<float> low;
+    std::vector<float> high;
+    Download(source.Low, low);
+    Download(source.High, high);
+    const std::size_t voxels = this->Context.TheMedium.GetNumberOfVoxels();
+    faces.resize(voxels * FaceCount * this->Channels);
+    for (std::size_t n = 0; n < voxels; ++n)
+    {
+      for (int c = 0; c < this->Channels; ++c)
+      {
+        const std::size_t texel = this->Texel(n, c);
+        for (int f = 0; f < FaceCount; ++f)
+        {
+          faces[(n * FaceCount + f) * this->Channels + c] =
+            f < 4 ? low[texel * 4 + f] : high[texel * 4 + f - 4];
+        }
+      }
+    }
+  }
+
+  /// Layers of level m's cells in the coarse textures: one block of its z slices per channel.
+  int CoarseLayers(int m) const
+  {
+    return this->Context.Pyramid->GetLevel(m).Extent[2] * this->Channels;
+  }
+
+  /// The coarse levels' optical depths per axis and splits (coarseDepthTexture), once per run.
+  void UploadCoarseDepths()
+  {
+    const globalcube::GatherPyramid& pyramid = *this->Context.Pyramid;
+    const std::array<int, 3>& top = pyramid.GetLevel(1).Extent;
+    this->CoarseFirstLayer.assign(1, 0);
+    int layers = 0;
+    for (int m = 1; m <= this->CoarseLevels; ++m)
+    {
+      this->CoarseFirstLayer.push_back(layers);
+      layers += this->CoarseLayers(m);
+    }
+    std::vector<float> depths(static_cast<std::size_t>(top[0]) * top[1] * layers * 4, 0.0f);
+    for (int m = 1; m <= this->CoarseLevels; ++m)
+    {
+      this->ForEachCoarseTexel(m,
+        [&](std::size_t cell, int c, std::size_t texel)
+        {
+          const globalcube::GatherPyramid::Level& level = pyramid.GetLevel(m);
+          for (int a = 0; a < 3; ++a)
+          {
+            depths[4 * texel + a] = level.Depth[(cell * 3 + a) * this->Channels + c];
+          }
+          depths[4 * texel + 3] = level.Split[cell] ? 1.0f : 0.0f;
+        });
+    }
+    this->CoarseDepths = NewFloatTexture(this->Window, 4);
+    Upload3D(this->CoarseDepths, top[0], top[1], layers, 4, depths);
+    this->CoarseRadiances = NewFloatTexture(this->Window, 4);
+    Upload3D(this->CoarseRadiances, 8 * top[0], top[1], layers, 4, {});
+  }
+
+  /// Calls @p visit(cell, c, texel) for every cell and channel of coarse level @p m with the
+  /// cell's texel in the coarse depth texture (level 1's extent in x and y).
+  template <class Visit>
+  void ForEachCoarseTexel(int m, Visit&& visit) const
+  {
+    const globalcube::GatherPyramid& pyramid = *this->Context.Pyramid;
+    const std::array<int, 3>& top = pyramid.GetLevel(1).Extent;
+    const std::array<int, 3>& extent = pyramid.GetLevel(m).Extent;
+    std::size_t cell = 0;
+    for (int z = 0; z < extent[2]; ++z)
+    {
+      for (int y = 0; y < extent[1]; ++y)
+      {
+        for (int x = 0; x < extent[0]; ++x, ++cell)
+        {
+          for (int c = 0; c < this->Channels; ++c)
+          {
+            const std::size_t layer = this->CoarseFirstLayer[m] + z + c * extent[2];
+            visit(cell, c, (layer * top[1] + y) * top[0] + x);
+          }
+        }
+      }
+    }
+  }
+
+  /// The coarse levels' radiances (coarseRadianceTexture) from the input faces as the gathers
+  /// see them (TransportBalance::Show, GatherPyramid::Show), per octant as the octant texture
+  /// holds the voxels' faces.
+  void ShowCoarse()
+  {
+    std::vector<float> faces;
+    std::vector<float> shown;
+    this->DownloadFaces(this->Input, faces);
+    this->Context.Balance.Show(faces, shown);
+    globalcube::GatherPyramid::Radiance radiance;
+    this->Context.Pyramid->Show(shown.data(), radiance);
+    std::vector<float> texels(static_cast<std::size_t>(this->CoarseRadiances->GetWidth()) *
+        this->CoarseRadiances->GetHeight() * this->CoarseRadiances->GetDepth() * 4,
+      0.0f);
+    for (int m = 1; m <= this->CoarseLevels; ++m)
+    {
+      const std::vector<float>& values = radiance[static_cast<std::size_t>(m - 1)];
+      this->ForEachCoarseTexel(m,
+        [&](std::size_t cell, int c, std::size_t texel)
+        {
+          const float* face = values.data() + cell * FaceCount * this->Channels + c;
+          // The depth texture's texel (x, y, layer) is (8 x + octant, y, layer) here.
+          const std::size_t width = this->CoarseDepths->GetWidth();
+          const std::size_t first = (texel / width) * 8 * width + 8 * (texel % width);
+          for (int octant = 0; octant < 8; ++octant)
+          {
+            float* out = texels.data() + 4 * (first + octant);
+            for (int a = 0; a < 3; ++a)
+            {
+              out[a] = face[(2 * a + ((octant >> a) & 1)) * this->Channels];
+            }
+          }
+        });
+    }
+    Upload3D(this->CoarseRadiances, this->CoarseRadiances->GetWidth(),
+      this->CoarseRadiances->GetHeight(), this->CoarseRadiances->GetDepth(), 4, texels);
+  }
+
+  /// The multi-level walk's textures and per-level values (MultiLevelRay.glsl).
+  void SetCoarseUniforms(vtkShaderProgram* program)
+  {
+    const globalcube::GatherPyramid& pyramid = *this->Context.Pyramid;
+    const int levels = this->CoarseLevels + 1;
+    std::vector<float> size(3 * levels);
+    std::vector<float> inverse(3 * levels);
+    std::vector<int> extent(3 * levels);
+    std::vector<float> start(levels);
+    for (int m = 0; m < levels; ++m)
+    {
+      const globalcube::GatherPyramid::Level& level = pyramid.GetLevel(m);
+      for (int a = 0; a < 3; ++a)
+      {
+        size[3 * m + a] = static_cast<float>(level.Size[a]);
+        inverse[3 * m + a] = static_cast<float>(level.InverseSize[a]);
+        extent[3 * m + a] = level.Extent[a];
+      }
+      start[m] = static_cast<float>(level.Start);
+    }
+    program->SetUniform3fv("levelSize", levels, size.data());
+    program->SetUniform3fv("levelInverse", levels, inverse.data());
+    program->SetUniform1iv("levelExtent", 3 * levels, extent.data());
+    program->SetUniform1fv("levelStart", levels, start.data());
+    program->SetUniform1iv("levelLayer", levels, this->CoarseFirstLayer.data());
+    program->SetUniformf("grazingChord", static_cast<float>(pyramid.GetGrazingChord()));
+    program->SetUniformf("onPlane", static_cast<float>(globalcube::GatherSchedule::OnPlane));
+    this->Projection.Bind("coarseDepthTexture", this->CoarseDepths);
+    this->Projection.Bind("coarseRadianceTexture", this->CoarseRadiances);
+  }
 
   /// Per face values ((voxel * FaceCount + face) * channels + channel) into @p target, with the
   /// extinction beside faces 4 and 5.
@@ -609,6 +770,10 @@ private:
     this->Projection.Bind("pixelTexture", this->PixelTable);
     this->Projection.Bind("octantTexture", this->Octants);
     this->Projection.Bind("templateTexture", this->Templates);
+    if (this->CoarseLevels > 0)
+    {
+      this->SetCoarseUniforms(program);
+    }
     this->AtlasBuffer->Bind();
     for (int t = 0; t < AtlasTargets; ++t)
     {
@@ -773,6 +938,8 @@ private:
   const int Resolution;
   const int TileWidth;
   const int TileHeight;
+  /// Coarse levels of the multi-level gather (GatherPyramid), 0: single-level.
+  const int CoarseLevels;
   Pass Projection;
   Pass Reduction;
   Pass Maximum;
@@ -801,6 +968,11 @@ private:
   std::vector<float> SweptIncident;
   vtkSmartPointer<vtkTextureObject> Tally;
   vtkSmartPointer<vtkTextureObject> Octants;
+  /// The coarse levels (MultiLevelRay.glsl): per level its first layer, the depths and splits,
+  /// the radiances per octant.
+  std::vector<int> CoarseFirstLayer;
+  vtkSmartPointer<vtkTextureObject> CoarseDepths;
+  vtkSmartPointer<vtkTextureObject> CoarseRadiances;
   std::array<vtkSmartPointer<vtkTextureObject>, 4> SigmaFunctions;
   vtkSmartPointer<vtkTextureObject> Maxima;
   std::array<vtkSmartPointer<vtkTextureObject>, AtlasTargets> Atlas;
@@ -952,10 +1124,6 @@ std::unique_ptr<globalcube::SweepOperator> vtkGlobalCubeOpenGLSweepBackend::Crea
   if (!unsupported.empty())
   {
     throw std::runtime_error(unsupported);
-  }
-  if (context.Pyramid)
-  {
-    throw std::runtime_error("the OpenGL backend gathers a single level: GatherLevels must be 1");
   }
   return std::unique_ptr<globalcube::SweepOperator>(new GpuSweep(
     this->Window, this->Description, context, static_cast<std::size_t>(this->AtlasMemory) << 20));

@@ -2,8 +2,10 @@
 // Projection pass: one fragment per pixel of every receiver's global cube in the atlas. The ray
 // from the receiver's centre walks the pixel's traversal template (exact voxel traversal, the
 // same crossings as the CPU backend) and composites the faces of the voxels it enters front to
-// back; for an optically thick receiver the faces that face the pixel but do not see the ray are
-// shaded with the neighbour's ray (FaceSlots.h, CpuSweep.cxx). Outputs per pixel and channel:
+// back (with coarse levels, COARSE_LEVELS > 0: through the near field, and the coarse cells
+// beyond, MultiLevelRay.glsl); for an optically thick receiver the faces that face the pixel but
+// do not see the ray are shaded with the neighbour's ray (FaceSlots.h, CpuSweep.cxx). Outputs
+// per pixel and channel:
 // 0: gathered radiance (w: voxel steps), 1..3: the light entering receiving-face slot a.
 
 uniform sampler3D octantTexture;  // see ExpandFS.glsl
@@ -99,46 +101,28 @@ Value Shown(ivec3 q, int octant, vec3 weights, out Value sigma)
 #endif
 }
 
-Ray Composite(ivec3 start, ivec2 pixel, ivec3 travel, vec3 faceShare, int octant, int length)
+/// Composite a crossing of transmittance `through` that shows `shown`; true once the ray is
+/// blocked in every channel.
+bool CompositeThrough(Value through, Value shown, inout Ray ray)
 {
-  Ray ray;
-  ray.Radiance = Value(0.0);
-  ray.Transmittance = Value(1.0);
-  ray.Steps = 0;
-  ivec3 extent = Extent();
-  ivec3 q = start;
-  for (int s = 0; s < length; ++s)
-  {
-    // A template step: the chord, with the axes crossed in the low three bits.
-    uint encoded = floatBitsToUint(texelFetch(templateTexture, ivec3(pixel, s), 0).x);
-    float chord = uintBitsToFloat(encoded & ~7u);
-    ivec3 bits = ivec3(uvec3(encoded) >> uvec3(0u, 1u, 2u)) & 1;
-    q += bits * travel;
-    if (any(lessThan(q, ivec3(0))) || any(greaterThanEqual(q, extent)))
-    {
-      break;
-    }
-    ++ray.Steps;
-    // The faces the ray enters by (several through an edge or corner), by projected area.
-    vec3 share = vec3(bits) * faceShare;
-    share /= share.x + share.y + share.z;
-    Value sigma;
-    Value shown = Shown(q, octant, share, sigma);
-    Value transmittance = ExpNegative(sigma * chord);
-    ray.Radiance += ray.Transmittance * (1.0 - transmittance) * shown;
-    ray.Transmittance *= transmittance;
-    if (Blocked(ray.Transmittance))
-    {
-      break;
-    }
-  }
-  return ray;
+  ray.Radiance += ray.Transmittance * (1.0 - through) * shown;
+  ray.Transmittance *= through;
+  return Blocked(ray.Transmittance);
+}
+
+/// Composite voxel q crossed with `chord`, entered through its faces weighted by `share`.
+bool CompositeVoxel(ivec3 q, int octant, vec3 share, float chord, inout Ray ray)
+{
+  Value sigma;
+  Value shown = Shown(q, octant, share, sigma);
+  return CompositeThrough(ExpNegative(sigma * chord), shown, ray);
 }
 
 /// Per-pixel values every ray of the pixel uses.
 struct PixelRay
 {
   ivec2 Pixel;
+  vec3 Direction;
   ivec3 Travel;
   vec3 FaceShare;
   int Octant;
@@ -146,6 +130,69 @@ struct PixelRay
   int Length;
   float HalfChord;
 };
+
+//VTK::MultiLevelRay::Impl
+
+/**
+ * The ray of pixel p from the centre of voxel `start`: the template's voxels, front to back; with
+ * coarse levels (a multi-level gather) the template's voxels through the near field, the voxel it
+ * leaves the near field in cut there, and the coarse levels beyond (MultiLevelRay.glsl).
+ */
+Ray Composite(ivec3 start, PixelRay p)
+{
+  Ray ray;
+  ray.Radiance = Value(0.0);
+  ray.Transmittance = Value(1.0);
+  ray.Steps = 0;
+  ivec3 extent = Extent();
+  ivec3 q = start;
+#if COARSE_LEVELS > 0
+  CoarseRay coarse = MakeCoarseRay(start, p.Direction, p.FaceShare, p.Octant);
+  float nearField = NearFieldExit(coarse);
+  float t = p.HalfChord; // the template's first chord starts where the ray leaves the receiver
+  bool beyond = false;
+#endif
+  for (int s = 0; s < p.Length; ++s)
+  {
+    // A template step: the chord, with the axes crossed in the low three bits.
+    uint encoded = floatBitsToUint(texelFetch(templateTexture, ivec3(p.Pixel, s), 0).x);
+    float chord = uintBitsToFloat(encoded & ~7u);
+    ivec3 bits = ivec3(uvec3(encoded) >> uvec3(0u, 1u, 2u)) & 1;
+    q += bits * p.Travel;
+    if (any(lessThan(q, ivec3(0))) || any(greaterThanEqual(q, extent)))
+    {
+      break;
+    }
+    ++ray.Steps;
+    // The faces the ray enters by (several through an edge or corner), by projected area.
+    vec3 share = vec3(bits) * p.FaceShare;
+    share /= share.x + share.y + share.z;
+#if COARSE_LEVELS > 0
+    if (t + chord >= nearField)
+    {
+      // The voxel the near field ends in, cut there; not composited (nor counted) where the cut
+      // leaves it a grazing chord (GatherSchedule::GrazingChord).
+      float rest = nearField - t;
+      bool grazed = rest <= grazingChord;
+      ray.Steps -= grazed ? 1 : 0;
+      beyond = grazed || !CompositeVoxel(q, p.Octant, share, rest, ray);
+      break;
+    }
+    t += chord;
+#endif
+    if (CompositeVoxel(q, p.Octant, share, chord, ray))
+    {
+      break;
+    }
+  }
+#if COARSE_LEVELS > 0
+  if (beyond)
+  {
+    CompositeCoarse(coarse, nearField, ray);
+  }
+#endif
+  return ray;
+}
 
 /**
  * The light entering the receiver's face that faces the pixel across axis @p a (CpuSweep.cxx,
@@ -161,7 +208,7 @@ vec4 ShadeFace(int a, ivec3 ijk, PixelRay p, Ray ray, Flags thick, inout int ste
   {
     return Pack(Value(0.0), 0.0);
   }
-  Ray beyond = Composite(neighbour, p.Pixel, p.Travel, p.FaceShare, p.Octant, p.Length);
+  Ray beyond = Composite(neighbour, p);
   steps += beyond.Steps;
   Value sigma;
   Value shown = Shown(neighbour, p.Octant, vec3(equal(ivec3(a), ivec3(0, 1, 2))), sigma);
@@ -187,6 +234,7 @@ void main()
   PixelRay p;
   p.Pixel = fragment - tile * tileSize;
   vec4 direction = PixelTable(p.Pixel, 0);
+  p.Direction = direction.xyz;
   vec4 lengths = PixelTable(p.Pixel, 1);
   p.Travel = ivec3(sign(direction.xyz));
   p.ExitMask = int(PixelTable(p.Pixel, 2).w);
@@ -196,7 +244,7 @@ void main()
   p.Length = int(lengths.w);
   p.HalfChord = lengths.z;
 
-  Ray ray = Composite(ijk, p.Pixel, p.Travel, p.FaceShare, p.Octant, p.Length);
+  Ray ray = Composite(ijk, p);
   int steps = ray.Steps;
 
   // Channels optically thick enough for the faces to be shaded separately (1 - P_u above 2%).

@@ -274,13 +274,6 @@ TEST(RadiosityFilter, BadInputGivesOneClearErrorAndNoOutput)
         "GatherLevels 0 must be between 1 and 16" },
       { [](vtkGlobalCubeRadiosity* f) { f->SetGatherFootprint(0.1); },
         "GatherFootprint 0.1 must be between 0.25 and 64" },
-      { [](vtkGlobalCubeRadiosity* f)
-        {
-          // The OpenGL backend gathers a single level, whatever device it finds.
-          f->SetBackend(vtkGlobalCubeRadiosity::OPENGL);
-          f->SetGatherLevels(3);
-        },
-        "Backend OpenGL: the OpenGL backend gathers a single level" },
     };
   for (const auto& property : properties)
   {

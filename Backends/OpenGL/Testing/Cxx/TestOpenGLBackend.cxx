@@ -18,11 +18,14 @@ namespace
 {
 /// Run the same 12 Jacobi sweeps of @p medium on both backends (a fixed count: where a
 /// tolerance decides, round-off can stop one backend a sweep before the other) and return the
-/// largest relative difference of G over the bright voxels.
-double CompareBackends(const Medium& medium, int frameBufferSize, SolverResult& gpu)
+/// largest relative difference of G over the bright voxels; @p gatherLevels > 1: the multi-level
+/// gather.
+double CompareBackends(
+  const Medium& medium, int frameBufferSize, SolverResult& gpu, int gatherLevels = 1)
 {
   SolverSettings settings;
   settings.FrameBufferSize = frameBufferSize;
+  settings.GatherLevels = gatherLevels;
   settings.ConvergenceTolerance = 1e-30;
   settings.MaximumIterations = 12;
   settings.Acceleration = SolverSettings::AccelerationType::Jacobi;
@@ -59,14 +62,15 @@ double CompareBackends(const Medium& medium, int frameBufferSize, SolverResult& 
   return worst;
 }
 
-void ExpectAgreement(const Medium& medium, const char* name)
+void ExpectAgreement(const Medium& medium, const char* name, int gatherLevels = 1)
 {
   ASSERT_EQ(std::getenv("DISPLAY"), nullptr) << "run this test headless (DISPLAY unset)";
   for (int r : { 8, 16 })
   {
     SolverResult gpu;
-    const double worst = CompareBackends(medium, r, gpu);
-    std::printf("%s R=%d: max relative difference of G %.2e\n", name, r, worst);
+    const double worst = CompareBackends(medium, r, gpu, gatherLevels);
+    std::printf("%s R=%d, %d gather level(s): max relative difference of G %.2e\n", name, r,
+      gatherLevels, worst);
     EXPECT_LT(worst, 1e-4) << name << ", R = " << r;
   }
 }
@@ -108,6 +112,13 @@ TEST(OpenGLBackend, ColouredAnisotropicMatchesCpu)
   const Medium medium = ColouredAnisotropic();
   ASSERT_NE(*std::max_element(medium.Anisotropy.begin(), medium.Anisotropy.end()), 0.0f);
   ExpectAgreement(medium, "coloured anisotropic 8^3");
+}
+
+// The multi-level gather (two coarse levels at 8^3; OpenGLSweep.MultiLevelGather checks more
+// levels sweep by sweep): the whole solver, its transport balance on the multi-level rays.
+TEST(OpenGLBackend, MultiLevelGatherMatchesCpu)
+{
+  ExpectAgreement(ColouredAnisotropic(), "coloured anisotropic 8^3", 3);
 }
 
 TEST(OpenGLBackend, IsTheSweepBackendOfVTKsObjectFactory)

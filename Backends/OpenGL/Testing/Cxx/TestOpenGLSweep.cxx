@@ -4,6 +4,7 @@
 #include "CellModel.h"
 #include "CpuSweep.h"
 #include "CubeTables.h"
+#include "GatherPyramid.h"
 #include "PhaseTables.h"
 #include "SceneLibrary.h"
 #include "TransportBalance.h"
@@ -43,14 +44,19 @@ void ExpectClose(
   EXPECT_LT(worst, relative) << what;
 }
 
-void CompareOneSweep(const Medium& medium, int resolution, int atlasMiB = 256)
+/// @p gatherLevels > 1: the multi-level gather (GatherPyramid.h) with the default footprint.
+void CompareOneSweep(const Medium& medium, int resolution, int atlasMiB = 256, int gatherLevels = 1)
 {
   const CubeTables tables(resolution, medium.GetSpacing(), medium.GetExtent());
   PhaseTables phase(tables);
   phase.Prepare(medium.Anisotropy);
   const CellModel cell(tables, &phase);
-  const TransportBalance balance = BalanceTransport(medium, tables, cell);
-  const SweepContext context = { medium, tables, phase, cell, balance };
+  GatherSchedule schedule;
+  schedule.Levels = gatherLevels;
+  const GatherPyramid pyramid(medium, resolution, schedule);
+  const GatherPyramid* coarse = pyramid.GetNumberOfLevels() > 0 ? &pyramid : nullptr;
+  const TransportBalance balance = BalanceTransport(medium, tables, cell, coarse);
+  const SweepContext context = { medium, tables, phase, cell, balance, coarse };
   // A non-trivial face field: every face of every voxel different.
   std::vector<float> faces(medium.GetNumberOfVoxels() * FaceCount * medium.GetNumberOfChannels());
   for (std::size_t n = 0; n < faces.size(); ++n)
@@ -95,6 +101,16 @@ TEST(OpenGLSweep, HazeBlock)
 TEST(OpenGLSweep, BatchesSplitSlices)
 {
   CompareOneSweep(ToMedium(SceneLibrary::Make("haze-block", 12)), 4, 1);
+}
+
+// The multi-level gather: coarse cells of three levels beyond the near field, split cells at the
+// block, the wall and the sofas walked down to their voxels, RGB; edges at which the rays of
+// rational directions cross several planes at once (the voxels' centres, the cells' corners).
+TEST(OpenGLSweep, MultiLevelGather)
+{
+  CompareOneSweep(ToMedium(SceneLibrary::Make("haze-block", 12)), 8, 256, 4);
+  CompareOneSweep(ToMedium(SceneLibrary::Make("wall", 12)), 4, 256, 4);
+  CompareOneSweep(ToMedium(SceneLibrary::Make("lounge", 8)), 4, 256, 4);
 }
 
 // R = 32: 6144 pixels per receiver. (llvmpipe stops an invocation after 65535 loop iterations
