@@ -42,7 +42,7 @@ def number(value):
 
 # How a value is shown; an empty value (the run had none) stays empty.
 def shown(format_value):
-    return lambda value: "" if value == "" else format_value(number(value))
+    return lambda value: "" if value in ("", "nan") else format_value(number(value))
 
 
 def significant(digits):
@@ -114,13 +114,14 @@ def scale(name):
         return "" if value in ("", "nan") else percent(number(value))
     rows = [
         [r["scene"], r["size"], r["gather"], decimals(3)(r["seconds_per_step"]),
-         significant(4)(r["rays_per_step"]), decimals(1)(r["steps_per_ray"]),
+         significant(4)(r["rays_per_step"]), decimals(1)(r["steps_per_ray"]), whole(r["receivers"]),
          significant(4)(r["rays_per_second"]), decimals(3)(r["balance_seconds"]),
          decimals(1)(r["peak_mib"]), error(r["g_error_rms"]), error(r["g_error_max"])]
         for r in read(name)
     ]
-    return markdown(["scene", "size", "gather", "s/step", "rays/step", "steps/ray", "rays/s", "balance s",
-                     "peak MiB", "G error (eq. 35)", "G max error"], rows, [":--", "--:", ":--"] + ["--:"] * 8)
+    return markdown(["scene", "size", "gather", "s/step", "rays/step", "steps/ray", "receivers", "rays/s",
+                     "balance s", "peak MiB", "G error (eq. 35)", "G max error"], rows,
+                    [":--", "--:", ":--"] + ["--:"] * 9)
 
 
 def backends(name):
