@@ -62,6 +62,16 @@ awk -F, '$4 == 1 && $12 == 0 && $13 == 1 && $15 == 1 { one++ }
   $4 == 2 && $12 > 0 && $13 >= 1 && $15 == 1 && $14 > 0 { two++ }
   END { exit !(one == 1 && two == 1) }' mpi.plain ||
   fail "bench mpi: no exchange on 2 ranks, an exchange on 1, or a run that did not converge"
+# The scale study: both gathers at 8^3 with G compared (the coarse cells change it a little),
+# beyond --sample-above the multi-level rays of a sample of receivers (steps per ray, no sweep
+# time).
+study scale 4 'scene,size,gather,seconds_per_step,rays_per_step,steps_per_ray,receivers,' \
+  --scenes haze-block --sizes 8,12 --framebuffer 2 --compare-up-to 8 --sample-above 8 --sampled-receivers 16
+awk -F, '$2 == 8 && $3 == "single" && $4 > 0 { single++ }
+  $2 == 8 && $3 == "multi" && $6 > 0 && $11 > 0 && $11 < 0.2 { multi++ }
+  $2 == 12 && $3 == "multi" && $4 == "nan" && $6 > 0 && $7 == 16 { sampled++ }
+  END { exit !(single == 1 && multi == 1 && sampled == 1) }' scale.plain ||
+  fail "bench scale: no single- and multi-level rows at 8^3 with G compared, or no sampled row at 12^3"
 
 # Bad options.
 expect_error "albedo 1 in the study" "--albedos: must be in [0, 1), not '1'" "$bench" albedo --size 4 --albedos 1 --csv out.csv
