@@ -692,7 +692,7 @@ private:
       std::array<double, 3> slot{};
       for (int a = 0; a < 3; ++a)
       {
-        slot[a] = radiance * this->SlotTransmittance(receiver, k, a, c);
+        slot[a] = radiance * this->SlotTransmittance(receiver, from, k, a, c);
       }
       this->Deposit(receiver, k, c, radiance, slot, n, direction, touched);
       if (!this->Collected)
@@ -825,17 +825,49 @@ private:
     }
   }
 
-  /// What of the light along pixel @p k reaches face slot @p a of the receiver, channel @p c
-  /// (FaceSlots.h): all of it through the face the ray leaves by, none from vacuum, the part that
-  /// crosses the neighbour's half chord otherwise.
-  double SlotTransmittance(const Receiver& receiver, int k, int a, int c) const
+  /**
+   * Whether the face across axis @p a that the ray of @p pixel leaves a receiver by, in a thick
+   * channel @p c, lies against an opaque voxel outside the source's box [@p lower, @p upper] or
+   * against the grid's boundary: no light from that source along the pixel enters it. The
+   * pixel's own ray is blocked there; a ray aimed at the source that leaves the receiver exactly
+   * through an edge or a corner passes that voxel with no chord (Traverse), and its light belongs
+   * to the other faces of the edge, not to this one.
+   */
+  bool ExitIsCovered(const Receiver& receiver, const CubePixel& pixel, int a, int c,
+    const std::array<int, 3>& lower, const std::array<int, 3>& upper) const
+  {
+    if (!receiver.Thick.Channel[c] || !(pixel.ExitMask & (1u << a)))
+    {
+      return false;
+    }
+    const std::array<int, 3> m = NeighbourAlong(pixel, a, receiver.Index);
+    const std::array<int, 3>& extent = this->TheMedium.GetExtent();
+    if (m[a] < 0 || m[a] >= extent[a])
+    {
+      return true;
+    }
+    bool source = true;
+    for (int b = 0; b < 3; ++b)
+    {
+      source = source && m[b] >= lower[b] && m[b] <= upper[b];
+    }
+    return !source &&
+      std::isinf(
+        this->TheMedium.Extinction[this->TheMedium.Index(m[0], m[1], m[2]) * this->Channels + c]);
+  }
+
+  /// What of the light along pixel @p k from @p from reaches face slot @p a of the receiver,
+  /// channel @p c (FaceSlots.h): all of it through the face the ray leaves by (none where that
+  /// face is covered, ExitIsCovered), none from vacuum, the part that crosses the neighbour's half
+  /// chord otherwise.
+  double SlotTransmittance(const Receiver& receiver, const Target& from, int k, int a, int c) const
   {
     const CubePixel& pixel = this->Light.Tables.GetPixel(k);
     switch (SlotLightOf(
       pixel, a, receiver.Thick.Channel[c], receiver.Index, this->TheMedium.GetExtent()))
     {
       case SlotLight::CentreRay:
-        return 1.0;
+        return this->ExitIsCovered(receiver, pixel, a, c, *from.Lower, *from.Upper) ? 0.0 : 1.0;
       case SlotLight::Vacuum:
         return 0.0;
       case SlotLight::Neighbour:
@@ -1068,7 +1100,11 @@ private:
           {
             const SlotLight light =
               SlotLightOf(pixel, a, receiver.Thick.Channel[c], receiver.Index, extent);
-            slot[a] = light == SlotLight::CentreRay ? radiance : 0.0;
+            const std::array<int, 3>& at = this->Light.Emitters[emitter].Index;
+            slot[a] =
+              light == SlotLight::CentreRay && !this->ExitIsCovered(receiver, pixel, a, c, at, at)
+              ? radiance
+              : 0.0;
           }
           this->Deposit(
             receiver, k, c, radiance, slot, this->Light.LeafOf[emitter], pixel.Direction, touched);

@@ -80,27 +80,32 @@ TEST(MultiLevelGather, NothingLeavesAClosedOpaqueBox)
     }
   }
   // A near field of two voxels: the shell is seen through coarse cells from most receivers. The
-  // global cube gathers the light (the direct light's own rays are not multi-level).
-  SolverSettings settings = MultiLevel(8, 5, 8.0);
-  settings.DirectLight = DirectLighting::Off;
-  const SolverResult result = SolveFlat(medium, settings);
-  EXPECT_LT(EnergyImbalance(result), 1e-5);
-  EXPECT_EQ(result.EscapedPower[0], 0.0);
-  double outside = 0.0;
-  double inside = 0.0;
-  for (int k = 0; k < N; ++k)
+  // global cube gathers the light, or the scattered light where rays aimed at the emitters bring
+  // the direct light (they meet the shell's edges and corners exactly).
+  for (const DirectLighting direct : { DirectLighting::Off, DirectLighting::On })
   {
-    for (int j = 0; j < N; ++j)
+    SCOPED_TRACE(direct == DirectLighting::On ? "direct light" : "global cube");
+    SolverSettings settings = MultiLevel(8, 5, 8.0);
+    settings.DirectLight = direct;
+    const SolverResult result = SolveFlat(medium, settings);
+    EXPECT_LT(EnergyImbalance(result), 1e-5);
+    EXPECT_EQ(result.EscapedPower[0], 0.0);
+    double outside = 0.0;
+    double inside = 0.0;
+    for (int k = 0; k < N; ++k)
     {
-      for (int i = 0; i < N; ++i)
+      for (int j = 0; j < N; ++j)
       {
-        const bool out = std::min({ i, j, k }) < 4 || std::max({ i, j, k }) > 13;
-        (out ? outside : inside) += result.IncidentRadiation[medium.Index(i, j, k)];
+        for (int i = 0; i < N; ++i)
+        {
+          const bool out = std::min({ i, j, k }) < 4 || std::max({ i, j, k }) > 13;
+          (out ? outside : inside) += result.IncidentRadiation[medium.Index(i, j, k)];
+        }
       }
     }
+    EXPECT_GT(inside, 0.0);
+    EXPECT_EQ(outside, 0.0);
   }
-  EXPECT_GT(inside, 0.0);
-  EXPECT_EQ(outside, 0.0);
 }
 
 TEST(MultiLevelGather, LeaksNoMoreThroughAWallThanTheVoxelsGather)
