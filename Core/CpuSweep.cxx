@@ -67,9 +67,7 @@ public:
     for (vtkIdType r = begin; r < end; ++r)
     {
       const vtkIdType p = this->Receivers ? static_cast<vtkIdType>(this->Receivers[r]) : r;
-      const std::array<int, 3> ijk = { static_cast<int>(p % extent[0]),
-        static_cast<int>((p / extent[0]) % extent[1]),
-        static_cast<int>(p / (static_cast<vtkIdType>(extent[0]) * extent[1])) };
+      const std::array<int, 3> ijk = this->TheMedium.Coordinates(static_cast<std::size_t>(p));
       long raySteps = 0;
       const ThickChannels<Channels> thick = ThickChannelsOf<Channels>(
         this->TheMedium, static_cast<std::size_t>(p), this->Cell.GetOptions().ShadeAllFaces);

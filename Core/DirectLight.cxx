@@ -295,8 +295,7 @@ private:
     const std::array<int, 3>& extent = this->TheMedium.GetExtent();
     Receiver receiver;
     receiver.Voxel = p;
-    receiver.Index = { static_cast<int>(p % extent[0]), static_cast<int>((p / extent[0]) % extent[1]),
-      static_cast<int>(p / (static_cast<std::size_t>(extent[0]) * extent[1])) };
+    receiver.Index = this->TheMedium.Coordinates(p);
     receiver.Centre = CentreOf(receiver.Index, ShapeOf(this->TheMedium));
     receiver.Thick = this->ThickOf(p);
     for (int c = 0; c < this->Channels; ++c)
@@ -1435,8 +1434,7 @@ void DirectLight::FindEmitters()
   {
     Emitter emitter{};
     emitter.Voxel = v;
-    emitter.Index = { static_cast<int>(v % extent[0]), static_cast<int>((v / extent[0]) % extent[1]),
-      static_cast<int>(v / (static_cast<std::size_t>(extent[0]) * extent[1])) };
+    emitter.Index = medium.Coordinates(v);
     bool emits = false;
     for (int c = 0; c < channels; ++c)
     {

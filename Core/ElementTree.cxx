@@ -74,9 +74,7 @@ void ElementTree::SetEmission(std::vector<std::vector<float>> emission, bool own
 
 std::array<int, 3> ElementTree::GetCoordinates(int level, std::size_t cell) const
 {
-  const std::array<int, 3>& extent = this->Levels[level].TheMedium.GetExtent();
-  return { static_cast<int>(cell % extent[0]), static_cast<int>((cell / extent[0]) % extent[1]),
-    static_cast<int>(cell / (static_cast<std::size_t>(extent[0]) * extent[1])) };
+  return this->Levels[level].TheMedium.Coordinates(cell);
 }
 
 void ElementTree::SplitLeaf(int level, std::size_t cell, std::uint8_t refinedBy)

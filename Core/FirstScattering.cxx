@@ -85,9 +85,7 @@ public:
       }
       Receiver receiver;
       receiver.Voxel = p;
-      receiver.Index = { static_cast<int>(p % extent[0]),
-        static_cast<int>((p / extent[0]) % extent[1]),
-        static_cast<int>(p / (static_cast<std::size_t>(extent[0]) * extent[1])) };
+      receiver.Index = medium.Coordinates(p);
       receiver.Thick =
         ThickChannelsOf<Channels>(medium, p, this->Scattering.Cell.GetOptions().ShadeAllFaces);
       for (int c = 0; c < Channels; ++c)

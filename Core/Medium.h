@@ -35,9 +35,18 @@ public:
     return static_cast<std::size_t>(this->Extent[0]) * this->Extent[1] * this->Extent[2];
   }
   double GetVoxelVolume() const { return this->Spacing[0] * this->Spacing[1] * this->Spacing[2]; }
+  /// The linear index of voxel (@p i, @p j, @p k): i fastest.
   std::size_t Index(int i, int j, int k) const
   {
     return (static_cast<std::size_t>(k) * this->Extent[1] + j) * this->Extent[0] + i;
+  }
+  /// The voxel (i, j, k) of linear index @p voxel (the inverse of Index).
+  std::array<int, 3> Coordinates(std::size_t voxel) const
+  {
+    const std::size_t row = voxel / static_cast<std::size_t>(this->Extent[0]);
+    return { static_cast<int>(voxel % static_cast<std::size_t>(this->Extent[0])),
+      static_cast<int>(row % static_cast<std::size_t>(this->Extent[1])),
+      static_cast<int>(row / static_cast<std::size_t>(this->Extent[1])) };
   }
 
   /// Per voxel and channel, voxel-major: value[voxel * channels + channel].

@@ -152,9 +152,7 @@ public:
         std::lower_bound(this->Cumulative.begin(), this->Cumulative.end(), pick) -
         this->Cumulative.begin());
       v = std::min(v, this->Cumulative.size() - 1);
-      std::array<int, 3> cell = { static_cast<int>(v % extent[0]),
-        static_cast<int>((v / extent[0]) % extent[1]),
-        static_cast<int>(v / (static_cast<std::size_t>(extent[0]) * extent[1])) };
+      std::array<int, 3> cell = this->TheMedium.Coordinates(v);
       double weight = share;
       std::array<double, 3> x;
       if (this->Skins[v].Depth > 0.0)

@@ -107,9 +107,7 @@ public:
           weights[k * Channels + c] = power.PerPixel[k];
         }
       }
-      const std::array<int, 3> ijk = { static_cast<int>(p % extent[0]),
-        static_cast<int>((p / extent[0]) % extent[1]),
-        static_cast<int>(p / (static_cast<vtkIdType>(extent[0]) * extent[1])) };
+      const std::array<int, 3> ijk = this->TheMedium.Coordinates(static_cast<std::size_t>(p));
       const ThickChannels<Channels> thick =
         ThickChannelsOf<Channels>(this->TheMedium, static_cast<std::size_t>(p), shadeAll);
       std::size_t walked = 0;

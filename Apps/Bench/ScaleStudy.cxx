@@ -296,9 +296,7 @@ private:
         for (vtkIdType i = begin; i < end; ++i)
         {
           const std::size_t n = static_cast<std::size_t>((i + 0.5) * voxels / count);
-          const std::array<int, 3> ijk = { static_cast<int>(n % extent[0]),
-            static_cast<int>((n / extent[0]) % extent[1]),
-            static_cast<int>(n / (static_cast<std::size_t>(extent[0]) * extent[1])) };
+          const std::array<int, 3> ijk = medium.Coordinates(n);
           for (int k = 0; k < tables.GetNumberOfPixels(); ++k)
           {
             CompositeMultiLevelRay<Channels>(tables, k, walks[k], ijk, extent, n,
