@@ -334,6 +334,10 @@ public:
     this->Window->MakeCurrent();
     this->UploadFaceValues(faces, this->Input);
     this->OctantsCurrent = false;
+    if (this->CoarseLevels > 0)
+    {
+      this->InputFaces = faces;
+    }
   }
 
   /// The device gathers the run of voxels from the first receiver to the last (the atlas holds
@@ -391,6 +395,7 @@ public:
   {
     std::swap(this->Input, this->Output);
     this->OctantsCurrent = false;
+    this->InputFaces.clear();
   }
 
   void StoreFaces(std::vector<float>& faces) override
@@ -462,7 +467,8 @@ private:
     return this->Context.Pyramid->GetLevel(m).Extent[2] * this->Channels;
   }
 
-  /// The coarse levels' optical depths per axis and splits (coarseDepthTexture), once per run.
+  /// The coarse levels' optical depths per axis and splits (coarseDepthTexture) and the levels'
+  /// uniform values (LevelUniforms), once per run.
   void UploadCoarseDepths()
   {
     const globalcube::GatherPyramid& pyramid = *this->Context.Pyramid;
@@ -490,6 +496,17 @@ private:
     }
     this->CoarseDepths = NewFloatTexture(this->Window, 4);
     Upload3D(this->CoarseDepths, top[0], top[1], layers, 4, depths);
+    for (int m = 0; m <= this->CoarseLevels; ++m)
+    {
+      const globalcube::GatherPyramid::Level& level = pyramid.GetLevel(m);
+      for (int a = 0; a < 3; ++a)
+      {
+        this->LevelUniforms.Size.push_back(static_cast<float>(level.Size[a]));
+        this->LevelUniforms.Inverse.push_back(static_cast<float>(level.InverseSize[a]));
+        this->LevelUniforms.Extent.push_back(level.Extent[a]);
+      }
+      this->LevelUniforms.Start.push_back(static_cast<float>(level.Start));
+    }
     this->CoarseRadiances = NewFloatTexture(this->Window, 4);
     Upload3D(this->CoarseRadiances, 8 * top[0], top[1], layers, 4, {});
   }
@@ -521,13 +538,16 @@ private:
 
   /// The coarse levels' radiances (coarseRadianceTexture) from the input faces as the gathers
   /// see them (TransportBalance::Show, GatherPyramid::Show), per octant as the octant texture
-  /// holds the voxels' faces.
+  /// holds the voxels' faces. The faces are read back only where a chained sweep made them.
   void ShowCoarse()
   {
-    std::vector<float> faces;
+    if (this->InputFaces.empty())
+    {
+      this->DownloadFaces(this->Input, this->InputFaces);
+    }
     std::vector<float> shown;
-    this->DownloadFaces(this->Input, faces);
-    this->Context.Balance.Show(faces, shown);
+    this->Context.Balance.Show(this->InputFaces, shown);
+    std::vector<float>().swap(this->InputFaces);
     globalcube::GatherPyramid::Radiance radiance;
     this->Context.Pyramid->Show(shown.data(), radiance);
     std::vector<float> texels(static_cast<std::size_t>(this->CoarseRadiances->GetWidth()) *
@@ -562,25 +582,10 @@ private:
   {
     const globalcube::GatherPyramid& pyramid = *this->Context.Pyramid;
     const int levels = this->CoarseLevels + 1;
-    std::vector<float> size(3 * levels);
-    std::vector<float> inverse(3 * levels);
-    std::vector<int> extent(3 * levels);
-    std::vector<float> start(levels);
-    for (int m = 0; m < levels; ++m)
-    {
-      const globalcube::GatherPyramid::Level& level = pyramid.GetLevel(m);
-      for (int a = 0; a < 3; ++a)
-      {
-        size[3 * m + a] = static_cast<float>(level.Size[a]);
-        inverse[3 * m + a] = static_cast<float>(level.InverseSize[a]);
-        extent[3 * m + a] = level.Extent[a];
-      }
-      start[m] = static_cast<float>(level.Start);
-    }
-    program->SetUniform3fv("levelSize", levels, size.data());
-    program->SetUniform3fv("levelInverse", levels, inverse.data());
-    program->SetUniform1iv("levelExtent", 3 * levels, extent.data());
-    program->SetUniform1fv("levelStart", levels, start.data());
+    program->SetUniform3fv("levelSize", levels, this->LevelUniforms.Size.data());
+    program->SetUniform3fv("levelInverse", levels, this->LevelUniforms.Inverse.data());
+    program->SetUniform1iv("levelExtent", 3 * levels, this->LevelUniforms.Extent.data());
+    program->SetUniform1fv("levelStart", levels, this->LevelUniforms.Start.data());
     program->SetUniform1iv("levelLayer", levels, this->CoarseFirstLayer.data());
     program->SetUniformf("grazingChord", static_cast<float>(pyramid.GetGrazingChord()));
     program->SetUniformf("onPlane", static_cast<float>(globalcube::GatherSchedule::OnPlane));
@@ -971,6 +976,18 @@ private:
   /// The coarse levels (MultiLevelRay.glsl): per level its first layer, the depths and splits,
   /// the radiances per octant.
   std::vector<int> CoarseFirstLayer;
+  /// Per level from the voxels up: its cells' size, the inverse, its extent (three per level),
+  /// the distance at which a ray starts sampling it.
+  struct
+  {
+    std::vector<float> Size;
+    std::vector<float> Inverse;
+    std::vector<int> Extent;
+    std::vector<float> Start;
+  } LevelUniforms;
+  /// With coarse levels, the faces LoadFaces loaded until ShowCoarse has shown them (empty after
+  /// ChainFaces: the device made them).
+  std::vector<float> InputFaces;
   vtkSmartPointer<vtkTextureObject> CoarseDepths;
   vtkSmartPointer<vtkTextureObject> CoarseRadiances;
   std::array<vtkSmartPointer<vtkTextureObject>, 4> SigmaFunctions;

@@ -97,9 +97,8 @@ vec3 EntryShare(CoarseRay ray, float t)
 {
   vec3 x = (ray.Origin + t * ray.Direction) * levelInverse[0];
   bvec3 on = lessThan(abs(x - floor(x + 0.5)), vec3(onPlane));
-  vec3 share = mix(vec3(0.0), ray.FaceShare, on) * vec3(notEqual(ray.Sign, ivec3(0)));
-  float total = share.x + share.y + share.z;
-  return total > 0.0 ? share / total : vec3(0.0);
+  bvec3 moving = notEqual(ray.Sign, ivec3(0));
+  return EnteredShare(ray.FaceShare, bvec3(on.x && moving.x, on.y && moving.y, on.z && moving.z));
 }
 
 /// A 3D DDA through the cells of one level.

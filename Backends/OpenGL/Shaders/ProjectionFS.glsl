@@ -110,6 +110,15 @@ bool CompositeThrough(Value through, Value shown, inout Ray ray)
   return Blocked(ray.Transmittance);
 }
 
+/// The shares of the faces a ray of face shares `faceShare` enters a voxel by across the axes
+/// `entered` (several through an edge or a corner), by projected area.
+vec3 EnteredShare(vec3 faceShare, bvec3 entered)
+{
+  vec3 share = mix(vec3(0.0), faceShare, entered);
+  float total = share.x + share.y + share.z;
+  return total > 0.0 ? share / total : vec3(0.0);
+}
+
 /// Composite voxel q crossed with `chord`, entered through its faces weighted by `share`.
 bool CompositeVoxel(ivec3 q, int octant, vec3 share, float chord, inout Ray ray)
 {
@@ -164,9 +173,7 @@ Ray Composite(ivec3 start, PixelRay p)
       break;
     }
     ++ray.Steps;
-    // The faces the ray enters by (several through an edge or corner), by projected area.
-    vec3 share = vec3(bits) * p.FaceShare;
-    share /= share.x + share.y + share.z;
+    vec3 share = EnteredShare(p.FaceShare, notEqual(bits, ivec3(0)));
 #if COARSE_LEVELS > 0
     if (t + chord >= nearField)
     {
