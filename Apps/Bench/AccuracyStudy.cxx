@@ -14,6 +14,8 @@
  * - backend: the flat solve at R = 8, --tolerance, on the OpenGL backend (--device);
  * - directlight: the flat solve at each R of --framebuffers below the reference's with the direct
  *   light on and off (the framebuffer group leaves it to the effects analysis);
+ * - gather: the flat solve at R = --framebuffer, --tolerance, with the multi-level gather
+ *   (GatherPyramid.h; as many levels as the grid has) at each footprint of --gather-footprints;
  * - preset: the four accuracy presets as ApplyAccuracy sets them for the scene.
  * A row scores its seconds (wall time; and the process's CPU seconds, which other jobs on a shared
  * machine do not inflate), the peak resident memory of the process during its run, and the RMS
@@ -57,14 +59,15 @@ enum class AccuracyGroup
   Hierarchy,
   Backend,
   DirectLight,
+  Gather,
   Preset
 };
 
 template <>
 struct ChoiceNames<AccuracyGroup>
 {
-  static constexpr std::array<const char*, 7> Names = { "Framebuffer", "Tolerance", "Acceleration",
-    "Hierarchy", "Backend", "DirectLight", "Preset" };
+  static constexpr std::array<const char*, 8> Names = { "Framebuffer", "Tolerance", "Acceleration",
+    "Hierarchy", "Backend", "DirectLight", "Gather", "Preset" };
 };
 
 namespace bench
@@ -125,7 +128,7 @@ struct AccuracyOptions
   int Reference = 128;
   std::vector<AccuracyGroup> Groups = { AccuracyGroup::FrameBuffer, AccuracyGroup::Tolerance,
     AccuracyGroup::Acceleration, AccuracyGroup::Hierarchy, AccuracyGroup::Backend,
-    AccuracyGroup::DirectLight, AccuracyGroup::Preset };
+    AccuracyGroup::DirectLight, AccuracyGroup::Gather, AccuracyGroup::Preset };
   std::vector<int> FrameBuffers = { 2, 4, 8, 16, 32, 64 };
   int FrameBufferSize = defaults::FrameBufferSize;
   std::vector<double> Tolerances = { 1e-2, 1e-3, 1e-4, 1e-5, 1e-6 };
@@ -135,6 +138,7 @@ struct AccuracyOptions
   std::vector<int> LevelsList = { 1, 2, 3 };
   std::vector<double> Thresholds = { 0.3, 0.1, 0.03 };
   std::vector<int> FinalGathers = { 1, 2 };
+  std::vector<double> GatherFootprints = { 2.0, 4.0, 8.0 };
   Device TheDevice = Device::Auto;
   std::vector<std::string> MonteCarlo;
   int Threads = 0;
@@ -170,7 +174,8 @@ bool SameRun(const AccuracySetting& a, const AccuracySetting& b)
     x.ConvergenceTolerance == y.ConvergenceTolerance &&
     x.MaximumIterations == y.MaximumIterations && x.Acceleration == y.Acceleration &&
     x.KrylovDimension == y.KrylovDimension && x.HierarchyLevels == y.HierarchyLevels &&
-    x.DirectLight == y.DirectLight;
+    x.DirectLight == y.DirectLight && x.GatherLevels == y.GatherLevels &&
+    (x.GatherLevels == 1 || x.GatherFootprint == y.GatherFootprint);
   return same &&
     (x.HierarchyLevels == 0 ||
       (x.EmissionThreshold == y.EmissionThreshold && x.OpacityThreshold == y.OpacityThreshold &&
@@ -458,6 +463,14 @@ private:
             }
           }
           break;
+        case AccuracyGroup::Gather:
+          for (double footprint : this->Options.GatherFootprints)
+          {
+            settings.GatherLevels = limits::MaximumGatherLevels;
+            settings.GatherFootprint = footprint;
+            add(FormatSetting("gather footprint", footprint), token, settings, false);
+          }
+          break;
         case AccuracyGroup::Preset:
           for (Accuracy accuracy :
             { Accuracy::Draft, Accuracy::Balanced, Accuracy::Precise, Accuracy::Reference })
@@ -619,6 +632,11 @@ std::vector<Column<AccuracyRow>> AccuracyStudy::Columns() const
       setting([](const SolverSettings& s) { return vtkVariant(GetChoiceToken(s.Acceleration)); }) },
     { "levels", setting([](const SolverSettings& s) { return vtkVariant(s.HierarchyLevels); }) },
     { "direct_light", solved([](const Row& row) { return vtkVariant(row.DirectLight ? 1 : 0); }) },
+    { "gather_levels",
+      setting([](const SolverSettings& s) { return vtkVariant(s.GatherLevels); }) },
+    { "gather_footprint",
+      setting([](const SolverSettings& s)
+        { return s.GatherLevels > 1 ? vtkVariant(s.GatherFootprint) : vtkVariant(); }) },
     { "radiosity_threshold",
       hierarchy([](const SolverSettings& s) { return vtkVariant(s.RadiosityThreshold); }) },
     { "final_gathers",
@@ -670,6 +688,9 @@ void AddAccuracyStudy(CLI::App& program)
     ->check(cli::AtLeast(0));
   cli::AddOption(*command, "--final-gathers", options->FinalGathers, "hierarchy: the final gathers")
     ->check(cli::Between(limits::MinimumFinalGathers, limits::MaximumFinalGathers));
+  cli::AddOption(*command, "--gather-footprints", options->GatherFootprints,
+    "gather: the multi-level gather's footprints")
+    ->check(cli::Between(limits::MinimumGatherFootprint, limits::MaximumGatherFootprint));
   cli::AddChoiceOption(*command, "--device", options->TheDevice, "backend: the OpenGL device");
   cli::AddOption(*command, "--monte-carlo", options->MonteCarlo,
     "NAME:HISTORIES: the reference of scene NAME against the Monte Carlo estimate")

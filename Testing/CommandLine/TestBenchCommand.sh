@@ -33,16 +33,18 @@ grep -q '^flat,' threshold.plain || fail "bench threshold: no flat row"
 # The albedo study: the four methods.
 study albedo 5 'albedo,method,sweeps' --size 4 --albedos 0.5
 # The accuracy study: a row per setting (the reference, R 2 and 4, one tolerance, one
-# acceleration, one hierarchy, the OpenGL backend, R 2 and 4 with the direct light on and off, the
-# four presets, the Monte Carlo comparison), a Pareto front.
-study accuracy 17 'scene,size,channels,setting,group,backend,framebuffer,tolerance,acceleration,levels,direct_light,radiosity_threshold,final_gathers,steps,converged,seconds,cpu_seconds,peak_mib,rms_error_g,max_error_g,rms_error_radiosity,max_error_radiosity,pareto,same_as,standard_error_g$' \
+# acceleration, one hierarchy, the OpenGL backend, R 2 and 4 with the direct light on and off, one
+# multi-level gather, the four presets, the Monte Carlo comparison), a Pareto front.
+study accuracy 18 'scene,size,channels,setting,group,backend,framebuffer,tolerance,acceleration,levels,direct_light,gather_levels,gather_footprint,radiosity_threshold,final_gathers,steps,converged,seconds,cpu_seconds,peak_mib,rms_error_g,max_error_g,rms_error_radiosity,max_error_radiosity,pareto,same_as,standard_error_g$' \
   --scenes haze-block:6 --reference 8 --framebuffers 2,4 --tolerances 1e-3 --methods jacobi --levels-list 1 \
-  --thresholds 0.3 --final-gathers 1 --device software --monte-carlo haze-block:2000
+  --thresholds 0.3 --final-gathers 1 --gather-footprints 2 --device software --monte-carlo haze-block:2000
 [ "$(grep -c ',preset,' accuracy.plain)" -eq 4 ] || fail "bench accuracy: not four presets"
-awk -F, '$23 == 1 { front++ } $4 == "R 2" { r2 = $19 } $4 == "R 4" { r4 = $19 } $5 == "monte-carlo" { mc = $25 }
+awk -F, '$25 == 1 { front++ } $4 == "R 2" { r2 = $21 } $4 == "R 4" { r4 = $21 } $5 == "monte-carlo" { mc = $27 }
   $4 == "R 4 direct light on" { on = $11 } $4 == "R 4 direct light off" { off = $11 + 1 }
-  END { exit !(front >= 1 && r2 > r4 && r4 > 0 && mc > 0 && on == 1 && off == 1) }' accuracy.plain ||
-  fail "bench accuracy: no Pareto front, G's error does not fall with R, no Monte Carlo error, or the direct light not as asked"
+  $5 == "gather" { levels = $12; footprint = $13; gathered = $21 }
+  END { exit !(front >= 1 && r2 > r4 && r4 > 0 && mc > 0 && on == 1 && off == 1 && levels == 16 &&
+    footprint == 2 && gathered > 0) }' accuracy.plain ||
+  fail "bench accuracy: no Pareto front, G's error does not fall with R, no Monte Carlo error, the direct light not as asked, or no multi-level gather"
 # The effects study: a row per shortcut.
 study effects 6 'shortcut,scene,seconds,full_model_seconds' --size 4 --framebuffer 2
 # The Monte Carlo study: per scene the truth, a row per preset and the walk to the target; the
@@ -76,7 +78,7 @@ awk -F, '$2 == 8 && $3 == "single" && $4 > 0 { single++ }
 # Bad options.
 expect_error "albedo 1 in the study" "--albedos: must be in [0, 1), not '1'" "$bench" albedo --size 4 --albedos 1 --csv out.csv
 expect_error "unknown method" "--methods: must be auto, jacobi, krylov or diffusion, not 'sor'" "$bench" albedo --size 4 --methods jacobi,sor
-expect_error "unknown group" "--groups: must be framebuffer, tolerance, acceleration, hierarchy, backend, directlight or preset, not 'speed'" "$bench" accuracy --scenes haze-block:6 --groups speed
+expect_error "unknown group" "--groups: must be framebuffer, tolerance, acceleration, hierarchy, backend, directlight, gather or preset, not 'speed'" "$bench" accuracy --scenes haze-block:6 --groups speed
 expect_error "bad scene list" "--scenes: must be NAME:N[:M] with whole numbers >= 1, not 'haze-block:x'" "$bench" accuracy --scenes haze-block:x
 expect_error "unknown scene" "unknown scene 'nope'" "$bench" accuracy --scenes nope:4 --csv out.csv
 expect_error "bad scene parameter" "--scenes: 'wall:haze' must be NAME[:PARAMETER=VALUE...], not 'haze'" "$bench" montecarlo --scenes wall:haze --csv out.csv
