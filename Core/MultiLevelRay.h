@@ -376,16 +376,20 @@ inline void CompositeMultiLevelRay(const CubeTables& tables, int k, const PixelW
     pixel.SourceFace[2] * Channels };
   const float cellShare[3] = { static_cast<float>(pixel.FaceShare[0]),
     static_cast<float>(pixel.FaceShare[1]), static_cast<float>(pixel.FaceShare[2]) };
+  // The ray's state in locals, not in @p ray: stores there could alias the faces' and the
+  // extinctions' loads, and keep the walk from holding it in registers.
+  float radiance[Channels];
+  float transmittance[Channels];
   for (int c = 0; c < Channels; ++c)
   {
-    ray.Radiance[c] = 0.0f;
-    ray.Transmittance[c] = 1.0f;
+    radiance[c] = 0.0f;
+    transmittance[c] = 1.0f;
   }
-  const auto add = [&ray](int c, float through, float shown)
+  const auto add = [&radiance, &transmittance](int c, float through, float shown)
   {
-    ray.Radiance[c] += ray.Transmittance[c] * (1.0f - through) * shown;
-    ray.Transmittance[c] *= through;
-    return ray.Transmittance[c] == 0.0f;
+    radiance[c] += transmittance[c] * (1.0f - through) * shown;
+    transmittance[c] *= through;
+    return transmittance[c] == 0.0f;
   };
   ray.Steps = WalkLevels(
     tables, k, walk, ijk, extent, receiver, coarse.Pyramid,
@@ -426,6 +430,11 @@ inline void CompositeMultiLevelRay(const CubeTables& tables, int k, const PixelW
       return !blocked;
     },
     [](std::ptrdiff_t) {});
+  for (int c = 0; c < Channels; ++c)
+  {
+    ray.Radiance[c] = radiance[c];
+    ray.Transmittance[c] = transmittance[c];
+  }
 }
 
 } // namespace globalcube
