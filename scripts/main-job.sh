@@ -7,7 +7,9 @@
 #   bash scripts/main-job.sh [--gpu] [OUTPUT_DIR] [extra solve options...]
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
-device=(--backend auto)
+# On the CPU the multi-level gather takes this RGB scene's sweeps and transport balance in less
+# time (docs/benchmarks.md, bench scale); on the OpenGL backend its walk is slower per step.
+device=(--backend auto --gather-levels 6)
 picture_device=(--device software)
 if [ "${1:-}" = "--gpu" ]; then
   device=(--backend opengl --device gpu)
