@@ -157,6 +157,14 @@ void Traverse(const Medium& medium, const Point& from, const Point& to, Visit&& 
   }
 }
 
+/// Whether voxel @p cell lies in the box [@p lower, @p upper] of voxel indices.
+bool InBox(
+  const std::array<int, 3>& cell, const std::array<int, 3>& lower, const std::array<int, 3>& upper)
+{
+  return cell[0] >= lower[0] && cell[0] <= upper[0] && cell[1] >= lower[1] && cell[1] <= upper[1] &&
+    cell[2] >= lower[2] && cell[2] <= upper[2];
+}
+
 /**
  * The optical depth from @p from to @p to through the voxels between them (Traverse), not
  * counting the voxel of @p from (the receiver: its own chord is its cell model's business) and
@@ -171,8 +179,7 @@ Transmission Transmit(const Medium& medium, const Point& from, const Point& to,
   Traverse(medium, from, to,
     [&](const std::array<int, 3>& cell, std::size_t voxel, double chord)
     {
-      if (lower && cell[0] >= (*lower)[0] && cell[0] <= (*upper)[0] && cell[1] >= (*lower)[1] &&
-        cell[1] <= (*upper)[1] && cell[2] >= (*lower)[2] && cell[2] <= (*upper)[2])
+      if (lower && InBox(cell, *lower, *upper))
       {
         return false;
       }
@@ -845,12 +852,7 @@ private:
     {
       return true;
     }
-    bool source = true;
-    for (int b = 0; b < 3; ++b)
-    {
-      source = source && m[b] >= lower[b] && m[b] <= upper[b];
-    }
-    return !source &&
+    return !InBox(m, lower, upper) &&
       std::isinf(
         this->TheMedium.Extinction[this->TheMedium.Index(m[0], m[1], m[2]) * this->Channels + c]);
   }
