@@ -16,6 +16,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <memory>
+#include <mutex>
 
 namespace globalcube
 {
@@ -70,23 +72,32 @@ public:
     }
   }
 
+  /// The thread takes a free lane (the first time it runs in a batch).
   void Initialize()
   {
-    this->Collection.Local().assign(this->Escape.size(), 0);
-    std::vector<std::vector<std::int64_t>>& coarse = this->CoarseCollection.Local();
-    coarse.resize(this->CoarseTotal.size());
-    for (std::size_t m = 0; m < coarse.size(); ++m)
+    const std::lock_guard<std::mutex> lock(this->LanesMutex);
+    if (this->FreeLanes.empty())
     {
-      coarse[m].assign(this->CoarseTotal[m].size(), 0);
+      std::unique_ptr<Lane> lane = std::make_unique<Lane>();
+      lane->Collection.assign(this->Escape.size(), 0);
+      for (const std::vector<std::int64_t>& level : this->CoarseTotal)
+      {
+        lane->Coarse.emplace_back(level.size(), 0);
+      }
+      lane->Weights.assign(
+        static_cast<std::size_t>(this->Tables.GetNumberOfPixels()) * Channels, 0.0);
+      this->FreeLanes.push_back(lane.get());
+      this->Lanes.push_back(std::move(lane));
     }
-    this->Weights.Local().assign(
-      static_cast<std::size_t>(this->Tables.GetNumberOfPixels()) * Channels, 0.0);
+    this->LaneOfThread.Local() = this->FreeLanes.back();
+    this->FreeLanes.pop_back();
   }
 
   void operator()(vtkIdType begin, vtkIdType end)
   {
-    std::vector<std::int64_t>& collection = this->Collection.Local();
-    std::vector<double>& weights = this->Weights.Local();
+    Lane& lane = *this->LaneOfThread.Local();
+    std::vector<std::int64_t>& collection = lane.Collection;
+    std::vector<double>& weights = lane.Weights;
     const std::array<int, 3>& extent = this->TheMedium.GetExtent();
     const int pixels = this->Tables.GetNumberOfPixels();
     const bool shadeAll = this->Cell.GetOptions().ShadeAllFaces;
@@ -121,35 +132,38 @@ public:
   }
 
   /**
-   * The threads' collections of one batch of receivers added to the total, and their buffers
-   * freed: every vtkSMPTools::For initialises its threads afresh, and may run on new ones.
+   * Every lane free again after a batch of receivers: every vtkSMPTools::For initialises its
+   * threads afresh and may run on new ones, and a lane keeps its sums for the next batch's
+   * threads.
    */
   void Reduce()
   {
-    for (std::vector<std::int64_t>& local : this->Collection)
+    this->FreeLanes.clear();
+    for (const std::unique_ptr<Lane>& lane : this->Lanes)
     {
-      for (std::size_t n = 0; n < local.size(); ++n)
-      {
-        this->Total[n] += local[n];
-      }
-      std::vector<std::int64_t>().swap(local);
-    }
-    for (std::vector<std::vector<std::int64_t>>& local : this->CoarseCollection)
-    {
-      for (std::size_t m = 0; m < local.size(); ++m)
-      {
-        for (std::size_t n = 0; n < local[m].size(); ++n)
-        {
-          this->CoarseTotal[m][n] += local[m][n];
-        }
-      }
-      std::vector<std::vector<std::int64_t>>().swap(local);
+      this->FreeLanes.push_back(lane.get());
     }
   }
 
   /// The collection cross-sections of every batch (of every process's, with @p processes).
   void TakeCollection(std::vector<double>& collection, const Distribution* processes)
   {
+    for (const std::unique_ptr<Lane>& lane : this->Lanes)
+    {
+      for (std::size_t n = 0; n < lane->Collection.size(); ++n)
+      {
+        this->Total[n] += lane->Collection[n];
+      }
+      for (std::size_t m = 0; m < lane->Coarse.size(); ++m)
+      {
+        for (std::size_t n = 0; n < lane->Coarse[m].size(); ++n)
+        {
+          this->CoarseTotal[m][n] += lane->Coarse[m][n];
+        }
+      }
+    }
+    this->Lanes.clear();
+    this->FreeLanes.clear();
     const auto toCrossSections = [this](const std::vector<std::int64_t>& quanta)
     {
       std::vector<double> crossSections(quanta.size());
@@ -252,7 +266,7 @@ private:
     const std::size_t voxels = this->TheMedium.GetNumberOfVoxels();
     const float cellShare[3] = { static_cast<float>(pixel.FaceShare[0]),
       static_cast<float>(pixel.FaceShare[1]), static_cast<float>(pixel.FaceShare[2]) };
-    std::vector<std::vector<std::int64_t>>& coarse = this->CoarseCollection.Local();
+    std::vector<std::vector<std::int64_t>>& coarse = this->LaneOfThread.Local()->Coarse;
     for (int c = 0; c < Channels; ++c)
     {
       transmittance[c] = 1.0f;
@@ -331,12 +345,22 @@ private:
   std::vector<PixelWalk> Walks;
   double Quantum = 0.0; ///< the cross-section of one fixed-point unit
   double UnitsPerCrossSection = 0.0;
-  std::vector<std::int64_t> Total; ///< the collections of the batches done, in quanta
+  std::vector<std::int64_t> Total; ///< the collections of every lane, in quanta
   /// The same of the coarse levels' radiances (index m - 1).
   std::vector<std::vector<std::int64_t>> CoarseTotal;
-  vtkSMPThreadLocal<std::vector<std::int64_t>> Collection;
-  vtkSMPThreadLocal<std::vector<std::vector<std::int64_t>>> CoarseCollection;
-  vtkSMPThreadLocal<std::vector<double>> Weights;
+  /// What one thread at a time adds to: its collections of the voxels' faces and of the coarse
+  /// levels' radiances, in quanta, and its receiver's pixel weights. There are as many lanes as
+  /// threads ran at once in a batch, each zeroed once and summed once (TakeCollection).
+  struct Lane
+  {
+    std::vector<std::int64_t> Collection;
+    std::vector<std::vector<std::int64_t>> Coarse;
+    std::vector<double> Weights;
+  };
+  std::vector<std::unique_ptr<Lane>> Lanes;
+  std::vector<Lane*> FreeLanes;
+  std::mutex LanesMutex;
+  vtkSMPThreadLocal<Lane*> LaneOfThread;
 };
 
 template <int Channels>
