@@ -57,7 +57,7 @@ struct SolveRun
 /// The options that an accuracy preset sets.
 const char* const PresetOptions[] = { "--framebuffer", "--tolerance", "--acceleration", "--levels",
   "--emission-threshold", "--opacity-threshold", "--radiosity-threshold", "--level-framebuffer",
-  "--final-gathers" };
+  "--final-gathers", "--gather-levels", "--gather-footprint" };
 
 void Solve(SolveRun& run)
 {

@@ -7,8 +7,8 @@
  * Balanced lie on the front; Precise and Reference keep a tight tolerance, which costs sweeps at
  * moderate albedo and is what high albedo needs (the relaxation's error is about the tolerance
  * over 1 - albedo).
- * A preset fixes the frame-buffer size, the convergence tolerance, the hierarchy and the final
- * gathers; Custom leaves the settings as they were set by hand.
+ * A preset fixes the frame-buffer size, the convergence tolerance, the hierarchy, the final
+ * gathers and the multi-level gather; Custom leaves the settings as they were set by hand.
  */
 #ifndef globalcube_AccuracyPresets_h
 #define globalcube_AccuracyPresets_h

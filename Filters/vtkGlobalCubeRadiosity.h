@@ -285,8 +285,9 @@ public:
   /**
    * An accuracy preset (CUSTOM, DRAFT, BALANCED, PRECISE or REFERENCE). Any but CUSTOM replaces
    * FrameBufferSize, ConvergenceTolerance, Acceleration, HierarchyLevels, the thresholds, the
-   * per-level frame-buffer sizes and FinalGathers with the preset's (the faster presets use the
-   * hierarchy on grids of 32 voxels or more along an axis); docs/accuracy.md gives each one's
+   * per-level frame-buffer sizes, FinalGathers, GatherLevels and GatherFootprint with the
+   * preset's (the faster presets use the hierarchy on grids of 32 voxels or more along an axis,
+   * and the multi-level gather on grids of 64 or more); docs/accuracy.md gives each one's
    * measured error and cost. Default CUSTOM.
    */
   vtkSetMacro(Accuracy, int);

@@ -78,7 +78,7 @@
           <Entry value="3" text="Precise" />
           <Entry value="4" text="Reference" />
         </EnumerationDomain>
-        <Documentation>Settings that trade accuracy for time, chosen from the measured Pareto front (docs/accuracy.md gives each preset's error and cost): Draft (R 4, tolerance 1e-2), Balanced (R 8, 1e-3), Precise (R 16, 1e-4), Reference (R 64, 1e-6). Draft, Balanced, Precise and Reference fix the frame-buffer size, tolerance, acceleration, hierarchy and final gathers (the faster presets use the hierarchy on grids of 32 voxels or more along an axis); Custom uses the properties below as set.</Documentation>
+        <Documentation>Settings that trade accuracy for time, chosen from the measured Pareto front (docs/accuracy.md gives each preset's error and cost): Draft (R 4, tolerance 1e-2), Balanced (R 8, 1e-3), Precise (R 16, 1e-4), Reference (R 64, 1e-6). Draft, Balanced, Precise and Reference fix the frame-buffer size, tolerance, acceleration, hierarchy, final gathers and multi-level gather (the faster presets use the hierarchy on grids of 32 voxels or more along an axis, and gather multi-level on grids of 64 or more); Custom uses the properties below as set.</Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="FrameBufferSize" command="SetFrameBufferSize" number_of_elements="1" default_values="16">
         <IntRangeDomain name="range" min="1" max="1024" />
@@ -132,11 +132,15 @@
       <IntVectorProperty name="GatherLevels" command="SetGatherLevels" number_of_elements="1" default_values="1" panel_visibility="advanced">
         <IntRangeDomain name="range" min="1" max="16" />
         <Documentation>Levels of cells a pixel's ray samples, the voxels counted. Beyond a near field the ray samples cells of 2^m voxels, coarser with distance, whose transmittance and radiance are pre-integrated along the six directions of the cube's faces: its steps grow with the logarithm of the grid's size. 1: every ray samples the voxels (the single-level gather).</Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Accuracy" value="0" />
+        </Hints>
       </IntVectorProperty>
       <DoubleVectorProperty name="GatherFootprint" command="SetGatherFootprint" number_of_elements="1" default_values="4" panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="0.25" max="64" />
         <Documentation>With GatherLevels above 1: a ray samples cells of 2^m voxels from the distance at which a pixel of the cube is 2^m / GatherFootprint voxels wide. Larger is faster and coarser (what it costs in accuracy: docs/benchmarks.md).</Documentation>
         <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Accuracy" value="0" />
           <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="GatherLevels" value="1" inverse="1" />
         </Hints>
       </DoubleVectorProperty>

@@ -48,6 +48,7 @@ head -1 lh.csv | grep -qF '"Level","Step","Elements","Rays"' || fail "the conver
 "$globalcube" solve scene.vti -o draft.vti --accuracy draft --backend cpu --json draft.json 2>/dev/null || fail "solve --accuracy draft"
 grep -qF '"Accuracy": "draft"' draft.json && grep -qF '"FrameBufferSize": 4' draft.json || fail "the draft preset is not in the summary"
 expect_error "preset and a hand-set option" "--framebuffer is set by --accuracy draft" "$globalcube" solve scene.vti -o out.vti --accuracy draft --framebuffer 8 --json summary.json
+expect_error "preset and a hand-set gather" "--gather-levels is set by --accuracy balanced" "$globalcube" solve scene.vti -o out.vti --accuracy balanced --gather-levels 4 --json summary.json
 expect_error "unknown preset" "--accuracy: must be custom, draft, balanced, precise or reference, not 'fast'" "$globalcube" solve scene.vti -o out.vti --accuracy fast
 
 # Bad input.
