@@ -299,7 +299,6 @@ private:
 
   void Receive(std::size_t p)
   {
-    const std::array<int, 3>& extent = this->TheMedium.GetExtent();
     Receiver receiver;
     receiver.Voxel = p;
     receiver.Index = this->TheMedium.Coordinates(p);

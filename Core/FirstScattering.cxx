@@ -71,7 +71,6 @@ public:
   {
     const Medium& medium = this->Scattering.TheMedium;
     const CubeTables& tables = this->Scattering.Tables;
-    const std::array<int, 3>& extent = medium.GetExtent();
     const int pixels = tables.GetNumberOfPixels();
     std::vector<double>& weights = this->Weights.Local();
     for (vtkIdType r = begin; r < end; ++r)

@@ -43,6 +43,16 @@ namespace
 template <int Channels>
 class BackwardGather
 {
+  /// What one thread at a time adds to: its collections of the voxels' faces and of the coarse
+  /// levels' radiances, in quanta, and its receiver's pixel weights. There are as many lanes as
+  /// threads ran at once in a batch, each zeroed once and summed once (TakeCollection).
+  struct Lane
+  {
+    std::vector<std::int64_t> Collection;
+    std::vector<std::vector<std::int64_t>> Coarse;
+    std::vector<double> Weights;
+  };
+
 public:
   BackwardGather(const Medium& medium, const CubeTables& tables, const CellModel& cell,
     const GatherPyramid* pyramid, std::vector<double>& escape, std::vector<float>& work)
@@ -96,9 +106,7 @@ public:
   void operator()(vtkIdType begin, vtkIdType end)
   {
     Lane& lane = *this->LaneOfThread.Local();
-    std::vector<std::int64_t>& collection = lane.Collection;
     std::vector<double>& weights = lane.Weights;
-    const std::array<int, 3>& extent = this->TheMedium.GetExtent();
     const int pixels = this->Tables.GetNumberOfPixels();
     const bool shadeAll = this->Cell.GetOptions().ShadeAllFaces;
     for (vtkIdType p = begin; p < end; ++p)
@@ -125,7 +133,7 @@ public:
       for (int k = 0; k < pixels; ++k)
       {
         this->Receive(static_cast<std::size_t>(p), ijk, k, weights.data() + k * Channels,
-          uniformEscape, thick, collection, walked);
+          uniformEscape, thick, lane, walked);
       }
       this->Work[p] = static_cast<float>(walked);
     }
@@ -194,8 +202,8 @@ public:
 private:
   /// Pixel @p k of receiver @p p, whose collided power weights it by @p weight per channel.
   void Receive(std::size_t p, const std::array<int, 3>& ijk, int k, const double* weight,
-    const double* uniformEscape, const ThickChannels<Channels>& thick,
-    std::vector<std::int64_t>& collection, std::size_t& walked)
+    const double* uniformEscape, const ThickChannels<Channels>& thick, Lane& lane,
+    std::size_t& walked)
   {
     const CubePixel& pixel = this->Tables.GetPixel(k);
     const std::array<int, 3>& extent = this->TheMedium.GetExtent();
@@ -203,7 +211,7 @@ private:
     double onRay[Channels];
     BackwardSlots<Channels>(pixel, thick, ijk, extent, weight, uniformEscape, light, onRay);
     float centre[Channels];
-    this->ScatterRay(k, ijk, p, onRay, collection, centre, walked);
+    this->ScatterRay(k, ijk, p, onRay, lane, centre, walked);
 
     const std::ptrdiff_t stride[3] = { 1, extent[0],
       static_cast<std::ptrdiff_t>(extent[0]) * extent[1] };
@@ -233,12 +241,11 @@ private:
           const double faceWeight =
             thick.Channel[c] ? weight[c] * share * (1.0 - uniformEscape[c]) : 0.0;
           onNeighbourRay[c] = faceWeight * through[c];
-          collection[(n * FaceCount + pixel.SourceFace[a]) * Channels + c] +=
+          lane.Collection[(n * FaceCount + pixel.SourceFace[a]) * Channels + c] +=
             this->Quanta(faceWeight * (1.0 - through[c]));
         }
         float beyond[Channels];
-        this->ScatterRay(
-          k, NeighbourAlong(pixel, a, ijk), n, onNeighbourRay, collection, beyond, walked);
+        this->ScatterRay(k, NeighbourAlong(pixel, a, ijk), n, onNeighbourRay, lane, beyond, walked);
         for (int c = 0; c < Channels; ++c)
         {
           slot[c] = thick.Channel[c] ? through[c] * beyond[c] : centre[c];
@@ -258,7 +265,7 @@ private:
    * ray's transmittance to the boundary. @p walked counts the ray and its steps.
    */
   void ScatterRay(int k, const std::array<int, 3>& ijk, std::size_t start, const double* weight,
-    std::vector<std::int64_t>& collection, float* transmittance, std::size_t& walked)
+    Lane& lane, float* transmittance, std::size_t& walked)
   {
     ++walked;
     const CubePixel& pixel = this->Tables.GetPixel(k);
@@ -266,7 +273,8 @@ private:
     const std::size_t voxels = this->TheMedium.GetNumberOfVoxels();
     const float cellShare[3] = { static_cast<float>(pixel.FaceShare[0]),
       static_cast<float>(pixel.FaceShare[1]), static_cast<float>(pixel.FaceShare[2]) };
-    std::vector<std::vector<std::int64_t>>& coarse = this->LaneOfThread.Local()->Coarse;
+    std::vector<std::int64_t>& collection = lane.Collection;
+    std::vector<std::vector<std::int64_t>>& coarse = lane.Coarse;
     for (int c = 0; c < Channels; ++c)
     {
       transmittance[c] = 1.0f;
@@ -348,15 +356,6 @@ private:
   std::vector<std::int64_t> Total; ///< the collections of every lane, in quanta
   /// The same of the coarse levels' radiances (index m - 1).
   std::vector<std::vector<std::int64_t>> CoarseTotal;
-  /// What one thread at a time adds to: its collections of the voxels' faces and of the coarse
-  /// levels' radiances, in quanta, and its receiver's pixel weights. There are as many lanes as
-  /// threads ran at once in a batch, each zeroed once and summed once (TakeCollection).
-  struct Lane
-  {
-    std::vector<std::int64_t> Collection;
-    std::vector<std::vector<std::int64_t>> Coarse;
-    std::vector<double> Weights;
-  };
   std::vector<std::unique_ptr<Lane>> Lanes;
   std::vector<Lane*> FreeLanes;
   std::mutex LanesMutex;
