@@ -7,8 +7,8 @@
 #   bash scripts/main-job.sh [--gpu] [OUTPUT_DIR] [extra solve options...]
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
-# On the CPU the multi-level gather takes this RGB scene's sweeps and transport balance in less
-# time (docs/benchmarks.md, bench scale); on the OpenGL backend its walk is slower per step.
+# On the CPU the multi-level gather takes this 64^3 scene's hierarchical solve in less time
+# (docs/accuracy.md, "The multi-level gather"); on the OpenGL backend its walk is slower per step.
 device=(--backend auto --gather-levels 6)
 picture_device=(--device software)
 if [ "${1:-}" = "--gpu" ]; then

@@ -55,7 +55,8 @@ TEST(AccuracyPresets, ThePresetsReplaceWhatWasSetByHand)
     EXPECT_NE(preset.FrameBufferSize, 12);
     EXPECT_LT(preset.ConvergenceTolerance, 0.05);
     EXPECT_EQ(preset.HierarchyLevels, 0) << "a 16^3 grid runs flat";
-    EXPECT_EQ(preset.GatherLevels, limits::MinimumGatherLevels) << "a 16^3 grid is all near field";
+    EXPECT_EQ(preset.GatherLevels, limits::MinimumGatherLevels)
+      << "a 16^3 grid gathers single-level";
     EXPECT_EQ(preset.GatherFootprint, defaults::GatherFootprint);
     EXPECT_TRUE(preset.LevelFrameBufferSizes.empty());
   }
