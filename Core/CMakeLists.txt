@@ -14,6 +14,7 @@ set(classes
   FlatSolver
   GatherPyramid
   HaarPyramid
+  HalfSpace
   HierarchicalSolver
   Medium
   MediumHierarchy

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "CellModel.h"
 
+#include "HalfSpace.h"
 #include "Medium.h"
 
 #include <vtkSMPTools.h>
@@ -40,12 +41,6 @@ CellModel::CellModel(
   , Phase(phase)
   , Options(options)
 {
-}
-
-double CellModel::SurfaceEscapeProbability(double albedo)
-{
-  const double s = std::sqrt(std::fmax(0.0, 1.0 - albedo));
-  return s / (2.0 * (1.0 + s));
 }
 
 /// Everything about a voxel that depends only on its extinction (see FunctionsOf).
@@ -197,7 +192,7 @@ void CellModel::Update(const CellMaterial& material, const Gather& gather, CellU
 
   const double a = material.Albedo;
   const double collisionEscape =
-    uniformEscape + (1.0 - uniformEscape) * SurfaceEscapeProbability(a);
+    uniformEscape + (1.0 - uniformEscape) * HalfSpace::EscapeProbability(a);
   const double denominator = 1.0 - a + a * collisionEscape;
   // denominator == 0 only for an opaque conservative voxel: it reflects all it collides and must
   // not emit (Medium::Validate rejects that), so Q e is 0 and R is 1 there.

@@ -102,12 +102,6 @@ public:
   PowerWeights GetPowerWeights(double sigma) const;
 
   /**
-   * Escape probability per collision of a half-space with albedo a in the two-stream limit,
-   * sqrt(1 - a) / (2 (1 + sqrt(1 - a))): the opaque limit of the voxel's collision escape.
-   */
-  static double SurfaceEscapeProbability(double albedo);
-
-  /**
    * The collision cross-section A_perp (1 - <exp(-sigma s)>) of a voxel of extinction @p sigma
    * for a beam along @p pixel (A_perp where opaque): per unit radiance, the power a beam
    * collides in the voxel, and by reciprocity the intensity a voxel of unit radiance sends along it.

@@ -46,6 +46,13 @@ constexpr double NearFieldVariation = 0.05;
 /// Optical depths beyond which the direct light is dropped (exp(-50) of the source).
 constexpr double NegligibleDepth = 50.0;
 
+/// The parts of a node's light, each made conservative on its own (DirectLight::Conserve): part
+/// f < FaceCount is the light of its opaque emitters' uncovered faces facing direction f, part
+/// VolumePart the volume light of its translucent emitters. A leaf's parts share one factor, so
+/// the near field, which gathers single emitters, deposits all of a leaf's light as VolumePart.
+constexpr int VolumePart = FaceCount;
+constexpr int LightParts = FaceCount + 1;
+
 /// The length unit of the geometry: the longest voxel edge. Points and distances are measured in
 /// it, on the voxel's shape, so that a grid scaled as a whole gives the same rays bit for bit.
 double UnitOf(const Medium& medium)
@@ -506,8 +513,8 @@ private:
         intensity[c] = face < 0 ? node.Isotropic[c]
                                 : node.FaceIntensity[face][c] * std::fabs(direction[face / 2]);
       }
-      this->Arrive(receiver, n, { at, &node.Lower, &node.Upper, path }, direction, distance2,
-        intensity, path, touched);
+      this->Arrive(receiver, n, face < 0 ? VolumePart : face,
+        { at, &node.Lower, &node.Upper, path }, direction, distance2, intensity, path, touched);
     };
     double isotropic = 0.0;
     for (int c = 0; c < this->Channels; ++c)
@@ -594,7 +601,7 @@ private:
         {
           value *= std::fabs(direction[axis]);
         }
-        this->Arrive(receiver, n, { at, &emitter.Index, &emitter.Index, path }, direction,
+        this->Arrive(receiver, n, f, { at, &emitter.Index, &emitter.Index, path }, direction,
           distance2, intensity, path, touched);
       }
     }
@@ -636,8 +643,8 @@ private:
       path.Depth[c] += path.LastExtinction[c] * std::max(0.0, centreExit - meanExit);
       intensity[c] = emitter.Radiance[c] * CellModel::CollisionCrossSection(sigma, emitting);
     }
-    this->Arrive(receiver, n, { centre, &emitter.Index, &emitter.Index, straight }, direction,
-      distance2, intensity, path, touched);
+    this->Arrive(receiver, n, VolumePart, { centre, &emitter.Index, &emitter.Index, straight },
+      direction, distance2, intensity, path, touched);
   }
 
   /// The unit vector and squared distance from the receiver's centre to @p at; counts the ray.
@@ -673,12 +680,14 @@ private:
     const Transmission& Path;
   };
 
-  /// The light of node @p n arriving along @p direction: into the pixel that looks at it, and into
-  /// the faces that pixel's light enters (its own ray, vacuum, or past the neighbour's half chord).
-  void Arrive(const Receiver& receiver, int n, const Target& from, const Point& direction,
+  /// The light of part @p part of node @p n arriving along @p direction: into the pixel that
+  /// looks at it, and into the faces that pixel's light enters (its own ray, vacuum, or past the
+  /// neighbour's half chord).
+  void Arrive(const Receiver& receiver, int n, int part, const Target& from, const Point& direction,
     double distance2, const std::array<double, 3>& intensity, const Transmission& path,
     std::vector<int>& touched)
   {
+    const std::array<double, 3>& scale = this->Light.Scale(n, part);
     const CubeTables& tables = this->Light.Tables;
     const int k = PixelAlong(tables, direction);
     const CubePixel& pixel = tables.GetPixel(k);
@@ -699,7 +708,7 @@ private:
       {
         slot[a] = radiance * this->SlotTransmittance(receiver, from, k, a, c);
       }
-      this->Deposit(receiver, k, c, radiance, slot, n, direction, touched);
+      this->Deposit(receiver, k, c, radiance, slot, n, part, direction, touched);
       if (!this->Collected)
       {
         // G at the centre: the cell model passes the pixel's light through the receiver's half
@@ -708,13 +717,12 @@ private:
         const double exact = std::isinf(sigma) ? 0.0 : std::exp(-sigma * centreExit);
         const double alongPixel =
           std::isinf(sigma) ? 0.0 : std::exp(-sigma * tables.GetReceiverExit(k));
-        this->CentreShift.Local()[c] +=
-          this->Light.NodeScale[n][c] * arriving * (exact - alongPixel);
+        this->CentreShift.Local()[c] += scale[c] * arriving * (exact - alongPixel);
       }
     }
     if (!this->Collected)
     {
-      this->AddAimedMean(receiver, n, from, intensity, path);
+      this->AddAimedMean(receiver, scale, from, intensity, path);
     }
   }
 
@@ -726,8 +734,8 @@ private:
    * differences of G take in and this exact mean replaces. The light of a partly shadowed source,
    * or behind a change of extinction, is not smooth across the receiver.
    */
-  void AddAimedMean(const Receiver& receiver, int n, const Target& from,
-    const std::array<double, 3>& intensity, const Transmission& path)
+  void AddAimedMean(const Receiver& receiver, const std::array<double, 3>& scale,
+    const Target& from, const std::array<double, 3>& intensity, const Transmission& path)
   {
     const Medium& medium = this->TheMedium;
     const std::array<int, 3>& extent = medium.GetExtent();
@@ -817,7 +825,7 @@ private:
         const double difference = side[0][c] - 2.0 * atCentre[c] + side[1][c];
         if (!std::isnan(difference))
         {
-          second[c][a] += this->Light.NodeScale[n][c] * difference;
+          second[c][a] += scale[c] * difference;
         }
       }
     }
@@ -825,7 +833,7 @@ private:
     {
       if (!std::isnan(atCentre[c])) // an opaque receiver's G is its surface's
       {
-        this->AimedMeanShift.Local()[c] += this->Light.NodeScale[n][c] * (mean[c] - atCentre[c]);
+        this->AimedMeanShift.Local()[c] += scale[c] * (mean[c] - atCentre[c]);
       }
     }
   }
@@ -880,15 +888,16 @@ private:
   }
 
   /**
-   * Light of node @p n along pixel @p k, channel @p c, arriving from @p towards (a unit vector
-   * from the receiver): @p radiance on the centre ray, @p slot on the receiving face slots. The
-   * first pass counts the power it collides in the receiver (the cell model's sum,
+   * Light of part @p part of node @p n along pixel @p k, channel @p c, arriving from @p towards (a
+   * unit vector from the receiver): @p radiance on the centre ray, @p slot on the receiving face
+   * slots. The first pass counts the power it collides in the receiver (the cell model's sum,
    * CellModel::Update); the second adds it to the pixel, scaled conservative, and where the
    * receiver scatters anisotropically its collided power's direction to the receiver's mean
    * direction of arrival (FirstScattering.h).
    */
   void Deposit(const Receiver& receiver, int k, int c, double radiance,
-    const std::array<double, 3>& slot, int n, const Point& towards, std::vector<int>& touched)
+    const std::array<double, 3>& slot, int n, int part, const Point& towards,
+    std::vector<int>& touched)
   {
     const CubePixel& pixel = this->Light.Tables.GetPixel(k);
     const auto collided = [&]()
@@ -904,10 +913,10 @@ private:
     };
     if (this->Collected)
     {
-      this->Collected->Add(static_cast<std::size_t>(n) * 3 + c, collided());
+      this->Collected->Add((static_cast<std::size_t>(n) * LightParts + part) * 3 + c, collided());
       return;
     }
-    const double scale = this->Light.NodeScale[n][c];
+    const double scale = this->Light.Scale(n, part)[c];
     if (receiver.Anisotropic[c])
     {
       const double power = scale * collided();
@@ -1106,8 +1115,8 @@ private:
               ? radiance
               : 0.0;
           }
-          this->Deposit(
-            receiver, k, c, radiance, slot, this->Light.LeafOf[emitter], pixel.Direction, touched);
+          this->Deposit(receiver, k, c, radiance, slot, this->Light.LeafOf[emitter], VolumePart,
+            pixel.Direction, touched);
           total += pixel.SolidAngle * radiance;
         });
       if (!receiver.Thick.Any)
@@ -1135,8 +1144,8 @@ private:
           {
             std::array<double, 3> slot{};
             slot[a] = radiance;
-            this->Deposit(
-              receiver, k, c, 0.0, slot, this->Light.LeafOf[emitter], pixel.Direction, touched);
+            this->Deposit(receiver, k, c, 0.0, slot, this->Light.LeafOf[emitter], VolumePart,
+              pixel.Direction, touched);
           }
         };
         this->WalkNearField(receiver, k, m,
@@ -1357,7 +1366,6 @@ int DirectLight::BuildNode(std::size_t begin, std::size_t end)
         {
           const double intensity = emitter.FaceIntensity[f][c];
           node.FaceIntensity[f][c] += intensity;
-          node.Shining[c] += M_PI * intensity;
           Point face = centre;
           face[f / 2] += (f % 2 ? 0.5 : -0.5) * h[f / 2];
           for (int a = 0; a < 3; ++a)
@@ -1369,7 +1377,6 @@ int DirectLight::BuildNode(std::size_t begin, std::size_t end)
         continue;
       }
       node.Isotropic[c] += emitter.Power[c] / (4.0 * M_PI);
-      node.Shining[c] += emitter.Power[c];
       node.Extinction = std::max<double>(
         node.Extinction, this->Emitting.Extinction[emitter.Voxel * channels + c]);
       for (int a = 0; a < 3; ++a)
@@ -1641,45 +1648,72 @@ void DirectLight::EscapeOfEmitters()
     });
 }
 
+const std::array<double, 3>& DirectLight::Scale(int node, int part) const
+{
+  return this->NodeScale[static_cast<std::size_t>(node) * LightParts + part];
+}
+
 void DirectLight::Conserve(const std::vector<double>& collected)
 {
-  // Per unit power, what the clusters above an emitter delivered on its behalf.
+  // What a cluster's receivers collect of a part of its light is its emitters' by their share of
+  // that part's intensity (the part's light from the cluster is that intensity over the squared
+  // distance): an emitter's light that leaves downwards is not credited with what the cluster's
+  // light upwards delivered.
   const int channels = this->Emitting.GetNumberOfChannels();
-  this->NodeScale.assign(this->Nodes.size(), { 1.0, 1.0, 1.0 });
+  const auto weightOf = [](const Cluster& node, int part, int c)
+  { return part == VolumePart ? node.Isotropic[c] : node.FaceIntensity[part][c]; };
+  const auto collectedAt = [&](int n, int part, int c)
+  { return collected[(static_cast<std::size_t>(n) * LightParts + part) * 3 + c]; };
+  using PerPart = std::array<std::array<double, 3>, LightParts>;
+  this->NodeScale.assign(this->Nodes.size() * LightParts, { 1.0, 1.0, 1.0 });
   this->SmallestCorrection = 1.0;
   this->LargestCorrection = 1.0;
   bool first = true;
-  const std::function<void(int, std::array<double, 3>)> descend =
-    [&](int n, std::array<double, 3> perShining)
+  const std::function<void(int, PerPart)> descend = [&](int n, PerPart perWeight)
   {
-    Cluster& node = this->Nodes[n];
+    const Cluster& node = this->Nodes[n];
     if (node.Children[0] >= 0)
     {
-      // A cluster's light is its emitters' by their share of what it sends.
-      for (int c = 0; c < channels; ++c)
+      for (int part = 0; part < LightParts; ++part)
       {
-        perShining[c] += node.Shining[c] > 0.0 ? collected[n * 3 + c] / node.Shining[c] : 0.0;
-      }
-      descend(node.Children[0], perShining);
-      descend(node.Children[1], perShining);
-      for (int c = 0; c < channels; ++c)
-      {
-        double weighted = 0.0;
-        for (int child : node.Children)
+        for (int c = 0; c < channels; ++c)
         {
-          weighted += this->Nodes[child].Shining[c] * this->NodeScale[child][c];
+          const double weight = weightOf(node, part, c);
+          perWeight[part][c] += weight > 0.0 ? collectedAt(n, part, c) / weight : 0.0;
         }
-        this->NodeScale[n][c] = node.Shining[c] > 0.0 ? weighted / node.Shining[c] : 1.0;
+      }
+      descend(node.Children[0], perWeight);
+      descend(node.Children[1], perWeight);
+      // The cluster's part scaled as its emitters' parts are, on average.
+      for (int part = 0; part < LightParts; ++part)
+      {
+        for (int c = 0; c < channels; ++c)
+        {
+          double weighted = 0.0;
+          for (int child : node.Children)
+          {
+            weighted += weightOf(this->Nodes[child], part, c) * this->Scale(child, part)[c];
+          }
+          const double weight = weightOf(node, part, c);
+          this->NodeScale[static_cast<std::size_t>(n) * LightParts + part][c] =
+            weight > 0.0 ? weighted / weight : 1.0;
+        }
       }
       return;
     }
     const Emitter& emitter = this->Emitters[node.Begin];
     for (int c = 0; c < channels; ++c)
     {
-      const double delivered =
-        perShining[c] * node.Shining[c] + collected[n * 3 + c] + emitter.Escape[c];
+      double delivered = emitter.Escape[c];
+      for (int part = 0; part < LightParts; ++part)
+      {
+        delivered += perWeight[part][c] * weightOf(node, part, c) + collectedAt(n, part, c);
+      }
       const double scale = delivered > 0.0 ? emitter.Power[c] / delivered : 1.0;
-      this->NodeScale[n][c] = scale;
+      for (int part = 0; part < LightParts; ++part)
+      {
+        this->NodeScale[static_cast<std::size_t>(n) * LightParts + part][c] = scale;
+      }
       if (emitter.Power[c] > 0.0)
       {
         this->SmallestCorrection = first ? scale : std::min(this->SmallestCorrection, scale);
@@ -1690,7 +1724,7 @@ void DirectLight::Conserve(const std::vector<double>& collected)
   };
   if (!this->Nodes.empty())
   {
-    descend(0, { 0.0, 0.0, 0.0 });
+    descend(0, PerPart{});
   }
 }
 
@@ -1750,7 +1784,8 @@ bool DirectLight::Compute(const Progress& progress, const Distribution* processe
       total[c] += emitter.Power[c];
     }
   }
-  FixedPointSums collectedSums(this->Nodes.size() * 3, std::max({ total[0], total[1], total[2] }));
+  FixedPointSums collectedSums(
+    this->Nodes.size() * LightParts * 3, std::max({ total[0], total[1], total[2] }));
   ReceiverPass counting(*this, &collectedSums);
   if (!run(counting, 0.0, 0.5))
   {
@@ -1760,7 +1795,7 @@ bool DirectLight::Compute(const Progress& progress, const Distribution* processe
   {
     collectedSums.Reduce(*processes);
   }
-  std::vector<double> collected(this->Nodes.size() * 3);
+  std::vector<double> collected(this->Nodes.size() * LightParts * 3);
   for (std::size_t n = 0; n < collected.size(); ++n)
   {
     collected[n] = collectedSums.Get(n);
@@ -1777,7 +1812,7 @@ bool DirectLight::Compute(const Progress& progress, const Distribution* processe
     for (int c = 0; c < channels; ++c)
     {
       this->EscapedPower[emitter.Voxel * channels + c] =
-        emitter.Escape[c] * this->NodeScale[this->LeafOf[e]][c];
+        emitter.Escape[c] * this->Scale(this->LeafOf[e], VolumePart)[c];
     }
   }
   std::vector<double> rays = { shading.CountRays() };

@@ -170,10 +170,7 @@ private:
     std::array<double, 3> Centre;
     /// Per face direction, the intensity-weighted centre of the opaque emitters' uncovered faces.
     std::array<std::array<double, 3>, 6> FaceCentre;
-    std::array<double, 3> Power;  ///< per channel
-    /// Per channel, the power its emitters send beyond their neighbours (the weight of each
-    /// emitter's share of the cluster's light).
-    std::array<double, 3> Shining;
+    std::array<double, 3> Power; ///< per channel
     /// Per channel, the intensity of the translucent emitters (their power over 4 pi), and per
     /// face direction that of the opaque emitters' uncovered faces (Emitter::FaceIntensity).
     std::array<double, 3> Isotropic;
@@ -198,8 +195,11 @@ private:
   void EscapeOfEmitters();
   /// The near field's sub-rays of every pixel (NearFieldRays).
   void BuildNearFieldRays();
-  /// The conservative factors per emitter and node from the power collected per node.
+  /// The conservative factors per emitter and node from the power collected per node, part of
+  /// its light (DirectLight.cxx) and channel.
   void Conserve(const std::vector<double>& collected);
+  /// The conservative factors of part @p part of node @p node's light, per channel.
+  const std::array<double, 3>& Scale(int node, int part) const;
   /// The lobes of b gathered (FirstScattering.h), and their results taken in; false when
   /// @p progress aborted.
   bool ScatterLobes(const Progress& progress, const Distribution* processes);
@@ -220,7 +220,8 @@ private:
   std::vector<NearFieldRay> NearFieldRays;
   std::vector<std::array<double, 3>> NearFieldCorners;
   int NearFieldRaysPerPixel = 1;
-  /// Per node (and leaf emitter) and channel: the factor that makes its direct light conservative.
+  /// Per node (and leaf emitter), part of its light and channel: the factor that makes its direct
+  /// light conservative (Scale).
   std::vector<std::array<double, 3>> NodeScale;
 
   std::vector<float> SourceFaces;

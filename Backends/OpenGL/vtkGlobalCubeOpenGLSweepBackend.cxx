@@ -4,6 +4,7 @@
 #include "CellModel.h"
 #include "CubeTables.h"
 #include "GatherPyramid.h"
+#include "HalfSpace.h"
 #include "Medium.h"
 #include "PhaseTables.h"
 #include "SweepOperator.h"
@@ -281,7 +282,10 @@ public:
     , TileHeight(2 * Resolution)
     , CoarseLevels(context.Pyramid ? context.Pyramid->GetNumberOfLevels() : 0)
     , Projection(window, ProjectionSource(Channels, CoarseLevels))
-    , Reduction(window, PassSource(vtkGlobalCubeReductionFS, Channels, true))
+    , Reduction(window,
+        PassSource(vtkGlobalCubeReductionFS, Channels, true,
+          "#define SURFACE_ESCAPE_NODES " +
+            std::to_string(globalcube::HalfSpace::EscapeTableNodes) + "\n"))
     , Maximum(window, PassSource(vtkGlobalCubeMaximumFS, Channels))
     , Expansion(window, PassSource(vtkGlobalCubeExpandFS, Channels))
     , Last(context.TheMedium.GetNumberOfVoxels())
@@ -861,6 +865,8 @@ private:
       program->SetUniformf(
         "voxelVolume", static_cast<float>(this->Context.TheMedium.GetVoxelVolume()));
       program->SetUniformi("phaseFirstLevel", this->PhaseFirstLevel);
+      program->SetUniform1fv("surfaceEscape", globalcube::HalfSpace::EscapeTableNodes,
+        globalcube::HalfSpace::EscapeTable().data());
       program->SetUniformf(
         "phaseLevelSpacing", static_cast<float>(globalcube::PhaseTables::LevelSpacing));
       static const char* const atlasNames[AtlasTargets] = { "radianceAtlas", "faceAtlas0",

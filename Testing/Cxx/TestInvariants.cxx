@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <iostream>
 #include <string>
@@ -295,10 +296,14 @@ TEST(Invariants, AlbedoNearOneInAThickBoxReachesTheJacobiAnswerWithDiffusionAcce
         std::max<double>(worst, std::fabs(diffusion.Faces[n] - jacobi.Faces[n]) / jacobi.Faces[n]);
     }
     EXPECT_LT(worst, bound) << what << ", Jacobi's contraction " << rho;
-    // Jacobi's update shrinks monotonically after the first sweeps.
+    // Jacobi's update shrinks monotonically after the first sweeps, to the resolution of the
+    // faces it is measured on: they are single precision, a relative change known to one unit
+    // in the last place (2^-23), and the OpenGL backend sums its gathers in single precision.
     for (std::size_t n = 3; n < jacobi.Steps.size(); ++n)
     {
-      EXPECT_LE(jacobi.Steps[n].MaxUpdate, jacobi.Steps[n - 1].MaxUpdate * (1.0 + 1e-6)) << n;
+      EXPECT_LE(jacobi.Steps[n].MaxUpdate,
+        jacobi.Steps[n - 1].MaxUpdate * (1.0 + 1e-6) + std::ldexp(1.0, -23))
+        << n;
     }
     std::printf("albedo %g: Jacobi %d sweeps, diffusion-preconditioned GMRES %d, largest "
                 "difference %.2e (bound %.2e)\n",

@@ -22,8 +22,21 @@ uniform int channel;
 uniform int slice;
 uniform int phaseFirstLevel;
 uniform float phaseLevelSpacing;
+// The escape probability per collision at an opaque surface over sqrt(1 - albedo), at
+// SURFACE_ESCAPE_NODES equal steps of sqrt(1 - albedo) from 0 to 1 (HalfSpace::EscapeTable).
+uniform float surfaceEscape[SURFACE_ESCAPE_NODES];
 
 //VTK::Output::Dec
+
+/// The escape probability per collision of a half-space of @p albedo, interpolated as
+/// HalfSpace::EscapeProbability does.
+float SurfaceEscape(float albedo)
+{
+  float root = sqrt(max(0.0, 1.0 - albedo));
+  float x = root * float(SURFACE_ESCAPE_NODES - 1);
+  int i = min(int(x), SURFACE_ESCAPE_NODES - 2);
+  return root * mix(surfaceEscape[i], surfaceEscape[i + 1], x - float(i));
+}
 
 /// The Henyey-Greenstein face weights of level @p index (1 everywhere at level 0).
 Faces PhaseLevel(int index, ivec2 pixel)
@@ -126,8 +139,7 @@ void main()
     }
   }
 
-  float root = sqrt(max(0.0, 1.0 - albedo));
-  float collisionEscape = uniformEscape + (1.0 - uniformEscape) * root / (2.0 * (1.0 + root));
+  float collisionEscape = uniformEscape + (1.0 - uniformEscape) * SurfaceEscape(albedo);
   float denominator = 1.0 - albedo + albedo * collisionEscape;
   float gain = denominator > 0.0 ? 1.0 / denominator : 0.0;
   float reflectance = denominator > 0.0 ? albedo * collisionEscape / denominator : 1.0;

@@ -2,9 +2,11 @@
 // The per-face voxel model: its three required limits and its energy bookkeeping
 // (docs/method.md §4).
 #include "CellModel.h"
+#include "HalfSpace.h"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <vector>
 
@@ -151,8 +153,25 @@ TEST(CellModel, EscapeProbabilityGoesFromOneToZero)
   }
   // Thick limit: P_u -> (surface area / 4) / (sigma V) = 1.5 / sigma for a unit cube (Cauchy).
   EXPECT_NEAR(f.Cell.UniformEscapeProbability(1e4) * 1e4, 1.5, 0.01);
-  EXPECT_NEAR(CellModel::SurfaceEscapeProbability(1.0), 0.0, 1e-12);
-  EXPECT_NEAR(CellModel::SurfaceEscapeProbability(0.0), 0.25, 1e-12);
+}
+
+TEST(CellModel, OpaqueVoxelReflectsDiffuseLightAsTheIsotropicHalfSpace)
+{
+  // Diffuse light on the +x face of an opaque voxel: the face leaves with the half-space's
+  // spherical albedo of what arrives, and its Source leaves with the emissivity 1 - A that
+  // Kirchhoff's law gives a half-space of S = e / (1 - a).
+  Fixture f;
+  f.IlluminateFrom(0, 1, 1.0f);
+  for (double albedo : { 0.05, 0.4, 0.6, 0.8, 0.95, 0.999 })
+  {
+    const double reflected = HalfSpace::SphericalAlbedo(albedo);
+    EXPECT_NEAR(f.Update(INFINITY, albedo, 0.0).Faces[1], reflected, 1e-4 * reflected)
+      << "albedo " << albedo;
+    EXPECT_NEAR(f.Update(INFINITY, albedo, 0.0).Faces[0], 0.0, 0.0) << "albedo " << albedo;
+  }
+  std::fill(f.Incident.begin(), f.Incident.end(), 0.0f);
+  const double emissivity = 1.0 - HalfSpace::SphericalAlbedo(0.6);
+  EXPECT_NEAR(f.Update(INFINITY, 0.6, 0.4).Faces[1], emissivity * 0.4 / 0.4, 1e-4);
 }
 
 TEST(CellModel, AnisotropicScatteringSendsLightForwardAndConservesPower)
