@@ -53,6 +53,13 @@ constexpr double NegligibleDepth = 50.0;
 constexpr int VolumePart = FaceCount;
 constexpr int LightParts = FaceCount + 1;
 
+/// Where part @p part of node @p n is in DirectLight::NodeScale; its channel c of the collected
+/// power is at 3 times this plus c.
+std::size_t PartIndex(int n, int part)
+{
+  return static_cast<std::size_t>(n) * LightParts + part;
+}
+
 /// The length unit of the geometry: the longest voxel edge. Points and distances are measured in
 /// it, on the voxel's shape, so that a grid scaled as a whole gives the same rays bit for bit.
 double UnitOf(const Medium& medium)
@@ -913,7 +920,7 @@ private:
     };
     if (this->Collected)
     {
-      this->Collected->Add((static_cast<std::size_t>(n) * LightParts + part) * 3 + c, collided());
+      this->Collected->Add(PartIndex(n, part) * 3 + c, collided());
       return;
     }
     const double scale = this->Light.Scale(n, part)[c];
@@ -1650,7 +1657,7 @@ void DirectLight::EscapeOfEmitters()
 
 const std::array<double, 3>& DirectLight::Scale(int node, int part) const
 {
-  return this->NodeScale[static_cast<std::size_t>(node) * LightParts + part];
+  return this->NodeScale[PartIndex(node, part)];
 }
 
 void DirectLight::Conserve(const std::vector<double>& collected)
@@ -1663,7 +1670,7 @@ void DirectLight::Conserve(const std::vector<double>& collected)
   const auto weightOf = [](const Cluster& node, int part, int c)
   { return part == VolumePart ? node.Isotropic[c] : node.FaceIntensity[part][c]; };
   const auto collectedAt = [&](int n, int part, int c)
-  { return collected[(static_cast<std::size_t>(n) * LightParts + part) * 3 + c]; };
+  { return collected[PartIndex(n, part) * 3 + c]; };
   using PerPart = std::array<std::array<double, 3>, LightParts>;
   this->NodeScale.assign(this->Nodes.size() * LightParts, { 1.0, 1.0, 1.0 });
   this->SmallestCorrection = 1.0;
@@ -1695,8 +1702,7 @@ void DirectLight::Conserve(const std::vector<double>& collected)
             weighted += weightOf(this->Nodes[child], part, c) * this->Scale(child, part)[c];
           }
           const double weight = weightOf(node, part, c);
-          this->NodeScale[static_cast<std::size_t>(n) * LightParts + part][c] =
-            weight > 0.0 ? weighted / weight : 1.0;
+          this->NodeScale[PartIndex(n, part)][c] = weight > 0.0 ? weighted / weight : 1.0;
         }
       }
       return;
@@ -1712,7 +1718,7 @@ void DirectLight::Conserve(const std::vector<double>& collected)
       const double scale = delivered > 0.0 ? emitter.Power[c] / delivered : 1.0;
       for (int part = 0; part < LightParts; ++part)
       {
-        this->NodeScale[static_cast<std::size_t>(n) * LightParts + part][c] = scale;
+        this->NodeScale[PartIndex(n, part)][c] = scale;
       }
       if (emitter.Power[c] > 0.0)
       {

@@ -2,7 +2,7 @@
 /**
  * @file HalfSpace.h
  * The reflection of a semi-infinite medium that scatters isotropically with albedo a: what an
- * opaque voxel of the voxel medium is at its surface (docs/method.md §4a). Chandrasekhar's H
+ * opaque voxel of the voxel medium is at its surface (docs/method.md §4). Chandrasekhar's H
  * function of isotropic scattering gives it exactly; the cell model takes its escape probability
  * per collision at an opaque surface from it, so that an opaque voxel reflects diffuse light as
  * the half-space does, and emits as much as Kirchhoff's law then allows.

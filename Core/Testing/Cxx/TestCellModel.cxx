@@ -165,9 +165,9 @@ TEST(CellModel, OpaqueVoxelReflectsDiffuseLightAsTheIsotropicHalfSpace)
   for (double albedo : { 0.05, 0.4, 0.6, 0.8, 0.95, 0.999 })
   {
     const double reflected = HalfSpace::SphericalAlbedo(albedo);
-    EXPECT_NEAR(f.Update(INFINITY, albedo, 0.0).Faces[1], reflected, 1e-4 * reflected)
-      << "albedo " << albedo;
-    EXPECT_NEAR(f.Update(INFINITY, albedo, 0.0).Faces[0], 0.0, 0.0) << "albedo " << albedo;
+    const CellUpdate lit = f.Update(INFINITY, albedo, 0.0);
+    EXPECT_NEAR(lit.Faces[1], reflected, 1e-4 * reflected) << "albedo " << albedo;
+    EXPECT_NEAR(lit.Faces[0], 0.0, 0.0) << "albedo " << albedo;
   }
   std::fill(f.Incident.begin(), f.Incident.end(), 0.0f);
   const double emissivity = 1.0 - HalfSpace::SphericalAlbedo(0.6);
